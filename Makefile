@@ -1,0 +1,96 @@
+# fxr: one entry point.  `make help` lists the targets.
+# Ports, examples and tests add their own rules in */build.mk (included
+# below) and append to TEST_TARGETS / DEMO_TARGETS / ALL_TARGETS.
+
+SHELL      := /bin/bash
+BUILD      ?= build
+PREFIX     ?= /usr/local
+DESTDIR    ?=
+CC         ?= cc
+CXX        ?= c++
+AR         ?= ar
+JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
+# Extra core options for a build, e.g. make CORE_DEFS=-DFXR_SUBPIXEL_BITS=8
+CORE_DEFS  ?=
+
+WARN       := -std=c99 -pedantic -Wall -Wextra -Werror
+CORE_CFLAGS := $(WARN) -O2 -g -Icore/include $(CORE_DEFS)
+SAN        := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+TEST_CFLAGS := -std=c11 -Wall -Wextra -Werror -O1 -g $(SAN) -Icore/include -Ihost_tests -Iports/hosted $(CORE_DEFS)
+
+CORE_SRC   := $(wildcard core/src/*.c)
+CORE_HDR   := $(wildcard core/include/fxr/*.h)
+CORE_OBJ   := $(CORE_SRC:%.c=$(BUILD)/host/%.o)
+CORE_SAN_OBJ := $(CORE_SRC:%.c=$(BUILD)/san/%.o)
+LIBFXR     := $(BUILD)/libfxr.a
+
+# Host tests: every host_tests/*.c, plus what ports add to TEST_SRCS.
+TEST_SRCS  := $(wildcard host_tests/*.c)
+TEST_LIBS  := -lm
+TEST_TARGETS :=
+DEMO_TARGETS :=
+ALL_TARGETS  := $(LIBFXR)
+
+.PHONY: all demo test deps unit-test firmware-check clean install help
+.DEFAULT_GOAL := all
+
+-include $(sort $(wildcard ports/*/build.mk)) $(wildcard examples/build.mk) $(wildcard host_tests/*.mk) $(wildcard tools/build.mk)
+
+TEST_OBJ   := $(TEST_SRCS:%.c=$(BUILD)/san/%.o)
+
+all: $(ALL_TARGETS)
+
+help:
+	@echo "make            build the core library and the host programs"
+	@echo "make demo       install missing Debian packages, render the examples (out/)"
+	@echo "make test       install missing Debian packages, run every test"
+	@echo "make firmware-check  core compiles freestanding for M0+, M4, RV32; no libc symbols"
+	@echo "make install    PREFIX=$(PREFIX) DESTDIR=  headers, libfxr.a, fxr.pc"
+
+deps:
+	@scripts/deps all
+
+$(BUILD)/host/%.o: %.c $(CORE_HDR)
+	@mkdir -p $(@D)
+	$(CC) $(CORE_CFLAGS) -c $< -o $@
+
+$(BUILD)/san/core/%.o: core/%.c $(CORE_HDR)
+	@mkdir -p $(@D)
+	$(CC) $(WARN) -O1 -g $(SAN) -Icore/include $(CORE_DEFS) -c $< -o $@
+
+$(BUILD)/san/%.o: %.c $(CORE_HDR) $(wildcard host_tests/*.h ports/hosted/*.h)
+	@mkdir -p $(@D)
+	$(CC) $(TEST_CFLAGS) -c $< -o $@
+
+$(LIBFXR): $(CORE_OBJ)
+	@mkdir -p $(@D)
+	rm -f $@ && $(AR) rcs $@ $^
+
+$(BUILD)/fxr-tests: $(TEST_OBJ) $(CORE_SAN_OBJ)
+	$(CC) $(SAN) -o $@ $^ $(TEST_LIBS)
+
+unit-test: $(BUILD)/fxr-tests
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 $(BUILD)/fxr-tests
+
+# `make test`: packages, then every test; the runner's line is the verdict.
+test: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/fxr-tests $(TEST_TARGETS:%=%-build)
+	@$(MAKE) --no-print-directory unit-test
+	@$(MAKE) --no-print-directory firmware-check
+	@set -e; for t in $(TEST_TARGETS); do $(MAKE) --no-print-directory $$t; done
+
+demo: deps
+	@$(MAKE) --no-print-directory -j$(JOBS) all
+	@set -e; for t in $(DEMO_TARGETS); do $(MAKE) --no-print-directory $$t; done
+
+firmware-check:
+	@scripts/firmware-check
+
+clean:
+	rm -rf $(BUILD) out
+
+install: $(LIBFXR)
+	install -d $(DESTDIR)$(PREFIX)/include/fxr $(DESTDIR)$(PREFIX)/lib/pkgconfig
+	install -m 644 $(CORE_HDR) $(DESTDIR)$(PREFIX)/include/fxr/
+	install -m 644 $(LIBFXR) $(DESTDIR)$(PREFIX)/lib/
+	sed -e 's|@PREFIX@|$(PREFIX)|' core/fxr.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/fxr.pc
