@@ -74,7 +74,7 @@ unit-test: $(BUILD)/fxr-tests
 
 # `make test`: packages, then every test; the runner's line is the verdict.
 test: deps
-	@$(MAKE) --no-print-directory -j$(JOBS) $(BUILD)/fxr-tests $(TEST_TARGETS:%=%-build)
+	@$(MAKE) --no-print-directory -j$(JOBS) all $(BUILD)/fxr-tests
 	@$(MAKE) --no-print-directory unit-test
 	@$(MAKE) --no-print-directory firmware-check
 	@set -e; for t in $(TEST_TARGETS); do $(MAKE) --no-print-directory $$t; done

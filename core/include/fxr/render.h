@@ -1,0 +1,93 @@
+/* fxr scene rendering: the whole pipeline for a fixed-point scene, in bands.
+ *
+ * A scene is plain const data (it can live in flash: fxr-bake emits it):
+ * meshes, objects with their model matrices and materials, lights, camera.
+ * fxr_render() draws it into caller-owned band buffers and calls band_ready
+ * after each band.  Nothing is allocated; the caller passes a vertex scratch
+ * array sized for the largest mesh (fxr_render_scratch_size() says how many
+ * bytes).
+ */
+#ifndef FXR_RENDER_H
+#define FXR_RENDER_H
+
+#include "fxr/transform.h"
+#include "fxr/shade.h"
+#include "fxr/raster.h"
+
+/** Index type of meshes: 16 (default, <= 65535 vertices per mesh) or 32. */
+#ifndef FXR_INDEX_BITS
+#define FXR_INDEX_BITS 16
+#endif
+#if FXR_INDEX_BITS == 16
+typedef uint16_t fxr_index;
+#elif FXR_INDEX_BITS == 32
+typedef uint32_t fxr_index;
+#else
+#error "FXR_INDEX_BITS must be 16 or 32"
+#endif
+
+/* An indexed triangle mesh (polygons are triangulated before: fxr/mesh.h). */
+typedef struct {
+    const fxr_vec3 *positions;      /* object space, Q16.16 */
+    const fxr_vec3q14 *normals;     /* per-vertex unit normals, or NULL */
+    const fxr_index *indices;       /* 3 per triangle, CCW = front */
+    const fxr_vec3q14 *face_normals;/* per-triangle unit normals (flat shading), or NULL */
+    uint32_t nverts, ntris;
+} fxr_mesh;
+
+enum { FXR_SHADING_FLAT = 0, FXR_SHADING_GOURAUD = 1, FXR_SHADING_PHONG = 2 };
+enum { FXR_MODE_FILL = 0, FXR_MODE_LINE = 1, FXR_MODE_POINT = 2 };
+enum { FXR_CULL_OFF = 0, FXR_CULL_BACK = 1, FXR_CULL_FRONT = 2 };
+
+typedef struct {
+    const fxr_mesh *mesh;
+    const fxr_material *material;
+    fxr_mat4 model;                 /* object -> world */
+    uint8_t shading;                /* FXR_SHADING_* */
+    uint8_t mode;                   /* FXR_MODE_* (glPolygonMode) */
+    fxr_q16 offset_factor, offset_units;  /* glPolygonOffset; 0,0 = off */
+} fxr_object;
+
+typedef struct {
+    int32_t width, height;          /* framebuffer, pixels */
+    uint8_t clear_rgb[3];
+    fxr_mat4 view;                  /* world -> eye */
+    fxr_projection proj;
+    uint8_t depth_test;             /* 0: no depth buffer (painter's order) */
+    uint8_t depth_func;             /* FXR_DEPTH_LESS / FXR_DEPTH_LEQUAL */
+    uint8_t cull;                   /* FXR_CULL_* (CCW front, as GL) */
+    const fxr_lighting *lighting;   /* eye-space lights + global ambient */
+    const fxr_object *objects;
+    uint32_t nobjects;
+} fxr_scene;
+
+typedef struct {
+    uint32_t triangles_in;     /* submitted */
+    uint32_t triangles_culled; /* back/front-face or zero area */
+    uint32_t triangles_clipped;/* needed clipping (outcode not all zero) */
+    uint32_t triangles_drawn;  /* reached the rasterizer (after clipping, per band) */
+    uint32_t pixels_drawn;     /* fragments that passed the depth test and were written */
+} fxr_stats;
+
+/* Called after each band: rows [y0, y0 + rows) are final in the buffers. */
+typedef void (*fxr_band_fn)(void *user, int32_t y0, int32_t rows,
+                            const fxr_framebuffer *band);
+
+typedef struct {
+    fxr_framebuffer band;      /* colour + depth buffers, band.height rows tall */
+    fxr_band_fn band_ready;    /* may be NULL */
+    void *user;
+    void *scratch;             /* vertex scratch, fxr_render_scratch_size() bytes */
+    uint32_t scratch_bytes;
+} fxr_target;
+
+/* Bytes of vertex scratch needed for meshes of up to max_verts vertices. */
+uint32_t fxr_render_scratch_size(uint32_t max_verts);
+
+/* Renders the scene.  Returns 0, or a negative FXR_ERR_* when the target is
+   unusable (no buffers, scratch too small, band wider than the frame). */
+int fxr_render(const fxr_scene *s, fxr_target *t, fxr_stats *stats);
+
+enum { FXR_OK = 0, FXR_ERR_ARG = -1, FXR_ERR_SCRATCH = -2, FXR_ERR_FORMAT = -3 };
+
+#endif /* FXR_RENDER_H */
