@@ -14,17 +14,7 @@
 #include "fxr/shade.h"
 #include "fxr/raster.h"
 
-/** Index type of meshes: 16 (default, <= 65535 vertices per mesh) or 32. */
-#ifndef FXR_INDEX_BITS
-#define FXR_INDEX_BITS 16
-#endif
-#if FXR_INDEX_BITS == 16
-typedef uint16_t fxr_index;
-#elif FXR_INDEX_BITS == 32
-typedef uint32_t fxr_index;
-#else
-#error "FXR_INDEX_BITS must be 16 or 32"
-#endif
+/* fxr_index (FXR_INDEX_BITS) is declared in fxr/shade.h. */
 
 /* An indexed triangle mesh (polygons are triangulated before: fxr/mesh.h). */
 typedef struct {

@@ -1,0 +1,380 @@
+/* The GL 1.x light equation in fixed point (see fxr/shade.h for the exact
+ * equation, docs/shading.md for the formats and the measured error).
+ *
+ * Number formats on the per-point path:
+ *   positions, P_l - p        Q16.16 eye space
+ *   s, v, h, n, spot_dir      Q1.14 (unit or nearly)
+ *   cosines n.s, n.h, r.v     Q2.28: exact dot products of Q1.14 vectors,
+ *                             kept at 28 bits for the power tables
+ *   d = |P_l - p|             Q16.16 unsigned (uint32: up to 65536)
+ *   kc + kl d + kq d^2        Q16.16 in uint64 (up to 2^47)
+ *   att, att * spot           Q16.16 unsigned, saturated at INT32_MAX
+ *   colour products           Q2.28 (Q1.14 x Q1.14), accumulated in Q1.14
+ *
+ * Why the cosines get a length correction: s, v, h are rounded to Q1.14, so
+ * their length is 1 +- a few 2^-15.  A length error e moves x = n.h by e,
+ * and x^128 by 128 e (0.8/255 per Q1.14 step).  Direction errors only move x
+ * to second order near the highlight (n ~ h), so dividing x by the rounded
+ * vector's length removes the first-order error.  That length is |u|^2 = 1
+ * + e exactly in Q2.28 (3 multiplies), and 1/|u| = 1 - e/2 to 1e-8 here, so
+ * the division is one more 32-bit multiply (unitfix).
+ */
+#include "fxr/shade.h"
+
+#define Q28_ONE ((int32_t)1 << 28)
+
+static uint32_t uabs32(int32_t v) { return v < 0 ? 0u - (uint32_t)v : (uint32_t)v; }
+
+/* Colour component clamped to [0, lim] (Q1.14): negative or oversized
+   inputs cannot overflow the 32-bit colour sums below. */
+static int32_t col(fxr_q14 c, int32_t lim) { return c < 0 ? 0 : c > lim ? lim : c; }
+
+/* x (Q2.28) divided by the length of a vector whose squared length is
+   1 + e (e Q2.28, small): x (1 - e/2).  (x >> 14) * (e >> 2) stays below
+   2^30 for |x| < 2^30 and |e| < 2^16 (vectors within 2^-13 of unit). */
+static int32_t unitfix(int32_t x, int32_t e)
+{
+    if (e > (1 << 16)) e = 1 << 16;
+    if (e < -(1 << 16)) e = -(1 << 16);
+    return x - (((x >> 14) * (e >> 2)) >> 13);
+}
+
+/* Q2.28 x Q2.28 -> Q2.28, |a|, |b| <= 2^29, with 32-bit multiplies only
+   (Cortex-M0 has no 32x32->64): split into 14-bit halves. */
+static int32_t mul28(int32_t a, int32_t b)
+{
+    int32_t ah = a >> 14, bh = b >> 14;           /* floor: al, bl in [0, 2^14) */
+    int32_t al = a & 0x3FFF, bl = b & 0x3FFF;
+    return ah * bh + ((ah * bl + al * bh + ((al * bl) >> 14) + (1 << 13)) >> 14);
+}
+
+static int32_t dot14(const fxr_vec3q14 *a, const fxr_vec3q14 *b)
+{
+    /* Q1.14 components |a| < 2^15, |b| <= 2^14 + 1: sum below 1.5 * 2^30. */
+    return a->x * b->x + a->y * b->y + a->z * b->z;      /* Q2.28 */
+}
+
+/* |u|^2 - 1 in Q2.28 for a Q1.14 vector with components <= 2^14 + 1. */
+static int32_t len_err(const fxr_vec3q14 *u)
+{
+    return (int32_t)((uint32_t)(u->x * u->x) + (uint32_t)(u->y * u->y) + (uint32_t)(u->z * u->z) - (uint32_t)Q28_ONE);
+}
+
+/* Normalises an int32 vector (Q16.16 here) to Q1.14, and writes its length
+   in the input's units (Q16.16, uint32, saturating) to *len when len is not
+   NULL.  As fxr_vec3_normalize_q14: shift the largest component to bit 28
+   so the squares keep 28+ bits, then one fxr_rsqrt64.  Zero gives (0,0,0),
+   length 0 and false. */
+static bool unit_q14(fxr_vec3q14 *o, uint32_t *len, int32_t x, int32_t y, int32_t z)
+{
+    uint32_t mx = uabs32(x) | uabs32(y) | uabs32(z);
+    if (mx == 0) {
+        o->x = o->y = o->z = 0;
+        if (len) *len = 0;
+        return false;
+    }
+    int sh = 28 - (31 - fxr_clz32(mx));
+    int32_t a, b, c;
+    if (sh >= 0) {
+        a = (int32_t)((uint32_t)x << sh); b = (int32_t)((uint32_t)y << sh); c = (int32_t)((uint32_t)z << sh);
+    } else {
+        a = x >> -sh; b = y >> -sh; c = z >> -sh;
+    }
+    /* |a|,|b|,|c| < 2^29: s in [2^56, 3 * 2^58). */
+    uint64_t s = (uint64_t)((int64_t)a * a) + (uint64_t)((int64_t)b * b) + (uint64_t)((int64_t)c * c);
+    /* s >> 24 read as Q32.32 is s / 2^56, so r = 2^44 / sqrt(s) raw, in
+       (18918, 65536]: a common scale factor, so its 15-16 bits limit only
+       the length (corrected by unitfix), not the direction. */
+    int64_t r = fxr_rsqrt64(s >> 24);
+    o->x = (fxr_q14)((a * r + (1 << 29)) >> 30);
+    o->y = (fxr_q14)((b * r + (1 << 29)) >> 30);
+    o->z = (fxr_q14)((c * r + (1 << 29)) >> 30);
+    if (len) {
+        /* sqrt(s) = s r / 2^44; (s >> 20) r < 3 * 2^54 fits. */
+        uint64_t l = (((s >> 20) * (uint64_t)r) + (1u << 23)) >> 24;
+        if (sh >= 0)
+            l = (l + (((uint64_t)1 << sh) >> 1)) >> sh;
+        else
+            l <<= -sh;
+        *len = l > UINT32_MAX ? UINT32_MAX : (uint32_t)l;
+    }
+    return true;
+}
+
+static int clz64(uint64_t v)
+{
+    return (v >> 32) ? fxr_clz32((uint32_t)(v >> 32)) : 32 + fxr_clz32((uint32_t)v);
+}
+
+/* 1 / (kc + kl d + kq d^2) in Q16.16, saturated at INT32_MAX, with no
+   division: the denominator is formed in uint64 Q16.16 (it cannot overflow:
+   kq d^2 < 2^31 * 2^64 / 2^32 = 2^63, kl d / 2^16 < 2^47), reduced to a
+   mantissa M in [1, 2) times 2^k, and 1/M comes from fxr_recip (table +
+   Newton).  Relative error <= 2^-15 (mantissa truncation + recip). */
+static uint32_t attenuation(fxr_q16 kc, fxr_q16 kl, fxr_q16 kq, uint32_t d)
+{
+    uint64_t ukc = kc > 0 ? (uint64_t)kc : 0, ukl = kl > 0 ? (uint64_t)kl : 0, ukq = kq > 0 ? (uint64_t)kq : 0;
+    uint64_t d2 = (uint64_t)d * d;                       /* Q32.32 */
+    uint64_t den = ukc + ((ukl * d) >> 16) + ukq * (d2 >> 32) + ((ukq * (uint32_t)d2) >> 32);   /* Q16.16 */
+    if (den == 0)
+        return (uint32_t)INT32_MAX;                      /* GL would divide by zero: largest value */
+    int k = (63 - clz64(den)) - 16;                      /* den = M * 2^k, M in [2^16, 2^17) raw */
+    uint32_t mant = k >= 0 ? (uint32_t)(den >> k) : (uint32_t)(den << -k);
+    uint32_t r = (uint32_t)fxr_recip((fxr_q16)mant);    /* 2^32 / M in (2^15, 2^16] */
+    if (k >= 0)
+        return k >= 32 ? 0 : (r + ((1u << k) >> 1)) >> k;
+    if (-k >= 16)
+        return (uint32_t)INT32_MAX;
+    uint32_t a = r << -k;                                /* r <= 2^16, -k <= 15: < 2^32 */
+    return a > (uint32_t)INT32_MAX ? (uint32_t)INT32_MAX : a;
+}
+
+static int32_t sat_neg(int32_t v) { return v == INT32_MIN ? INT32_MAX : -v; }
+
+void fxr_shade(const fxr_lighting *L, const fxr_material *m, const fxr_vec3 *p, const fxr_vec3q14 *n, fxr_rgb14 *out)
+{
+    const int32_t ka[3] = { col(m->ambient.r, FXR_Q14_ONE), col(m->ambient.g, FXR_Q14_ONE), col(m->ambient.b, FXR_Q14_ONE) };
+    const int32_t kd[3] = { col(m->diffuse.r, FXR_Q14_ONE), col(m->diffuse.g, FXR_Q14_ONE), col(m->diffuse.b, FXR_Q14_ONE) };
+#if FXR_ENABLE_SPECULAR
+    const int32_t ks[3] = { col(m->specular.r, FXR_Q14_ONE), col(m->specular.g, FXR_Q14_ONE), col(m->specular.b, FXR_Q14_ONE) };
+    const bool spec_on = m->shininess != NULL && (ks[0] | ks[1] | ks[2]) != 0;
+#endif
+    /* n used as given; components clamped to Q1.14's range so the dot
+       products below stay in int32 whatever the caller passes. */
+    fxr_vec3q14 nn;
+    nn.x = n->x < -32767 ? -32767 : n->x > 32767 ? 32767 : n->x;
+    nn.y = n->y < -32767 ? -32767 : n->y > 32767 ? 32767 : n->y;
+    nn.z = n->z < -32767 ? -32767 : n->z > 32767 ? 32767 : n->z;
+
+    /* Global ambient Ia * ka, Q2.28 -> Q1.14. */
+    uint32_t acc[3];
+    const int32_t ga[3] = { col(L->global_ambient.r, 32767), col(L->global_ambient.g, 32767), col(L->global_ambient.b, 32767) };
+    for (int c = 0; c < 3; c++) {
+        uint32_t t = ((uint32_t)(ga[c] * ka[c]) + (1u << 13)) >> 14;
+        acc[c] = t > FXR_Q14_ONE ? FXR_Q14_ONE : t;
+    }
+
+    /* View vector from the true eye at the origin (LOCAL_VIEWER). */
+    fxr_vec3q14 v;
+    unit_q14(&v, NULL, sat_neg(p->x), sat_neg(p->y), sat_neg(p->z));
+#if FXR_ENABLE_SPECULAR
+    const int32_t ev = len_err(&v);
+    const int32_t nv = dot14(&nn, &v);
+#endif
+
+    int nl = L->nlights < 0 ? 0 : L->nlights > FXR_MAX_LIGHTS ? FXR_MAX_LIGHTS : L->nlights;
+    for (int li = 0; li < nl; li++) {
+        const fxr_light *l = &L->light[li];
+        fxr_vec3q14 s;
+        uint32_t a = 65536;                           /* att * spot, Q16.16 */
+        if (l->type == FXR_LIGHT_DIRECTIONAL) {
+#if FXR_ENABLE_DIRECTIONAL
+            s.x = l->to_light.x; s.y = l->to_light.y; s.z = l->to_light.z;
+            if (uabs32(s.x) > 16385 || uabs32(s.y) > 16385 || uabs32(s.z) > 16385)
+                continue;                             /* not a unit vector: fxr_light_check says so */
+#else
+            continue;
+#endif
+        } else if (l->type == FXR_LIGHT_POINT || l->type == FXR_LIGHT_SPOT) {
+#if FXR_ENABLE_POINT
+#if !FXR_ENABLE_SPOT
+            if (l->type == FXR_LIGHT_SPOT)
+                continue;
+#endif
+            uint32_t d;
+            unit_q14(&s, &d, fxr_sub_sat(l->position.x, p->x), fxr_sub_sat(l->position.y, p->y),
+                     fxr_sub_sat(l->position.z, p->z));
+            a = attenuation(l->kc, l->kl, l->kq, d);
+#if FXR_ENABLE_SPOT
+            if (l->type == FXR_LIGHT_SPOT && l->spot_cos_cutoff > -FXR_Q14_ONE) {
+                const fxr_vec3q14 *sd = &l->spot_dir;
+                if (uabs32(sd->x) > 16385 || uabs32(sd->y) > 16385 || uabs32(sd->z) > 16385)
+                    continue;
+                /* -s.d / (|s| |d|), Q2.28, vs the cutoff cosine in Q2.28. */
+                int32_t xs = unitfix(-dot14(&s, sd), len_err(&s) + len_err(sd));
+                int32_t cc = l->spot_cos_cutoff > FXR_Q14_ONE ? FXR_Q14_ONE : l->spot_cos_cutoff;
+                if (xs < cc * (1 << 14))                  /* Q1.14 -> Q2.28, |cc| <= 2^14 */
+                    continue;                         /* outside the cone: no light at all */
+                uint32_t spot = l->spot_exp ? (uint32_t)fxr_pow_lookup28(l->spot_exp, xs) : FXR_Q14_ONE;
+                uint64_t as = ((uint64_t)a * spot + (1u << 13)) >> 14;
+                a = as > (uint64_t)INT32_MAX ? (uint32_t)INT32_MAX : (uint32_t)as;
+            }
+#endif
+#else
+            continue;
+#endif
+        } else {
+            continue;                                 /* unknown type */
+        }
+        if (a == 0)
+            continue;
+
+        const int32_t es = len_err(&s);
+        const int32_t ns = dot14(&nn, &s);            /* Q2.28, |s| not yet divided out */
+        const int32_t nsc = unitfix(ns, es);
+        int32_t dfac = 0;                             /* max(0, n.s), Q1.14 */
+        int32_t sfac = 0;                             /* x^f, Q1.14 */
+        if (nsc > 0) {
+            dfac = (nsc + (1 << 13)) >> 14;
+            if (dfac > 32767) dfac = 32767;
+#if FXR_ENABLE_SPECULAR
+            if (spec_on) {
+                int32_t x;
+                if (m->model == FXR_MODEL_PHONG) {
+                    /* r.v = 2 (n.s)(n.v) - s.v with r = 2(n.s)n - s; both
+                       cosines clamped to +-1.5 (a normal longer than 1.5 is
+                       outside the contract) so 2 * 1.5^2 + 1 fits Q2.28. */
+                    int32_t a1 = ns > (3 << 27) ? (3 << 27) : ns;
+                    int32_t b1 = nv > (3 << 27) ? (3 << 27) : nv < -(3 << 27) ? -(3 << 27) : nv;
+                    x = 2 * mul28(a1, b1) - dot14(&s, &v);
+                    x = unitfix(x, es + ev);
+                } else {
+                    /* h = normalize(s + v); s + v is Q2.14 (|.| <= 2^15). */
+                    int32_t hx = s.x + v.x, hy = s.y + v.y, hz = s.z + v.z;
+                    uint32_t hh = (uint32_t)(hx * hx) + (uint32_t)(hy * hy) + (uint32_t)(hz * hz);  /* Q4.28, < 3 * 2^30 */
+                    if (hh == 0) {
+                        x = 0;
+                    } else {
+                        /* hh << 4 as Q32.32 is |s + v|^2, so r = 1/|s + v| in
+                           Q16.16; h_i = hu_i r / 2^16 stays <= 2^30 * (1 + eps). */
+                        int32_t r = fxr_rsqrt64((uint64_t)hh << 4);
+                        fxr_vec3q14 h;
+                        h.x = (fxr_q14)(((int64_t)hx * r + (1 << 15)) >> 16);
+                        h.y = (fxr_q14)(((int64_t)hy * r + (1 << 15)) >> 16);
+                        h.z = (fxr_q14)(((int64_t)hz * r + (1 << 15)) >> 16);
+                        x = unitfix(dot14(&nn, &h), len_err(&h));
+                    }
+                }
+                sfac = fxr_pow_lookup28(m->shininess, x);
+            }
+#endif
+        }
+
+        const fxr_rgb14 *lac = &l->ambient, *lcc = &l->color;
+        const int32_t la[3] = { col(lac->r, 32767), col(lac->g, 32767), col(lac->b, 32767) };
+        const int32_t lc[3] = { col(lcc->r, 32767), col(lcc->g, 32767), col(lcc->b, 32767) };
+        for (int c = 0; c < 3; c++) {
+            uint32_t dk = (uint32_t)(lc[c] * kd[c]);   /* Q2.28 light x material, < 2^29 */
+#if FXR_ENABLE_SPECULAR
+            uint32_t sk = (uint32_t)(lc[c] * ks[c]);
+#else
+            uint32_t sk = 0;
+#endif
+            uint32_t contrib;
+            if (a <= 65536) {
+                /* att * spot <= 1: all 32-bit.  Terms < 2^29 + 2^30 + 2^29. */
+                uint32_t term = (uint32_t)(la[c] * ka[c]) + (uint32_t)dfac * ((dk + (1u << 13)) >> 14)
+                              + (uint32_t)sfac * ((sk + (1u << 13)) >> 14);             /* Q2.28 */
+                uint32_t t14 = (term + (1u << 13)) >> 14;                                /* < 2^17 */
+                contrib = (t14 * ((a + 2) >> 2) + (1u << 13)) >> 14;
+            } else {
+                /* att * spot > 1 (kc < 1, or d < 1 with kq): the factor
+                   amplifies every rounding, so keep the products unrounded
+                   and n.s at 28 bits (Q.56 sum < 2^60). */
+                uint32_t ns28 = nsc > 0 ? (uint32_t)(nsc > (1 << 30) ? (1 << 30) : nsc) : 0;
+                uint64_t t = ((uint64_t)(uint32_t)(la[c] * ka[c]) << 28) + (uint64_t)ns28 * dk
+                           + ((uint64_t)(uint32_t)sfac * sk << 14);
+                uint64_t q = ((t >> 28) * a + (1u << 29)) >> 30;                         /* Q1.14 */
+                contrib = q > FXR_Q14_ONE ? FXR_Q14_ONE : (uint32_t)q;
+            }
+            /* Every contribution is >= 0, so clamping the running sum at 1
+               gives the same result as clamping the total (and no overflow). */
+            acc[c] += contrib;
+            if (acc[c] > FXR_Q14_ONE)
+                acc[c] = FXR_Q14_ONE;
+        }
+    }
+    out->r = (fxr_q14)acc[0];
+    out->g = (fxr_q14)acc[1];
+    out->b = (fxr_q14)acc[2];
+}
+
+/* Q1.14 unit vector -> Q16.16 (times 4, by multiplication: left shifts of
+   negative values are undefined in C). */
+static void q14_to_q16(fxr_vec3 *o, const fxr_vec3q14 *u)
+{
+    o->x = u->x * 4; o->y = u->y * 4; o->z = u->z * 4;
+}
+
+void fxr_light_to_eye(fxr_light *eye, const fxr_light *world, const fxr_mat4 *view)
+{
+    /* Everything into temporaries first: eye may alias world. */
+    fxr_vec4 p4;
+    fxr_vec3 t, d;
+    fxr_vec3q14 tl, sd;
+    fxr_mat4_mul_point(&p4, view, &world->position);
+    q14_to_q16(&t, &world->to_light);
+    fxr_mat4_mul_dir(&d, view, &t);
+    fxr_vec3_normalize_q14(&tl, &d);
+    q14_to_q16(&t, &world->spot_dir);
+    fxr_mat4_mul_dir(&d, view, &t);
+    fxr_vec3_normalize_q14(&sd, &d);
+
+    eye->type = world->type;
+    eye->position.x = p4.x; eye->position.y = p4.y; eye->position.z = p4.z;
+    eye->to_light.x = tl.x; eye->to_light.y = tl.y; eye->to_light.z = tl.z;
+    eye->spot_dir.x = sd.x; eye->spot_dir.y = sd.y; eye->spot_dir.z = sd.z;
+    eye->spot_cos_cutoff = world->spot_cos_cutoff;
+    eye->spot_exp = world->spot_exp;
+    eye->color.r = world->color.r; eye->color.g = world->color.g; eye->color.b = world->color.b;
+    eye->ambient.r = world->ambient.r; eye->ambient.g = world->ambient.g; eye->ambient.b = world->ambient.b;
+    eye->kc = world->kc; eye->kl = world->kl; eye->kq = world->kq;
+}
+
+static bool rgb_in(const fxr_rgb14 *c, int32_t hi)
+{
+    return c->r >= 0 && c->g >= 0 && c->b >= 0 && c->r <= hi && c->g <= hi && c->b <= hi;
+}
+
+static bool is_unitish(const fxr_vec3q14 *u)
+{
+    /* Nonzero and no component beyond 1 + 1 LSB (a rounded unit vector). */
+    return (u->x | u->y | u->z) != 0 && uabs32(u->x) <= 16385 && uabs32(u->y) <= 16385 && uabs32(u->z) <= 16385;
+}
+
+const char *fxr_material_check(const fxr_material *m)
+{
+    if (!rgb_in(&m->ambient, FXR_Q14_ONE) || !rgb_in(&m->diffuse, FXR_Q14_ONE) || !rgb_in(&m->specular, FXR_Q14_ONE))
+        return "material colour outside [0, 1]";
+    if (m->model != FXR_MODEL_BLINN && m->model != FXR_MODEL_PHONG)
+        return "material model is neither blinn nor phong";
+    bool spec = (m->specular.r | m->specular.g | m->specular.b) != 0;
+#if !FXR_ENABLE_SPECULAR
+    if (spec)
+        return "material has a specular colour but FXR_ENABLE_SPECULAR is 0";
+#endif
+    if (spec && m->shininess == NULL)
+        return "material has a specular colour but no shininess table";
+    return NULL;
+}
+
+const char *fxr_light_check(const fxr_light *l)
+{
+    switch (l->type) {
+    case FXR_LIGHT_DIRECTIONAL:
+        if (!FXR_ENABLE_DIRECTIONAL)
+            return "directional light, but FXR_ENABLE_DIRECTIONAL is 0";
+        if (!is_unitish(&l->to_light))
+            return "directional light: to_light is not a unit vector";
+        break;
+    case FXR_LIGHT_POINT:
+        if (!FXR_ENABLE_POINT)
+            return "point light, but FXR_ENABLE_POINT is 0";
+        break;
+    case FXR_LIGHT_SPOT:
+        if (!FXR_ENABLE_SPOT)
+            return "spot light, but FXR_ENABLE_SPOT is 0";
+        if (l->spot_cos_cutoff != -FXR_Q14_ONE && (l->spot_cos_cutoff < 0 || l->spot_cos_cutoff > FXR_Q14_ONE))
+            return "spot light: cutoff must be 0..90 degrees or 180";
+        if (!is_unitish(&l->spot_dir))
+            return "spot light: spot_dir is not a unit vector";
+        break;
+    default:
+        return "unknown light type";
+    }
+    if (!rgb_in(&l->color, 32767) || !rgb_in(&l->ambient, 32767))
+        return "light colour outside [0, 2)";
+    if (l->type != FXR_LIGHT_DIRECTIONAL && (l->kc < 0 || l->kl < 0 || l->kq < 0))
+        return "negative attenuation coefficient";
+    return NULL;
+}
