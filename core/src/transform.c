@@ -73,7 +73,9 @@ static void projection_z_row(fxr_projection *p)
 
 bool fxr_projection_frustum(fxr_projection *p, fxr_q16 l, fxr_q16 r, fxr_q16 b, fxr_q16 t, fxr_q16 n, fxr_q16 f)
 {
-    if (l == r || b == t || n <= 0 || f <= n)
+    /* n + f < 32768 keeps the exact depth row of fxr_projection_apply
+       inside int64 ((f + n) z_e + 2 f n < 2^62 + 2^61 for every z_e). */
+    if (l == r || b == t || n <= 0 || f <= n || (int64_t)f + n > INT32_MAX)
         return false;
     int64_t rl = (int64_t)r - l, tb = (int64_t)t - b;
     fxr_mat4 *m = &p->m;
@@ -110,16 +112,20 @@ bool fxr_projection_ortho(fxr_projection *p, fxr_q16 l, fxr_q16 r, fxr_q16 b, fx
 bool fxr_projection_perspective(fxr_projection *p, fxr_angle fovy, fxr_q16 aspect, fxr_q16 n, fxr_q16 f)
 {
     fxr_angle half = (fovy & 0xFFFFu) / 2u;
-    if (half == 0 || half >= FXR_ANGLE_TURN / 4u || aspect <= 0 || n <= 0 || f <= n)
+    if (half == 0 || half >= FXR_ANGLE_TURN / 4u || aspect <= 0 || n <= 0 || f <= n
+        || (int64_t)f + n > INT32_MAX)          /* see fxr_projection_frustum */
         return false;
     /* t = n tan(fovy/2); the matrix only needs cot = cos/sin, which keeps
-       one rounding: m0 = cot/aspect, m5 = cot. */
+       one rounding: m0 = cot/aspect, m5 = cot.  (The Q16.16 sin/cos carry
+       up to ~1.5e-5 absolute error, which dominates for small fovy.) */
     fxr_q16 s = fxr_sin(half), c = fxr_cos(half);
     fxr_mat4 *m = &p->m;
     for (int i = 0; i < 16; i++)
         m->m[i] = 0;
     m->m[5] = ratio((int64_t)c * 65536, s);
-    m->m[0] = ratio((int64_t)c * 65536 * 65536 / aspect, s);
+    /* cot / aspect = c / (s aspect): Q16.16 * Q16.16 denominator (< 2^47)
+       under a Q48 numerator (c <= 2^16) - one rounding, as m5. */
+    m->m[0] = ratio((int64_t)c << 32, (int64_t)s * aspect);
     m->m[14] = -FXR_Q16_ONE;
     p->n = n; p->f = f; p->ortho = false;
     projection_z_row(p);
@@ -135,8 +141,9 @@ void fxr_projection_apply(fxr_vec4 *clip, const fxr_projection *p, const fxr_vec
         /* z_c = (-2 z_e - (f + n)) / (f - n) */
         o.z = ratio((-2 * (int64_t)e->z - ((int64_t)p->f + p->n)) * 65536, fn);
     } else {
-        /* z_c = (-(f + n) z_e - 2 f n) / (f - n); |(f+n) z_e| < 2^63 for
-           every f < 16384 and |z_e| < 16384 (the documented range) */
+        /* z_c = (-(f + n) z_e - 2 f n) / (f - n); f + n < 32768 (checked
+           when the projection was built) and |z_e| <= 32768 keep the
+           numerator below 2^62 + 2^61 */
         o.z = ratio(-((int64_t)p->f + p->n) * e->z - 2 * ((int64_t)p->f * p->n), fn);
     }
     fxr_vec4_copy(clip, &o);
@@ -145,13 +152,15 @@ void fxr_projection_apply(fxr_vec4 *clip, const fxr_projection *p, const fxr_vec
 unsigned fxr_clip_outcode(const fxr_vec4 *c)
 {
     unsigned code = 0;
-    if (c->x < -c->w) code |= FXR_CLIP_LEFT;
-    if (c->x > c->w) code |= FXR_CLIP_RIGHT;
-    if (c->y < -c->w) code |= FXR_CLIP_BOTTOM;
-    if (c->y > c->w) code |= FXR_CLIP_TOP;
-    if (c->z < -c->w) code |= FXR_CLIP_NEAR;
-    if (c->z > c->w) code |= FXR_CLIP_FAR;
-    if (c->w <= 0) code |= FXR_CLIP_NEAR;
+    /* -w in 64 bits: w = INT32_MIN (a saturated value) would overflow */
+    int64_t w = c->w;
+    if (c->x < -w) code |= FXR_CLIP_LEFT;
+    if (c->x > w) code |= FXR_CLIP_RIGHT;
+    if (c->y < -w) code |= FXR_CLIP_BOTTOM;
+    if (c->y > w) code |= FXR_CLIP_TOP;
+    if (c->z < -w) code |= FXR_CLIP_NEAR;
+    if (c->z > w) code |= FXR_CLIP_FAR;
+    if (w <= 0) code |= FXR_CLIP_NEAR;
     return code;
 }
 
@@ -164,7 +173,11 @@ bool fxr_project(fxr_window *out, const fxr_vec4 *c, const fxr_viewport *vp)
     if (c->x < -g || c->x > g || c->y < -g || c->y > g)
         return false;
     /* x_win = vx + (x/w + 1) * W/2, in subpixels: (x + w) W 2^(S-1) / w.
-       |x + w| <= 17 * 2^31 and W 2^(S-1) <= 2^23: the product fits int64. */
+       |x + w| <= (G + 1) w < (G + 1) 2^31, so the product fits int64 while
+       W 2^(S-1) (G + 1) < 2^32; the int32 result check below is stricter. */
+    if (vp->width < 1 || vp->height < 1 || vp->width > (INT32_MAX >> (FXR_SUBPIXEL_BITS - 1)) / (FXR_GUARD_BAND + 1)
+        || vp->height > (INT32_MAX >> (FXR_SUBPIXEL_BITS - 1)) / (FXR_GUARD_BAND + 1))
+        return false;
     int64_t sx = fxr_div64_round(((int64_t)c->x + w) * vp->width * (FXR_SUBPIXEL_ONE / 2), w);
     /* y flipped (memory order): (w - y) H 2^(S-1) / w */
     int64_t sy = fxr_div64_round((w - (int64_t)c->y) * vp->height * (FXR_SUBPIXEL_ONE / 2), w);
@@ -173,8 +186,13 @@ bool fxr_project(fxr_window *out, const fxr_vec4 *c, const fxr_viewport *vp)
     if (z < -w) z = -w;
     if (z > w) z = w;
     int64_t dz = fxr_div64_round((z + w) * (65535 * 8192), w);
-    out->x = (int32_t)(sx + (int64_t)vp->x * FXR_SUBPIXEL_ONE);
-    out->y = (int32_t)(sy + (int64_t)vp->y * FXR_SUBPIXEL_ONE);
+    /* the viewport offset may still push a result out of int32 */
+    int64_t ox = sx + (int64_t)vp->x * FXR_SUBPIXEL_ONE;
+    int64_t oy = sy + (int64_t)vp->y * FXR_SUBPIXEL_ONE;
+    if (ox < INT32_MIN || ox > INT32_MAX || oy < INT32_MIN || oy > INT32_MAX)
+        return false;
+    out->x = (int32_t)ox;
+    out->y = (int32_t)oy;
     out->z14 = (int32_t)dz;
     return true;
 }

@@ -9,6 +9,41 @@ static fxr_q16 acc_to_q16(int64_t acc)
     return fxr_sat64(r);
 }
 
+/* Overflow-free sum of up to four Q16.16 x Q16.16 products.  One product
+   reaches 2^62, so four (or three) of them can exceed int64 - undefined
+   behaviour, not saturation - when entries and coordinates are both near the
+   ends of the Q16.16 range.  The sum is kept as hi * 4 + lo with hi the sum
+   of the products >> 2 (|hi| <= 2^62) and lo the sum of their low two bits
+   (0..12), which is exact and costs one shift and mask per product. */
+typedef struct { int64_t hi; int32_t lo; } acc4;
+
+static void acc4_add(acc4 *a, int32_t u, int32_t v)
+{
+    int64_t p = (int64_t)u * v;
+    a->hi += p >> 2;
+    a->lo += (int32_t)(p & 3);
+}
+
+static fxr_q16 acc4_to_q16(const acc4 *a)
+{
+    /* floor((4 hi + lo + 2^15) / 2^16) = floor((hi + floor((lo + 2^15) / 4)) / 2^14);
+       |hi| <= 2^62 so hi + 2^14 cannot overflow. */
+    int64_t r = (a->hi + ((a->lo + 32768) >> 2)) >> 14;
+    return fxr_sat64(r);
+}
+
+/* Row r (entries e[0..n-1]) times (v0, v1, v2[, v3]), rounded, saturated. */
+static fxr_q16 row_dot(const fxr_q16 *e, int n, fxr_q16 v0, fxr_q16 v1, fxr_q16 v2, fxr_q16 v3)
+{
+    acc4 acc = { 0, 0 };
+    acc4_add(&acc, e[0], v0);
+    acc4_add(&acc, e[1], v1);
+    acc4_add(&acc, e[2], v2);
+    if (n == 4)
+        acc4_add(&acc, e[3], v3);
+    return acc4_to_q16(&acc);
+}
+
 void fxr_vec3_add(fxr_vec3 *o, const fxr_vec3 *a, const fxr_vec3 *b)
 {
     o->x = fxr_add_sat(a->x, b->x); o->y = fxr_add_sat(a->y, b->y); o->z = fxr_add_sat(a->z, b->z);
@@ -31,7 +66,9 @@ int64_t fxr_vec3_dot64(const fxr_vec3 *a, const fxr_vec3 *b)
 
 fxr_q16 fxr_vec3_dot(const fxr_vec3 *a, const fxr_vec3 *b)
 {
-    return acc_to_q16(fxr_vec3_dot64(a, b));
+    /* not via dot64: that may overflow outside +-16384, this saturates */
+    const fxr_q16 e[3] = { a->x, a->y, a->z };
+    return row_dot(e, 3, b->x, b->y, b->z, 0);
 }
 
 void fxr_vec3_cross(fxr_vec3 *o, const fxr_vec3 *a, const fxr_vec3 *b)
@@ -56,8 +93,10 @@ fxr_q16 fxr_vec3_length(const fxr_vec3 *a)
 }
 
 /* Shift v so its largest component has its top bit at bit 28: the squares
-   then sum below 2^59 and the rsqrt keeps ~28 significant bits even for
-   vectors a few LSB long.  Returns false for the zero vector. */
+   then sum below 2^59 and the inverse length keeps ~29 significant bits even
+   for vectors a few LSB long.  *rinv = 2^58 / |v'| (v' the shifted vector),
+   i.e. 1/|v'| in Q2.30 relative to |v'| / 2^28 in [1, sqrt(3)].  Returns
+   false for the zero vector. */
 static bool normalize_raw(int32_t *x, int32_t *y, int32_t *z, int64_t *rinv)
 {
     uint32_t mx = uabs32(*x) | uabs32(*y) | uabs32(*z);
@@ -69,10 +108,17 @@ static bool normalize_raw(int32_t *x, int32_t *y, int32_t *z, int64_t *rinv)
     else { *x >>= -sh; *y >>= -sh; *z >>= -sh; }
     uint64_t s = (uint64_t)((int64_t)*x * *x) + (uint64_t)((int64_t)*y * *y) + (uint64_t)((int64_t)*z * *z);
     /* |components| < 2^29, so s is in [2^56, 3*2^58).  rsqrt64 reads its
-       argument as Q32.32: s >> 24 is s/2^56 in [1, 12), and r = 2^44/sqrt(s)
-       in raw units (value in (0.28, 1], 15-16 significant bits). */
-    fxr_q16 r = fxr_rsqrt64(s >> 24);
-    *rinv = r;
+       argument as Q32.32: s >> 24 is S = s/2^56 in [1, 12), and r0 =
+       2^44/sqrt(s) in Q16.16 (value in (0.28, 1]).  r0 has only 15-16
+       significant bits (relative error up to 2.6e-5, i.e. ~2 LSB on a unit
+       component), so one Newton step in Q2.30 refines it:
+       r' = r (3 - S r^2) / 2 with S in Q4.28 (< 12, fits 32 bits). */
+    uint64_t r = (uint64_t)(uint32_t)fxr_rsqrt64(s >> 24) << 14;    /* Q2.30 */
+    uint64_t sq = s >> 28;                                          /* S, Q4.28 */
+    uint64_t t = (sq * r) >> 28;                                    /* S r, Q2.30, < 2^32 */
+    uint64_t u = (t * r) >> 30;                                     /* S r^2 ~ 1, Q2.30 */
+    r = (r * ((3u << 30) - u)) >> 31;
+    *rinv = (int64_t)r;
     return true;
 }
 
@@ -84,10 +130,11 @@ bool fxr_vec3_normalize(fxr_vec3 *o, const fxr_vec3 *a)
         o->x = o->y = o->z = 0;
         return false;
     }
-    /* component / len = c * r * 2^-44; Q16.16 result = c * r * 2^-28 */
-    o->x = (fxr_q16)((x * r + (1 << 27)) >> 28);
-    o->y = (fxr_q16)((y * r + (1 << 27)) >> 28);
-    o->z = (fxr_q16)((z * r + (1 << 27)) >> 28);
+    /* component / len = c * r * 2^-58 (|c| < 2^29, r < 2^31: product < 2^60);
+       Q16.16 result = c * r * 2^-42, rounded */
+    o->x = (fxr_q16)((x * r + ((int64_t)1 << 41)) >> 42);
+    o->y = (fxr_q16)((y * r + ((int64_t)1 << 41)) >> 42);
+    o->z = (fxr_q16)((z * r + ((int64_t)1 << 41)) >> 42);
     return true;
 }
 
@@ -99,9 +146,10 @@ bool fxr_vec3_normalize_q14(fxr_vec3q14 *o, const fxr_vec3 *a)
         o->x = o->y = o->z = 0;
         return false;
     }
-    o->x = (fxr_q14)((x * r + (1 << 29)) >> 30);
-    o->y = (fxr_q14)((y * r + (1 << 29)) >> 30);
-    o->z = (fxr_q14)((z * r + (1 << 29)) >> 30);
+    /* Q1.14 result = c * r * 2^-44, rounded */
+    o->x = (fxr_q14)((x * r + ((int64_t)1 << 43)) >> 44);
+    o->y = (fxr_q14)((y * r + ((int64_t)1 << 43)) >> 44);
+    o->z = (fxr_q14)((z * r + ((int64_t)1 << 43)) >> 44);
     return true;
 }
 
@@ -122,10 +170,10 @@ void fxr_mat4_mul(fxr_mat4 *out, const fxr_mat4 *a, const fxr_mat4 *b)
     fxr_q16 t[16];
     for (int r = 0; r < 4; r++)
         for (int c = 0; c < 4; c++) {
-            int64_t acc = 0;
+            acc4 acc = { 0, 0 };
             for (int k = 0; k < 4; k++)
-                acc += (int64_t)a->m[4 * r + k] * b->m[4 * k + c];
-            t[4 * r + c] = acc_to_q16(acc);
+                acc4_add(&acc, a->m[4 * r + k], b->m[4 * k + c]);
+            t[4 * r + c] = acc4_to_q16(&acc);
         }
     for (int i = 0; i < 16; i++)
         out->m[i] = t[i];
@@ -134,30 +182,30 @@ void fxr_mat4_mul(fxr_mat4 *out, const fxr_mat4 *a, const fxr_mat4 *b)
 void fxr_mat4_mul_vec4(fxr_vec4 *o, const fxr_mat4 *m, const fxr_vec4 *v)
 {
     const fxr_q16 *a = m->m;
-    fxr_q16 x = acc_to_q16((int64_t)a[0] * v->x + (int64_t)a[1] * v->y + (int64_t)a[2] * v->z + (int64_t)a[3] * v->w);
-    fxr_q16 y = acc_to_q16((int64_t)a[4] * v->x + (int64_t)a[5] * v->y + (int64_t)a[6] * v->z + (int64_t)a[7] * v->w);
-    fxr_q16 z = acc_to_q16((int64_t)a[8] * v->x + (int64_t)a[9] * v->y + (int64_t)a[10] * v->z + (int64_t)a[11] * v->w);
-    fxr_q16 w = acc_to_q16((int64_t)a[12] * v->x + (int64_t)a[13] * v->y + (int64_t)a[14] * v->z + (int64_t)a[15] * v->w);
+    fxr_q16 x = row_dot(a + 0, 4, v->x, v->y, v->z, v->w);
+    fxr_q16 y = row_dot(a + 4, 4, v->x, v->y, v->z, v->w);
+    fxr_q16 z = row_dot(a + 8, 4, v->x, v->y, v->z, v->w);
+    fxr_q16 w = row_dot(a + 12, 4, v->x, v->y, v->z, v->w);
     o->x = x; o->y = y; o->z = z; o->w = w;
 }
 
 void fxr_mat4_mul_point(fxr_vec4 *o, const fxr_mat4 *m, const fxr_vec3 *p)
 {
     const fxr_q16 *a = m->m;
-    /* translation column enters as a Q32.32 term: a[3] << 16 */
-    fxr_q16 x = acc_to_q16((int64_t)a[0] * p->x + (int64_t)a[1] * p->y + (int64_t)a[2] * p->z + (int64_t)a[3] * 65536);
-    fxr_q16 y = acc_to_q16((int64_t)a[4] * p->x + (int64_t)a[5] * p->y + (int64_t)a[6] * p->z + (int64_t)a[7] * 65536);
-    fxr_q16 z = acc_to_q16((int64_t)a[8] * p->x + (int64_t)a[9] * p->y + (int64_t)a[10] * p->z + (int64_t)a[11] * 65536);
-    fxr_q16 w = acc_to_q16((int64_t)a[12] * p->x + (int64_t)a[13] * p->y + (int64_t)a[14] * p->z + (int64_t)a[15] * 65536);
+    /* translation column: a[3] times w = 1.0 */
+    fxr_q16 x = row_dot(a + 0, 4, p->x, p->y, p->z, FXR_Q16_ONE);
+    fxr_q16 y = row_dot(a + 4, 4, p->x, p->y, p->z, FXR_Q16_ONE);
+    fxr_q16 z = row_dot(a + 8, 4, p->x, p->y, p->z, FXR_Q16_ONE);
+    fxr_q16 w = row_dot(a + 12, 4, p->x, p->y, p->z, FXR_Q16_ONE);
     o->x = x; o->y = y; o->z = z; o->w = w;
 }
 
 void fxr_mat4_mul_dir(fxr_vec3 *o, const fxr_mat4 *m, const fxr_vec3 *d)
 {
     const fxr_q16 *a = m->m;
-    fxr_q16 x = acc_to_q16((int64_t)a[0] * d->x + (int64_t)a[1] * d->y + (int64_t)a[2] * d->z);
-    fxr_q16 y = acc_to_q16((int64_t)a[4] * d->x + (int64_t)a[5] * d->y + (int64_t)a[6] * d->z);
-    fxr_q16 z = acc_to_q16((int64_t)a[8] * d->x + (int64_t)a[9] * d->y + (int64_t)a[10] * d->z);
+    fxr_q16 x = row_dot(a + 0, 3, d->x, d->y, d->z, 0);
+    fxr_q16 y = row_dot(a + 4, 3, d->x, d->y, d->z, 0);
+    fxr_q16 z = row_dot(a + 8, 3, d->x, d->y, d->z, 0);
     o->x = x; o->y = y; o->z = z;
 }
 
@@ -176,22 +224,23 @@ void fxr_mat3_normal_from_mat4(fxr_mat3 *out, const fxr_mat4 *mm)
     c[6] = A(0,1) * A(1,2) - A(0,2) * A(1,1);
     c[7] = A(0,2) * A(1,0) - A(0,0) * A(1,2);
     c[8] = A(0,0) * A(1,1) - A(0,1) * A(1,0);
-    /* det = row 0 of a dot row 0 of C; only its sign is used.  The Q32.32
-       cofactors are at most 2^63 in magnitude; det may exceed int64 only for
-       matrices far outside the supported range, so it is taken on >>16
-       values. */
-    int64_t det = (A(0,0) >> 8) * (c[0] >> 24) + (A(0,1) >> 8) * (c[1] >> 24) + (A(0,2) >> 8) * (c[2] >> 24);
 #undef A
     uint64_t mx = 0;
     for (int i = 0; i < 9; i++) {
         uint64_t v = c[i] < 0 ? (uint64_t)0 - (uint64_t)c[i] : (uint64_t)c[i];
         if (v > mx) mx = v;
     }
-    /* Scale by a power of two so the largest entry is in [0.5, 1) as
-       Q16.16: keeps precision for tiny scales, avoids overflow for large. */
-    int top = 0;
+    int top = 0;                         /* bit length of the largest cofactor */
     for (uint64_t t = mx; t; t >>= 1)
         top++;
+    /* det = row 0 of a dot row 0 of C; only its sign is used.  The
+       cofactors are shifted to at most 30 bits first (|a| < 2^31, so the
+       three products stay below 2^61 each); small matrices keep every bit,
+       so the sign of a tiny mirrored scale is not lost. */
+    int cs = top > 30 ? top - 30 : 0;
+    int64_t det = (int64_t)m[0] * (c[0] >> cs) + (int64_t)m[1] * (c[1] >> cs) + (int64_t)m[2] * (c[2] >> cs);
+    /* Scale by a power of two so the largest entry is in [0.5, 1] as
+       Q16.16: keeps precision for tiny scales, avoids overflow for large. */
     int shift = top - 16;
     for (int i = 0; i < 9; i++) {
         int64_t v = c[i];
@@ -203,8 +252,8 @@ void fxr_mat3_normal_from_mat4(fxr_mat3 *out, const fxr_mat4 *mm)
 void fxr_mat3_mul_vec3(fxr_vec3 *o, const fxr_mat3 *m, const fxr_vec3 *v)
 {
     const fxr_q16 *a = m->m;
-    fxr_q16 x = acc_to_q16((int64_t)a[0] * v->x + (int64_t)a[1] * v->y + (int64_t)a[2] * v->z);
-    fxr_q16 y = acc_to_q16((int64_t)a[3] * v->x + (int64_t)a[4] * v->y + (int64_t)a[5] * v->z);
-    fxr_q16 z = acc_to_q16((int64_t)a[6] * v->x + (int64_t)a[7] * v->y + (int64_t)a[8] * v->z);
+    fxr_q16 x = row_dot(a + 0, 3, v->x, v->y, v->z, 0);
+    fxr_q16 y = row_dot(a + 3, 3, v->x, v->y, v->z, 0);
+    fxr_q16 z = row_dot(a + 6, 3, v->x, v->y, v->z, 0);
     o->x = x; o->y = y; o->z = z;
 }

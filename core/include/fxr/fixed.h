@@ -10,7 +10,9 @@
  *   fxr_angle binary angle: 65536 units = one full turn (wraps freely).
  *
  * Rounding: every narrowing operation rounds to nearest, ties toward +inf
- * ((x + half) >> n with an arithmetic shift).  "Saturating" functions clamp
+ * ((x + half) >> n with an arithmetic shift), except the divisions
+ * (fxr_div, fxr_div64_round, fxr_angle_from_deg), which round ties away
+ * from zero.  "Saturating" functions clamp
  * to [FXR_Q16_MIN, FXR_Q16_MAX] instead of wrapping; the others document the
  * range of inputs for which they cannot overflow.
  *
@@ -79,10 +81,12 @@ static inline fxr_q14 fxr_q14_mul(fxr_q14 a, fxr_q14 b)
     return (a * b + 8192) >> 14;
 }
 
+/* Q16.16 -> Q1.14, rounded.  For |a| < 2 (the Q1.14 range); a > INT32_MAX - 2
+   would overflow the + 2. */
 static inline fxr_q14 fxr_q14_from_q16(fxr_q16 a) { return (fxr_q14)((a + 2) >> 2); }
 static inline fxr_q16 fxr_q16_from_q14(fxr_q14 a) { return (fxr_q16)((uint32_t)a << 2); }
 
-/* a/b rounded to nearest, saturated to the Q16.16 range; b == 0 gives
+/* a/b rounded to nearest (ties away from zero), saturated to the Q16.16 range; b == 0 gives
    FXR_Q16_MAX or FXR_Q16_MIN by the sign of a (0/0 gives 0).  Error <= 2^-17
    when the true quotient is in range.  Costs a 64-bit divide: per vertex or
    per triangle, never per pixel. */
@@ -92,7 +96,8 @@ fxr_q16 fxr_div(fxr_q16 a, fxr_q16 b);
 int64_t fxr_div64_round(int64_t n, int64_t d);
 
 /* 1/x, x > 0 in Q16.16, by table seed + FXR_RSQRT_NEWTON Newton steps, with
-   no divide instruction.  Saturates to FXR_Q16_MAX for x < 2^-15; returns
+   no divide instruction.  Saturates to FXR_Q16_MAX for x <= 2^-15 (raw 1
+   and 2, whose reciprocals 65536 and 32768 do not fit); returns
    FXR_Q16_MAX for x <= 0.  Relative error bound in docs/fixed-point.md. */
 fxr_q16 fxr_recip(fxr_q16 x);
 

@@ -42,7 +42,8 @@ typedef struct {
 } fxr_projection;
 
 /* Return false for degenerate volumes (l == r, b == t, n == f; n <= 0 or
-   f <= n for perspective) and leave p untouched. */
+   f <= n for perspective) and leave p untouched.  Perspective volumes also
+   need n + f < 32768 (so the exact depth row cannot overflow int64). */
 bool fxr_projection_frustum(fxr_projection *p, fxr_q16 l, fxr_q16 r, fxr_q16 b, fxr_q16 t, fxr_q16 n, fxr_q16 f);
 bool fxr_projection_ortho(fxr_projection *p, fxr_q16 l, fxr_q16 r, fxr_q16 b, fxr_q16 t, fxr_q16 n, fxr_q16 f);
 /* gluPerspective(fovy, aspect, n, f), fovy a binary angle in (0, half turn). */
@@ -72,8 +73,10 @@ unsigned fxr_clip_outcode(const fxr_vec4 *c);
 
 /* Perspective divide + viewport + depth mapping with one rounding per
    output (the ratios are computed exactly in 64 bits).  Requires w > 0 and
-   |x|, |y| <= FXR_GUARD_BAND * w (the clipper guarantees both); returns false
-   otherwise and leaves out untouched.  z outside [-w, w] is clamped to the
+   |x|, |y| <= FXR_GUARD_BAND * w (the clipper guarantees both), and a
+   viewport of width, height in 1 .. ((2^31 - 1) >> (FXR_SUBPIXEL_BITS - 1)) /
+   (FXR_GUARD_BAND + 1) whose window coordinates fit int32 (table in
+   docs/fixed-point.md); returns false otherwise and leaves out untouched.  z outside [-w, w] is clamped to the
    depth range. */
 bool fxr_project(fxr_window *out, const fxr_vec4 *clip, const fxr_viewport *vp);
 
