@@ -96,9 +96,9 @@ fxr_q16 fxr_div(fxr_q16 a, fxr_q16 b);
 int64_t fxr_div64_round(int64_t n, int64_t d);
 
 /* 1/x, x > 0 in Q16.16, by table seed + FXR_RSQRT_NEWTON Newton steps, with
-   no divide instruction.  Saturates to FXR_Q16_MAX for x <= 2^-15 (raw 1
-   and 2, whose reciprocals 65536 and 32768 do not fit); returns
-   FXR_Q16_MAX for x <= 0.  Relative error bound in docs/fixed-point.md. */
+   no divide instruction.  Saturates to FXR_Q16_MAX for x = 2^-16 (1/x =
+   65536 does not fit); x = 2^-15 (1/x = 32768) gives FXR_Q16_MAX or a value
+   just below it within the relative bound; returns FXR_Q16_MAX for x <= 0.  Relative error bound in docs/fixed-point.md. */
 fxr_q16 fxr_recip(fxr_q16 x);
 
 /* 1/sqrt(x), x > 0 in Q16.16, by table seed + FXR_RSQRT_NEWTON Newton steps.
@@ -106,7 +106,8 @@ fxr_q16 fxr_recip(fxr_q16 x);
 fxr_q16 fxr_rsqrt(fxr_q16 x);
 
 /* Same on a 64-bit Q32.32 argument (e.g. a squared length computed in 64
-   bits), result in Q16.16, saturating. */
+   bits), result in Q16.16, saturating (x < 4 * 2^-32, whose result would be
+   >= 32768, gives FXR_Q16_MAX or just below it). */
 fxr_q16 fxr_rsqrt64(uint64_t x_q32);
 
 /* sqrt(x) for x >= 0 in Q16.16, exact rounding to nearest (integer
