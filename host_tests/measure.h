@@ -8,21 +8,29 @@
  *
  *   FXR-MEASURE<TAB>table<TAB>quantity<TAB>format<TAB>range<TAB>bound<TAB>measured<TAB>unit
  *
- * scripts/gen-fixed-point-doc collects these lines into the tables of
+ * fxr_measure_print(..., NAN, ...) records a value without asserting a bound
+ * (printed as "-").  scripts/gen-fixed-point-doc collects these lines into the tables of
  * docs/fixed-point.md, so the page shows what the tests measured.
  */
 #ifndef FXR_MEASURE_H
 #define FXR_MEASURE_H
 
 #include "check.h"
+#include "fxr/config.h"
 #include <math.h>
 #include <stdlib.h>
 
 static inline void fxr_measure_print(const char *table, const char *quantity, const char *format,
                                      const char *range, double measured, double bound, const char *unit)
 {
-    if (getenv("FXR_MEASURE"))
-        printf("FXR-MEASURE\t%s\t%s\t%s\t%s\t%.4g\t%.4g\t%s\n", table, quantity, format, range, bound, measured, unit);
+    if (!getenv("FXR_MEASURE"))
+        return;
+    char b[32];
+    if (isnan(bound))                     /* informational: no bound asserted */
+        snprintf(b, sizeof b, "-");
+    else
+        snprintf(b, sizeof b, "%.4g", bound);
+    printf("FXR-MEASURE\t%s\t%s\t%s\t%s\t%s\t%.4g\t%s\n", table, quantity, format, range, b, measured, unit);
 }
 
 #define FXR_MEASURE_LE(table, quantity, format, range, measured, bound, unit)        \
@@ -63,6 +71,19 @@ static inline int64_t fxr_rand_logmag(uint64_t *s, int bits, int sign)
     if (sign && (fxr_rand_u64(s) & 1))
         r = -r;
     return r;
+}
+
+/* Relative error of the table seed + FXR_RSQRT_NEWTON Newton steps, from
+   the seed intervals of tools/gen_tables.py: recip 1/64 wide on [1,2)
+   (e0 <= 1/128 + rounding), rsqrt 1/32 wide on [1,4) (e0 <= 0.0078);
+   recip squares the error each step, rsqrt multiplies e^2 by 1.5.  Plus the
+   truncations of the Q2.30 steps (a few 2^-30). */
+static inline double fxr_newton_rel_bound(int rsqrt)
+{
+    double e = 0.0079;
+    for (int i = 0; i < FXR_RSQRT_NEWTON; i++)
+        e = rsqrt ? 1.5 * e * e : e * e;
+    return e + 8.0 / 1073741824.0;
 }
 
 #endif

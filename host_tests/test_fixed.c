@@ -14,19 +14,6 @@
 
 #define ONE_LSB_EPS 1e-9   /* slack for the double reference itself */
 
-/* Relative error of the table seed + FXR_RSQRT_NEWTON Newton steps, from
-   the seed intervals of tools/gen_tables.py: recip 1/64 wide on [1,2)
-   (e0 <= 1/128 + rounding), rsqrt 1/32 wide on [1,4) (e0 <= 0.0078);
-   recip squares the error each step, rsqrt multiplies e^2 by 1.5.  Plus the
-   truncations of the Q2.30 steps (a few 2^-30). */
-static double newton_rel_bound(int rsqrt)
-{
-    double e = rsqrt ? 0.0079 : 0.0079;
-    for (int i = 0; i < FXR_RSQRT_NEWTON; i++)
-        e = rsqrt ? 1.5 * e * e : e * e;
-    return e + 8.0 / 1073741824.0;
-}
-
 FXR_TEST(fixed_arithmetic_shift)
 {
     /* fixed.h relies on >> of negative values being arithmetic */
@@ -194,7 +181,7 @@ FXR_TEST(fixed_recip)
     FXR_CHECK_EQ_INT("recip(0)", fxr_recip(0), FXR_Q16_MAX);
     FXR_CHECK_EQ_INT("recip(-1.0)", fxr_recip(-FXR_Q16_ONE), FXR_Q16_MAX);
     FXR_CHECK_EQ_INT("recip(1 LSB) saturates", fxr_recip(1), FXR_Q16_MAX);
-    double rel = newton_rel_bound(0);
+    double rel = fxr_newton_rel_bound(0);
     /* 1/2^-15 = 32768 does not fit: clamped, or just below by the iteration error */
     FXR_CHECK_GE("recip(2 LSB) near the top of the range", fxr_recip(2), 2147483648.0 * (1 - rel) - 1);
     uint64_t st = FXR_SEED ^ 4;
@@ -220,7 +207,7 @@ FXR_TEST(fixed_recip)
     char range[64];
     snprintf(range, sizeof range, "x in [3 LSB, 32768), N=%d", FXR_RSQRT_NEWTON);
     FXR_MEASURE_LE("scalar", "fxr_recip (relative, beyond 0.5 LSB)", "Q16.16", range, worst_rel, rel, "relative");
-    fxr_measure_print("scalar", "fxr_recip (absolute)", "Q16.16", range, worst, 0, "LSB");
+    fxr_measure_print("scalar", "fxr_recip (absolute)", "Q16.16", range, worst, NAN, "LSB");
 }
 
 FXR_TEST(fixed_rsqrt)
@@ -230,14 +217,14 @@ FXR_TEST(fixed_rsqrt)
     FXR_CHECK_EQ_INT("rsqrt64(0)", fxr_rsqrt64(0), FXR_Q16_MAX);
     FXR_CHECK_EQ_INT("rsqrt64(2^-32) = 65536 saturates", fxr_rsqrt64(1), FXR_Q16_MAX);
     FXR_CHECK_GE("rsqrt64(4 * 2^-32) = 32768: near the top of the range", fxr_rsqrt64(4),
-                 2147483648.0 * (1 - newton_rel_bound(1)) - 1);
+                 2147483648.0 * (1 - fxr_newton_rel_bound(1)) - 1);
 #if FXR_RSQRT_NEWTON >= 2
     /* exact powers of two come out exact once the iteration error is below 2^-17 */
     FXR_CHECK_EQ_INT("rsqrt(1 LSB) = 256", fxr_rsqrt(1), 256 * 65536);
     FXR_CHECK_EQ_INT("rsqrt(1.0)", fxr_rsqrt(FXR_Q16_ONE), FXR_Q16_ONE);
     FXR_CHECK_EQ_INT("rsqrt(4.0)", fxr_rsqrt(4 * FXR_Q16_ONE), FXR_Q16_HALF);
 #endif
-    double rel = newton_rel_bound(1);
+    double rel = fxr_newton_rel_bound(1);
     uint64_t st = FXR_SEED ^ 5;
     double worst = 0, worst_rel = 0, worst64 = 0, worst_rel64 = 0;
     for (int i = 0; i < FXR_NRAND + 2; i++) {
@@ -272,10 +259,10 @@ FXR_TEST(fixed_rsqrt)
     char range[64];
     snprintf(range, sizeof range, "x in [1 LSB, 32768), N=%d", FXR_RSQRT_NEWTON);
     FXR_MEASURE_LE("scalar", "fxr_rsqrt (relative, beyond 0.5 LSB)", "Q16.16", range, worst_rel, rel, "relative");
-    fxr_measure_print("scalar", "fxr_rsqrt (absolute)", "Q16.16", range, worst, 0, "LSB");
+    fxr_measure_print("scalar", "fxr_rsqrt (absolute)", "Q16.16", range, worst, NAN, "LSB");
     snprintf(range, sizeof range, "x in [5, 2^64) / 2^32, N=%d", FXR_RSQRT_NEWTON);
     FXR_MEASURE_LE("scalar", "fxr_rsqrt64 (relative, beyond 0.5 LSB)", "Q32.32 -> Q16.16", range, worst_rel64, rel, "relative");
-    fxr_measure_print("scalar", "fxr_rsqrt64 (absolute)", "Q32.32 -> Q16.16", range, worst64, 0, "LSB");
+    fxr_measure_print("scalar", "fxr_rsqrt64 (absolute)", "Q32.32 -> Q16.16", range, worst64, NAN, "LSB");
 }
 
 FXR_TEST(fixed_sqrt_isqrt)
@@ -340,7 +327,7 @@ FXR_TEST(fixed_sin_cos)
     }
     (void)worst_a;
     FXR_MEASURE_LE("scalar", "fxr_sin / fxr_cos", "angle -> Q16.16", "all 65536 angles + 100,000 random", worst, 2.5e-5, "absolute");
-    fxr_measure_print("scalar", "fxr_sin / fxr_cos (in LSB)", "angle -> Q16.16", "same", worst * 65536, 2.5e-5 * 65536, "LSB");
+    fxr_measure_print("scalar", "fxr_sin / fxr_cos (in LSB)", "angle -> Q16.16", "same", worst * 65536, NAN, "LSB");
 }
 
 FXR_TEST(fixed_angle_from_deg)
