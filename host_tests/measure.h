@@ -86,4 +86,14 @@ static inline double fxr_newton_rel_bound(int rsqrt)
     return e + 8.0 / 1073741824.0;
 }
 
+/* Error bound of fxr_vec3_normalize in LSB of the output format (one =
+   2^-frac): the rsqrt64 seed (Q16.16, FXR_RSQRT_NEWTON steps) refined by one
+   Q2.30 Newton step, then one rounding. */
+static inline double fxr_normalize_bound(int frac)
+{
+    double e0 = fxr_newton_rel_bound(1) + 1.0 / (131072.0 * 0.288);
+    double e1 = 1.5 * e0 * e0 + 8.0 / 1073741824.0;
+    return 0.5 + e1 * ldexp(1.0, frac) + 1e-6;
+}
+
 #endif

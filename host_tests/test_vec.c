@@ -18,16 +18,6 @@ static int32_t rand_comp(uint64_t *st, int bits)
     return (int32_t)fxr_rand_logmag(st, bits, 1);
 }
 
-/* Error bound of fxr_vec3_normalize in LSB of the output format (one =
-   2^-frac): the rsqrt64 seed (Q16.16, FXR_RSQRT_NEWTON steps) refined by one
-   Q2.30 Newton step, then one rounding. */
-static double normalize_bound(int frac)
-{
-    double e0 = fxr_newton_rel_bound(1) + 1.0 / (131072.0 * 0.288);
-    double e1 = 1.5 * e0 * e0 + 8.0 / 1073741824.0;
-    return 0.5 + e1 * ldexp(1.0, frac) + EPS;
-}
-
 FXR_TEST(vec_normalize)
 {
     fxr_vec3 o, v;
@@ -36,11 +26,14 @@ FXR_TEST(vec_normalize)
     FXR_CHECK("zero vector returns false", !fxr_vec3_normalize(&o, &v));
     FXR_CHECK("zero vector writes 0", o.x == 0 && o.y == 0 && o.z == 0);
     FXR_CHECK("zero vector returns false (q14)", !fxr_vec3_normalize_q14(&q, &v));
+#if FXR_RSQRT_NEWTON >= 1
+    /* exact once the error is below half an LSB */
     fxr_vec3_set(&v, 1, 0, 0);
     FXR_CHECK("(1 LSB, 0, 0)", fxr_vec3_normalize(&o, &v) && o.x == FXR_Q16_ONE && o.y == 0 && o.z == 0);
     fxr_vec3_set(&v, 0, -1, 0);
     FXR_CHECK("(0, -1 LSB, 0) -> (0, -1, 0)", fxr_vec3_normalize(&o, &v) && o.y == -FXR_Q16_ONE);
-    double b16 = normalize_bound(16), b14 = normalize_bound(14);
+#endif
+    double b16 = fxr_normalize_bound(16), b14 = fxr_normalize_bound(14);
     double worst = 0, worst14 = 0, worst_tiny = 0, worst_len = 0;
     uint64_t st = FXR_SEED ^ 0x10;
     for (int i = 0; i < FXR_NRAND + 4; i++) {
@@ -75,7 +68,7 @@ FXR_TEST(vec_normalize)
     FXR_MEASURE_LE("vector", "fxr_vec3_normalize (per component)", "Q16.16 -> Q16.16", "any nonzero vector", worst, b16, "LSB");
     FXR_MEASURE_LE("vector", "fxr_vec3_normalize, vectors < 16 LSB long", "Q16.16 -> Q16.16", "components < 2^-12", worst_tiny, b16, "LSB");
     FXR_MEASURE_LE("vector", "fxr_vec3_normalize_q14 (per component)", "Q16.16 -> Q1.14", "any nonzero vector", worst14, b14, "Q1.14 LSB");
-    FXR_MEASURE_LE("vector", "| |normalize(v)| - 1 |", "Q16.16", "any nonzero vector", worst_len, 1.5, "LSB");
+    FXR_MEASURE_LE("vector", "| |normalize(v)| - 1 |", "Q16.16", "any nonzero vector", worst_len, 1.7321 * b16, "LSB");
 }
 
 FXR_TEST(vec_cross_dot_length)

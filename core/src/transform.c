@@ -111,21 +111,28 @@ bool fxr_projection_ortho(fxr_projection *p, fxr_q16 l, fxr_q16 r, fxr_q16 b, fx
 
 bool fxr_projection_perspective(fxr_projection *p, fxr_angle fovy, fxr_q16 aspect, fxr_q16 n, fxr_q16 f)
 {
-    fxr_angle half = (fovy & 0xFFFFu) / 2u;
-    if (half == 0 || half >= FXR_ANGLE_TURN / 4u || aspect <= 0 || n <= 0 || f <= n
+    fxr_angle fv = fovy & 0xFFFFu;
+    if (fv == 0 || fv >= FXR_ANGLE_TURN / 2u || aspect <= 0 || n <= 0 || f <= n
         || (int64_t)f + n > INT32_MAX)          /* see fxr_projection_frustum */
         return false;
-    /* t = n tan(fovy/2); the matrix only needs cot = cos/sin, which keeps
-       one rounding: m0 = cot/aspect, m5 = cot.  (The Q16.16 sin/cos carry
-       up to ~1.5e-5 absolute error, which dominates for small fovy.) */
-    fxr_q16 s = fxr_sin(half), c = fxr_cos(half);
+    /* t = n tan(fovy/2); the matrix only needs cot(fovy/2) = cos/sin, one
+       rounding: m0 = cot/aspect, m5 = cot.  fovy/2 falls on half a binary
+       unit when fovy is odd; truncating it would cost 0.5 unit (7.7e-5 rad,
+       a 1.5% error of cot at fovy = 1 degree), so both factors are taken
+       as sums over the two neighbouring units, 2 sin and 2 cos of the exact
+       half angle to within the chord error (< 1.2e-9), in Q15.16 (< 2^17).
+       The Q16.16 table error (<= 1.2e-5 each, docs/fixed-point.md)
+       dominates for small fovy. */
+    fxr_angle h = fv >> 1, h1 = h + (fv & 1u);
+    int64_t s2 = (int64_t)fxr_sin(h) + fxr_sin(h1);   /* 2 sin(fovy/2), Q16.16 */
+    int64_t c2 = (int64_t)fxr_cos(h) + fxr_cos(h1);   /* 2 cos(fovy/2), Q16.16 */
     fxr_mat4 *m = &p->m;
     for (int i = 0; i < 16; i++)
         m->m[i] = 0;
-    m->m[5] = ratio((int64_t)c * 65536, s);
-    /* cot / aspect = c / (s aspect): Q16.16 * Q16.16 denominator (< 2^47)
-       under a Q48 numerator (c <= 2^16) - one rounding, as m5. */
-    m->m[0] = ratio((int64_t)c << 32, (int64_t)s * aspect);
+    m->m[5] = ratio(c2 * 65536, s2);
+    /* cot / aspect = c2 / (s2 aspect): Q16.16 * Q16.16 denominator (< 2^48)
+       under a Q32 numerator (c2 <= 2^17, shifted: < 2^49) */
+    m->m[0] = ratio(c2 << 32, s2 * aspect);
     m->m[14] = -FXR_Q16_ONE;
     p->n = n; p->f = f; p->ortho = false;
     projection_z_row(p);
