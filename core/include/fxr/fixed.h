@@ -23,6 +23,7 @@
 
 #include <stdint.h>
 #include <stdbool.h>
+#include <stddef.h>
 #include "fxr/config.h"
 
 typedef int32_t fxr_q16;

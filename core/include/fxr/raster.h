@@ -28,11 +28,13 @@
 #ifndef FXR_ENABLE_DEPTH
 #define FXR_ENABLE_DEPTH 1
 #endif
-/** Perspective-correct attribute interpolation: 0 affine (window-space
-    linear, like the notes' bilinear scheme), N = 8 or 16: exact at every
-    N-th pixel of a span and linear between, 1 = per pixel.  Default 0... */
+/** Perspective-correct attribute interpolation (colours, normals, eye
+    positions; depth is always window-linear, as in GL): 0 affine
+    (window-space linear, like the notes' bilinear scheme).  Default 0.
+    (Per-span-segment and per-pixel correction are not implemented yet:
+    other values are an error, not silently ignored.) */
 #ifndef FXR_PERSPECTIVE
-#define FXR_PERSPECTIVE 16
+#define FXR_PERSPECTIVE 0
 #endif
 /** Ordered 4x4 dithering when converting to RGB565: 0 off (default), 1 on. */
 #ifndef FXR_DITHER
@@ -43,8 +45,8 @@
 #define FXR_ENABLE_LINES 1
 #endif
 
-#if FXR_PERSPECTIVE != 0 && FXR_PERSPECTIVE != 1 && FXR_PERSPECTIVE != 8 && FXR_PERSPECTIVE != 16
-#error "FXR_PERSPECTIVE must be 0 (affine), 1 (per pixel), 8 or 16 (per span segment)"
+#if FXR_PERSPECTIVE != 0
+#error "FXR_PERSPECTIVE: only 0 (affine) is implemented"
 #endif
 
 enum {
@@ -74,5 +76,61 @@ void fxr_fb_put(const fxr_framebuffer *fb, int32_t x, int32_t row, int32_t r, in
 /* Reads a pixel back as 8-bit RGB (expanding 565 exactly as panels do). */
 void fxr_fb_get(const fxr_framebuffer *fb, int32_t x, int32_t row, uint8_t rgb[3]);
 void fxr_fb_clear(const fxr_framebuffer *fb, const uint8_t rgb[3], uint16_t depth);
+
+/* Largest |window coordinate| (subpixel units) the rasterizer accepts: it
+   keeps every 64-bit product of the set-up below 2^62 and the per-row edge
+   steps in 32 bits (raster_tri.c).  Triangles with a vertex beyond it are
+   rejected (drawn as nothing); fxr_project() never produces one for a
+   framebuffer within FXR_MAX_FB_DIM. */
+#define FXR_RASTER_COORD_MAX ((int32_t)1 << (28 - FXR_SUBPIXEL_BITS))
+/* Largest framebuffer width/height: the guard band (FXR_GUARD_BAND) puts
+   window x in [-(G-1)/2 W, (G+1)/2 W]. */
+#define FXR_MAX_FB_DIM ((int32_t)((2 * (int64_t)FXR_RASTER_COORD_MAX) / ((FXR_GUARD_BAND + 1) * (int64_t)FXR_SUBPIXEL_ONE)))
+
+/* Varyings interpolated across a triangle (window-linear). */
+#define FXR_MAX_VARYINGS 6
+
+/* A triangle vertex as the rasterizer takes it. */
+typedef struct {
+    int32_t x, y;                    /* window, subpixel units */
+    int32_t z14;                     /* depth << 14 */
+    int32_t v[FXR_MAX_VARYINGS];     /* varyings (formats set by the caller) */
+} fxr_rvert;
+
+/* Per-pixel shading callback for varyings the span cannot pack itself
+   (per-pixel lighting): gets the interpolated varyings, returns 8-bit RGB. */
+typedef void (*fxr_frag_fn)(const void *user, const int32_t *v, int32_t *r, int32_t *g, int32_t *b);
+
+typedef struct {
+    uint8_t depth_test, depth_write, depth_func;
+    fxr_q16 offset_factor, offset_units;   /* applied when offset_on */
+    uint8_t offset_on;
+    /* Colour source: nvary == 3 with frag == NULL: v[0..2] are R, G, B in
+       Q8.16 (0..255 << 16), Gouraud.  frag != NULL: nvary varyings handed
+       to frag per pixel. */
+    int nvary;
+    fxr_frag_fn frag;
+    const void *frag_user;
+} fxr_raster_state;
+
+/* Twice the signed area in subpixel^2 units; > 0 for counter-clockwise in
+   GL's y-up window space (our y points down, so the sign is flipped here). */
+int64_t fxr_tri_area2(const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c);
+
+/* Draws a filled triangle into the band; returns the pixels written. */
+uint32_t fxr_raster_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h,
+                             const fxr_raster_state *st,
+                             const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c);
+/* Depth slope m = max(|dz/dx|, |dz/dy|) of the triangle's plane, in z14
+   units per pixel, and GL's offset o = m*factor + r*units in z14 units. */
+int64_t fxr_polygon_offset_z14(const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c,
+                               fxr_q16 factor, fxr_q16 units);
+/* A line segment (x-major or y-major DDA, one pixel per step at pixel
+   centres, half-open at the end point) and a point (the pixel containing
+   it).  `offset14` is added to the depth before the test. */
+uint32_t fxr_raster_line(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h,
+                         const fxr_raster_state *st, const fxr_rvert *a, const fxr_rvert *b, int64_t offset14);
+uint32_t fxr_raster_point(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h,
+                          const fxr_raster_state *st, const fxr_rvert *a, int64_t offset14);
 
 #endif /* FXR_RASTER_H */

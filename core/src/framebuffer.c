@@ -1,0 +1,79 @@
+/* Framebuffer formats: packing 8-bit RGB into each supported pixel format. */
+#include "fxr/raster.h"
+#include "fb_pack.h"
+
+int fxr_format_bpp(int format)
+{
+    switch (format) {
+#if FXR_FORMATS & (1 << FXR_FMT_RGB565)
+    case FXR_FMT_RGB565: return 2;
+#endif
+#if FXR_FORMATS & (1 << FXR_FMT_RGB565_BE)
+    case FXR_FMT_RGB565_BE: return 2;
+#endif
+#if FXR_FORMATS & (1 << FXR_FMT_RGB888)
+    case FXR_FMT_RGB888: return 3;
+#endif
+#if FXR_FORMATS & (1 << FXR_FMT_XRGB8888)
+    case FXR_FMT_XRGB8888: return 4;
+#endif
+#if FXR_FORMATS & (1 << FXR_FMT_L8)
+    case FXR_FMT_L8: return 1;
+#endif
+    default: return 0;
+    }
+}
+
+void fxr_fb_put(const fxr_framebuffer *fb, int32_t x, int32_t row, int32_t r, int32_t g, int32_t b)
+{
+    if (x < 0 || x >= fb->width || row < 0 || row >= fb->height)
+        return;
+    uint8_t *p = (uint8_t *)fb->color + (size_t)row * (size_t)fb->stride;
+    fxr_pack_px(fb->format, p, x, row + fb->y0, r, g, b);
+}
+
+void fxr_fb_get(const fxr_framebuffer *fb, int32_t x, int32_t row, uint8_t rgb[3])
+{
+    const uint8_t *p = (const uint8_t *)fb->color + (size_t)row * (size_t)fb->stride;
+    uint32_t v;
+    rgb[0] = rgb[1] = rgb[2] = 0;
+    if (x < 0 || x >= fb->width || row < 0 || row >= fb->height)
+        return;
+    switch (fb->format) {
+    case FXR_FMT_RGB565:
+    case FXR_FMT_RGB565_BE:
+        v = fb->format == FXR_FMT_RGB565 ? ((const uint16_t *)(const void *)p)[x]
+                                         : (uint32_t)(p[2 * x] << 8 | p[2 * x + 1]);
+        /* bit replication: the exact inverse of round(c * 31 / 255) on 0..31 */
+        rgb[0] = (uint8_t)(((v >> 11) << 3) | ((v >> 11) >> 2));
+        rgb[1] = (uint8_t)((((v >> 5) & 63u) << 2) | (((v >> 5) & 63u) >> 4));
+        rgb[2] = (uint8_t)(((v & 31u) << 3) | ((v & 31u) >> 2));
+        break;
+    case FXR_FMT_RGB888:
+        rgb[0] = p[3 * x]; rgb[1] = p[3 * x + 1]; rgb[2] = p[3 * x + 2];
+        break;
+    case FXR_FMT_XRGB8888:
+        v = ((const uint32_t *)(const void *)p)[x];
+        rgb[0] = (uint8_t)(v >> 16); rgb[1] = (uint8_t)(v >> 8); rgb[2] = (uint8_t)v;
+        break;
+    case FXR_FMT_L8:
+        rgb[0] = rgb[1] = rgb[2] = p[x];
+        break;
+    default:
+        break;
+    }
+}
+
+void fxr_fb_clear(const fxr_framebuffer *fb, const uint8_t rgb[3], uint16_t depth)
+{
+    for (int32_t row = 0; row < fb->height; row++) {
+        uint8_t *p = (uint8_t *)fb->color + (size_t)row * (size_t)fb->stride;
+        for (int32_t x = 0; x < fb->width; x++)
+            fxr_pack_px(fb->format, p, x, row + fb->y0, rgb[0], rgb[1], rgb[2]);
+        if (fb->depth) {
+            uint16_t *d = fb->depth + (size_t)row * (size_t)fb->width;
+            for (int32_t x = 0; x < fb->width; x++)
+                d[x] = depth;
+        }
+    }
+}
