@@ -28,7 +28,7 @@ static uint32_t plot(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h
     if (z14 < 0) z14 = 0;
     if (z14 > FXR_Z14_FAR) z14 = FXR_Z14_FAR;
     uint32_t d16 = fxr_depth16((int32_t)z14);
-    if (st->depth_test && fb->depth) {
+    if (FXR_ENABLE_DEPTH && st->depth_test && fb->depth) {
         uint16_t *dp = fb->depth + (size_t)row * (size_t)fb->width + px;
         if (!(st->depth_func == FXR_DEPTH_LEQUAL ? d16 <= *dp : d16 < *dp))
             return 0;

@@ -177,7 +177,7 @@ static uint32_t span(const fxr_framebuffer *fb, const fxr_raster_state *st, int3
     uint32_t zz = (uint32_t)(int32_t)z;
     uint32_t drawn = 0;
     int fmt = fb->format;
-    int test = st->depth_test && dp, write = st->depth_write, func = st->depth_func;
+    int test = FXR_ENABLE_DEPTH && st->depth_test && dp, write = st->depth_write, func = st->depth_func;
     /* varyings step in unsigned arithmetic: inside the triangle they are in
        range; the step after the last pixel may wrap, harmlessly */
     uint32_t r = (uint32_t)v[0], g = (uint32_t)v[1], b = (uint32_t)v[2];
