@@ -1,0 +1,164 @@
+/* Scene parser error paths: each bad input gives exit code 2 and exactly the
+   message "FILE:LINE: what", and leaves the scene empty. */
+#include "check.h"
+#include "scene.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* Lines 1-4 of every case; the case's text starts on line 5. */
+#define HEAD "fxr-scene 1\nsize 64 48\n"                                              \
+             "camera eye 0 0 5 target 0 0 0 up 0 1 0 fovy 45 near 1 far 10\n"          \
+             "material m ambient 0.1 0.1 0.1 diffuse 0.8 0.8 0.8 specular 0.5 0.5 0.5 shininess 32\n"
+#define CAM "camera eye 0 0 5 target 0 0 0 up 0 1 0 fovy 45 near 1 far 10\n"
+
+static const struct {
+    const char *text, *msg;
+} cases[] = {
+    /* unknown keywords / options */
+    {HEAD "lights directional dir 0 0 -1 color 1 1 1\n", "t.scene:5: unknown keyword 'lights'"},
+    {HEAD "object cube material m colour 1 0 0\n", "t.scene:5: unknown object option 'colour'"},
+    {HEAD "light point pos 0 0 0 color 1 1 1 radius 3\n", "t.scene:5: unknown light option 'radius'"},
+    {HEAD "light strobe pos 0 0 0\n", "t.scene:5: bad value 'strobe' for light type (expected directional|point|spot)"},
+    {HEAD "cull both\n", "t.scene:5: bad value 'both' for cull (expected off|back|front)"},
+    {HEAD "object cube material m shading toon\n", "t.scene:5: bad value 'toon' for shading (expected flat|gouraud|phong)"},
+    {HEAD "object cube material m mode wire\n", "t.scene:5: bad value 'wire' for mode (expected fill|line|point)"},
+    {HEAD "depth 16 func greater\n", "t.scene:5: bad value 'greater' for depth func (expected less|lequal)"},
+    {HEAD "depth 16 less\n", "t.scene:5: depth: expected 'func', got 'less'"},
+    /* unsupported options and combinations */
+    {HEAD "depth 24\n", "t.scene:5: unsupported depth buffer of 24 bits (only 16, or 'depth off')"},
+    {HEAD "light directional dir 0 -1 0 color 1 1 1 attenuation 1 0 0\n", "t.scene:5: 'attenuation' is not an option of a directional light"},
+    {HEAD "light point pos 0 0 0 dir 0 0 1 color 1 1 1\n", "t.scene:5: 'dir' is not an option of a point light"},
+    {HEAD "object cube material m shading flat normals vertex\n", "t.scene:5: 'normals vertex' is not supported with 'shading flat' (flat shading uses one normal per face: face or newell)"},
+    {HEAD "object cube material m translate 1 0 0 rotate 10 0 1 0\n", "t.scene:5: 'rotate' must come before 'translate' (transforms apply in the order written: scale, rotate..., translate)"},
+    {HEAD "object cube material m rotate 10 0 1 0 scale 2\n", "t.scene:5: 'scale' must come before 'rotate' and 'translate' (transforms apply in the order written: scale, rotate..., translate)"},
+    {HEAD "size 10 10\n", "t.scene:5: 'size' given twice (first at line 2)"},
+    {HEAD "object cube material m mode line mode fill\n", "t.scene:5: object option 'mode' given twice (first at line 5)"},
+    {HEAD "ambient 0 0 0 \\\n 0.5\n", "t.scene:5: line continuation with '\\' is only allowed for 'object'"},
+    {HEAD "object cube material m \\\n", "t.scene:5: '\\' continues past the end of the file"},
+    /* missing values */
+    {HEAD "clear 1 1\n", "t.scene:5: missing value for clear B"},
+    {"fxr-scene 1\nsize 64\n", "t.scene:2: missing value for size H"},
+    {HEAD "light spot pos 0 0 0 dir 0 0 -1 color 1 1 1 exponent 2\n", "t.scene:5: spot light: missing 'cutoff DEG'"},
+    {HEAD "light point color 1 1 1\n", "t.scene:5: point light: missing 'pos X Y Z'"},
+    {HEAD "material k ambient 0 0 0 diffuse 1 1 1 specular 0 0 0\n", "t.scene:5: material: missing 'shininess'"},
+    {HEAD "object cube\n", "t.scene:5: object: missing 'material NAME'"},
+    {HEAD "object\n", "t.scene:5: missing value for object SHAPE"},
+    {HEAD "object sphere 16 material m\n", "t.scene:5: bad integer 'material' for sphere STACKS"},
+    {HEAD "object cube material m \\\n  rotate 30 0 1\n", "t.scene:6: missing value for rotate AZ"},
+    {"fxr-scene 1\n" CAM, "t.scene:2: no 'size W H' line"},
+    {"fxr-scene 1\nsize 8 8\n", "t.scene:2: no 'camera' or 'camera-ortho' line"},
+    {"# nothing\n\n", "t.scene:2: empty scene: expected 'fxr-scene 1' as the first line"},
+    {"size 8 8\n", "t.scene:1: expected 'fxr-scene 1' as the first line, got 'size'"},
+    {"fxr-scene 2\n", "t.scene:1: unsupported scene version 2 (this reader knows 1)"},
+    /* bad numbers */
+    {HEAD "clear 1 0x1 0\n", "t.scene:5: bad number '0x1' for clear G"},
+    {HEAD "clear 1 nan 0\n", "t.scene:5: bad number 'nan' for clear G"},
+    {HEAD "clear 1 0.5.5 0\n", "t.scene:5: bad number '0.5.5' for clear G"},
+    {HEAD "light directional dir 0 -1 color 1 1 1\n", "t.scene:5: bad number 'color' for light dir Z"},
+    {HEAD "ambient 1e999 0 0\n", "t.scene:5: number '1e999' for ambient R is out of range"},
+    {"fxr-scene 1\nsize 64.5 48\n", "t.scene:2: bad integer '64.5' for size W"},
+    /* unknown material, missing file */
+    {HEAD "object cube material gold\n", "t.scene:5: unknown material 'gold' (materials must be defined before use)"},
+    {HEAD "object cube material n\nmaterial n ambient 0 0 0 diffuse 1 1 1 specular 0 0 0 shininess 1\n", "t.scene:5: unknown material 'n' (materials must be defined before use)"},
+    {HEAD "material m ambient 0 0 0 diffuse 1 1 1 specular 0 0 0 shininess 1\n", "t.scene:5: material 'm' already defined at line 4"},
+    {HEAD "object no/such/mesh.ply material m\n", "t.scene:5: cannot open 'no/such/mesh.ply': No such file or directory"},
+    /* out of range */
+    {HEAD "clear 1.5 0 0\n", "t.scene:5: clear R 1.5 is out of range [0, 1]"},
+    {HEAD "ambient 0 -0.1 0\n", "t.scene:5: ambient G -0.1 is out of range [0, 1]"},
+    {"fxr-scene 1\nsize 0 48\n", "t.scene:2: size W 0 is out of range [1, 8192]"},
+    {"fxr-scene 1\nsize 64 100000\n", "t.scene:2: size H 100000 is out of range [1, 8192]"},
+    {"fxr-scene 1\nsize 8 8\ncamera eye 0 0 5 target 0 0 0 up 0 1 0 fovy 180 near 1 far 10\n", "t.scene:3: fovy 180 is out of range (0, 180)"},
+    {"fxr-scene 1\nsize 8 8\ncamera eye 0 0 5 target 0 0 0 up 0 1 0 fovy 0 near 1 far 10\n", "t.scene:3: fovy 0 is out of range (0, 180)"},
+    {"fxr-scene 1\nsize 8 8\ncamera eye 0 0 5 target 0 0 0 up 0 1 0 fovy 45 near 0 far 10\n", "t.scene:3: near 0 is out of range (0, 1e+06]"},
+    {"fxr-scene 1\nsize 8 8\ncamera eye 0 0 5 target 0 0 0 up 0 1 0 fovy 45 near 2 far 2\n", "t.scene:3: far 2 must be greater than near 2"},
+    {"fxr-scene 1\nsize 8 8\ncamera eye 0 0 5 target 0 0 5 up 0 1 0 fovy 45 near 1 far 10\n", "t.scene:3: eye and target are the same point"},
+    {"fxr-scene 1\nsize 8 8\ncamera eye 0 0 5 target 0 0 0 up 0 0 2 fovy 45 near 1 far 10\n", "t.scene:3: up is parallel to the view direction"},
+    {"fxr-scene 1\nsize 8 8\ncamera-ortho eye 0 0 5 target 0 0 0 up 0 1 0 left 1 right -1 bottom -1 top 1 near 1 far 10\n", "t.scene:3: right -1 must be greater than left 1"},
+    {HEAD "material k ambient 0 0 0 diffuse 1 1 1 specular 0 0 0 shininess 129\n", "t.scene:5: shininess 129 is out of range [0, 128]"},
+    {HEAD "material k ambient 0 0 0 diffuse 1 1 1 specular 0 0 0 shininess -1\n", "t.scene:5: shininess -1 is out of range [0, 128]"},
+    {HEAD "object sphere 2 8 material m\n", "t.scene:5: sphere SLICES 2 is out of range [3, 1024]"},
+    {HEAD "object sphere 8 1 material m\n", "t.scene:5: sphere STACKS 1 is out of range [2, 1024]"},
+    {HEAD "object grid 0 4 material m\n", "t.scene:5: grid NX 0 is out of range [1, 1024]"},
+    {HEAD "light spot pos 0 0 0 dir 0 0 -1 cutoff 95 exponent 2 color 1 1 1\n", "t.scene:5: spot cutoff 95 is out of range (0, 90]"},
+    {HEAD "light spot pos 0 0 0 dir 0 0 -1 cutoff 45 exponent 200 color 1 1 1\n", "t.scene:5: spot exponent 200 is out of range [0, 128]"},
+    {HEAD "light point pos 0 0 0 color 1 1 1 attenuation 0 0 0\n", "t.scene:5: attenuation 0 0 0 divides by zero"},
+    {HEAD "light point pos 0 0 0 color 1 1 1 attenuation 1 -1 0\n", "t.scene:5: attenuation KL -1 is out of range [0, 1e+06]"},
+    {HEAD "light directional dir 0 0 0 color 1 1 1\n", "t.scene:5: light dir is the zero vector"},
+    {HEAD "object cube material m scale 0\n", "t.scene:5: scale 0 makes the object flat (must be non-zero)"},
+    {HEAD "object cube material m rotate 10 0 0 0\n", "t.scene:5: rotate axis is the zero vector"},
+    {HEAD "object cube material m translate 1 2 3e7\n", "t.scene:5: translate Z 3e+07 is out of range [-1e+06, 1e+06]"},
+    {HEAD "object cube material m offset 1\n", "t.scene:5: missing value for offset UNITS"},
+    {HEAD "cull back front\n", "t.scene:5: unexpected 'front' after cull off|back|front"},
+};
+
+FXR_TEST(scene_error_messages)
+{
+    fxr_host_scene *s = calloc(1, sizeof *s);
+    char err[1024];
+    if (!s)
+        return;
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char name[64];
+        snprintf(name, sizeof name, "error case %zu", i);
+        memset(err, 'x', sizeof err);
+        err[sizeof err - 1] = '\0';
+        int r = fxr_host_scene_parse(s, cases[i].text, strlen(cases[i].text), "t.scene", err, sizeof err);
+        FXR_CHECK_EQ_INT(name, r, 2);
+        FXR_CHECK(name, strcmp(err, cases[i].msg) == 0);
+        if (strcmp(err, cases[i].msg) != 0)
+            printf("  case %zu\n    got  %s\n    want %s\n", i, err, cases[i].msg);
+        FXR_CHECK_EQ_INT(name, s->nobjects, 0);
+    }
+    free(s);
+}
+
+FXR_TEST(scene_error_limits)
+{
+    fxr_host_scene *s = calloc(1, sizeof *s);
+    char *t = malloc(200000);
+    char err[1024];
+    if (!s || !t) {
+        free(s);
+        free(t);
+        return;
+    }
+    /* 17 lights: one too many */
+    strcpy(t, HEAD);
+    for (int i = 0; i < 17; i++)
+        strcat(t, "light point pos 0 0 0 color 1 1 1\n");
+    int r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+    FXR_CHECK_EQ_INT("17 lights", r, 2);
+    FXR_CHECK("17 lights message", strcmp(err, "t.scene:21: too many lights (at most 16)") == 0);
+    /* 257 objects */
+    strcpy(t, HEAD);
+    for (int i = 0; i < 257; i++)
+        strcat(t, "object quad material m\n");
+    r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+    FXR_CHECK_EQ_INT("257 objects", r, 2);
+    FXR_CHECK("257 objects message", strcmp(err, "t.scene:261: too many objects (at most 256)") == 0);
+    /* a line longer than 64 KiB */
+    strcpy(t, HEAD "clear 0 0 0 ");
+    size_t n = strlen(t);
+    memset(t + n, ' ', 70000);
+    t[n + 70000] = '\0';
+    r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+    FXR_CHECK_EQ_INT("long line", r, 2);
+    FXR_CHECK("long line message", strcmp(err, "t.scene:5: line longer than 65536 bytes") == 0);
+    /* NUL byte */
+    static const char nul[] = "fxr-scene 1\nsize 8\0 8\n";
+    r = fxr_host_scene_parse(s, nul, sizeof nul - 1, "t.scene", err, sizeof err);
+    FXR_CHECK_EQ_INT("NUL byte", r, 2);
+    FXR_CHECK("NUL message", strcmp(err, "t.scene:2: NUL byte in the scene text") == 0);
+    /* a tiny error buffer is truncated, not overrun */
+    char small[8];
+    r = fxr_host_scene_parse(s, "bogus\n", 6, "t.scene", small, sizeof small);
+    FXR_CHECK_EQ_INT("small err buffer", r, 2);
+    FXR_CHECK("small err buffer truncated", strcmp(small, "t.scene") == 0);
+    /* missing scene file */
+    r = fxr_host_scene_load(s, "host_tests/data/scenes/no-such.scene", err, sizeof err);
+    FXR_CHECK_EQ_INT("missing scene file", r, 2);
+    FXR_CHECK("missing scene message", strcmp(err, "host_tests/data/scenes/no-such.scene:0: cannot open: No such file or directory") == 0);
+    free(t);
+    free(s);
+}

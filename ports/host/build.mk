@@ -1,0 +1,33 @@
+# Host port: fxr-render (core frame + OSMesa reference + OpenImageIO images
+# and comparison).  docs/host-port.md.
+
+HOST_CFLAGS   := -std=c11 -Wall -Wextra -Werror -O2 -g -Icore/include -Iports/hosted -Iports/host $(CORE_DEFS)
+HOST_CXXFLAGS := -std=c++17 -Wall -Wextra -Werror -O2 -g -Iports/host $(shell pkg-config --cflags OpenImageIO 2>/dev/null)
+# -lOSMesa alone exports the gl* entry points (no libGL needed).
+HOST_LIBS     := $(shell pkg-config --libs OpenImageIO 2>/dev/null || echo -lOpenImageIO -lOpenImageIO_Util) -lOSMesa -lm
+
+# The scene parser and the built-in shapes (this port's part of ports/hosted).
+HOSTED_SCENE_SRC := ports/hosted/scene.c ports/hosted/shapes_host.c
+# The other parts of ports/hosted, linked when they exist: the PLY reader
+# and the core bridge.  Without them the program links through weak
+# references and says what is missing at run time.
+HOSTED_OPT_SRC := $(wildcard ports/hosted/ply_file.c ports/hosted/mesh_host.c ports/hosted/core_bridge.c)
+
+FXR_RENDER_SRC := ports/host/fxr_render.c ports/host/ref_osmesa.c $(HOSTED_SCENE_SRC) $(HOSTED_OPT_SRC)
+FXR_RENDER_OBJ := $(FXR_RENDER_SRC:%.c=$(BUILD)/hostport/%.o) $(BUILD)/hostport/ports/host/image_oiio.o
+HOSTPORT_HDR   := $(wildcard ports/hosted/*.h ports/host/*.h)
+
+$(BUILD)/hostport/%.o: %.c $(CORE_HDR) $(HOSTPORT_HDR)
+	@mkdir -p $(@D)
+	$(CC) $(HOST_CFLAGS) -c $< -o $@
+
+$(BUILD)/hostport/%.o: %.cpp $(HOSTPORT_HDR)
+	@mkdir -p $(@D)
+	$(CXX) $(HOST_CXXFLAGS) -c $< -o $@
+
+$(BUILD)/fxr-render: $(FXR_RENDER_OBJ) $(LIBFXR)
+	$(CXX) -o $@ $(FXR_RENDER_OBJ) $(LIBFXR) $(HOST_LIBS)
+
+ALL_TARGETS += $(BUILD)/fxr-render
+# Unit tests of the parser and shapes (host_tests/test_scene*.c).
+TEST_SRCS   += $(HOSTED_SCENE_SRC)

@@ -1,0 +1,178 @@
+// OpenImageIO side of the host port: image files out, and the comparison
+// of the core's frame with the reference through ImageBufAlgo.
+#include "image.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace OIIO;
+
+namespace {
+
+// Extension of `path` without the dot ("png" when there is none: PNG is the
+// default format).
+std::string format_of(const char *path, const char *format_ext)
+{
+    std::string p = format_ext ? format_ext : path;
+    size_t slash = p.find_last_of('/');
+    size_t dot = p.find_last_of('.');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+        return "png";
+    return p.substr(dot + 1);
+}
+
+int write_image(const char *path, const char *format_ext, const void *pixels, int w, int h, int nch,
+                TypeDesc type, char *err, size_t errlen)
+{
+    std::string fmt = format_of(path, format_ext);
+    auto out = ImageOutput::create(fmt);
+    if (!out) {
+        std::snprintf(err, errlen, "%s: no OpenImageIO writer for '.%s'", path, fmt.c_str());
+        return 1;
+    }
+    ImageSpec spec(w, h, nch, type);
+    // PNG alpha is premultiplied in OIIO; we write RGB (no alpha) only.
+    if (!out->open(path, spec)) {
+        std::snprintf(err, errlen, "%s: %s", path, out->geterror().c_str());
+        return 1;
+    }
+    if (!out->write_image(type, pixels)) {
+        std::snprintf(err, errlen, "%s: %s", path, out->geterror().c_str());
+        out->close();
+        return 1;
+    }
+    if (!out->close()) {
+        std::snprintf(err, errlen, "%s: %s", path, out->geterror().c_str());
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace
+
+extern "C" int fxr_img_write_rgb(const char *path, const char *format_ext, const uint8_t *rgb, int w, int h, char *err, size_t errlen)
+{
+    return write_image(path, format_ext, rgb, w, h, 3, TypeDesc::UINT8, err, errlen);
+}
+
+extern "C" int fxr_img_write_gray16(const char *path, const char *format_ext, const uint16_t *z, int w, int h, char *err, size_t errlen)
+{
+    return write_image(path, format_ext, z, w, h, 1, TypeDesc::UINT16, err, errlen);
+}
+
+extern "C" int fxr_img_compare(const uint8_t *a_rgb, const uint16_t *a_z, const uint8_t *b_rgb, const uint16_t *b_z,
+                               int w, int h, int depth_cov, const uint8_t clear[3], int tol,
+                               fxr_cmp *o, uint8_t *diff_rgb, char *err, size_t errlen)
+{
+    std::memset(o, 0, sizeof *o);
+    const size_t npx = (size_t)w * (size_t)h;
+    ImageSpec cs(w, h, 3, TypeDesc::UINT8);
+    // Wrap the caller's pixels (read only) - no copies.
+    ImageBuf A(cs, const_cast<uint8_t *>(a_rgb));
+    ImageBuf B(cs, const_cast<uint8_t *>(b_rgb));
+
+    // Colour: ImageBufAlgo::compare in [0,1] units; a channel counts as over
+    // the tolerance when it differs by more than `tol` levels.
+    float failthresh = (float)((tol + 0.5) / 255.0);
+    ImageBufAlgo::CompareResults cr = ImageBufAlgo::compare(A, B, failthresh, failthresh);
+    // cr.error is also set when some pixel fails the threshold (OIIO 2.4),
+    // so only an error on the buffers means the comparison itself failed.
+    if (A.has_error() || B.has_error()) {
+        std::snprintf(err, errlen, "compare failed: %s%s", A.geterror().c_str(), B.geterror().c_str());
+        return 1;
+    }
+    o->rmse = cr.rms_error * 255.0;
+    o->psnr_db = o->rmse > 0 ? 20.0 * std::log10(255.0 / o->rmse) : 100.0;
+    if (o->psnr_db > 100.0)
+        o->psnr_db = 100.0;
+    o->max_abs = std::round(cr.maxerror * 255.0);
+    o->max_x = cr.maxx;
+    o->max_y = cr.maxy;
+    o->max_c = cr.maxc;
+    o->over_tol_px = (long)cr.nfail;
+    o->over_tol_pct = npx ? 100.0 * (double)cr.nfail / (double)npx : 0.0;
+
+    // Coverage masks and per-pixel depth |delta| (both covered) as a float
+    // image, summarised by computePixelStats.
+    ImageBuf D(ImageSpec(w, h, 1, TypeDesc::FLOAT));
+    std::vector<uint8_t> cov(npx);   // bit 0: a covers, bit 1: b covers
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            size_t i = (size_t)y * w + x;
+            bool ca, cb;
+            if (depth_cov) {
+                ca = a_z[i] != 65535;
+                cb = b_z[i] != 65535;
+            } else {
+                ca = a_rgb[3 * i] != clear[0] || a_rgb[3 * i + 1] != clear[1] || a_rgb[3 * i + 2] != clear[2];
+                cb = b_rgb[3 * i] != clear[0] || b_rgb[3 * i + 1] != clear[1] || b_rgb[3 * i + 2] != clear[2];
+            }
+            cov[i] = (uint8_t)((ca ? 1 : 0) | (cb ? 2 : 0));
+            o->covered_a += ca;
+            o->covered_b += cb;
+            float dz = 0.0f;
+            if (ca && cb) {
+                o->covered_both++;
+                if (depth_cov)
+                    dz = (float)std::abs((int)a_z[i] - (int)b_z[i]);
+            } else if (ca) {
+                o->a_only++;
+            } else if (cb) {
+                o->b_only++;
+            }
+            D.setpixel(x, y, &dz, 1);
+        }
+    o->coverage_mismatch_px = o->a_only + o->b_only;
+    long either = o->covered_both + o->a_only + o->b_only;
+    o->coverage_mismatch_pct = either ? 100.0 * (double)o->coverage_mismatch_px / (double)either : 0.0;
+    if (depth_cov && o->covered_both) {
+        auto st = ImageBufAlgo::computePixelStats(D);
+        if (st.max.empty()) {
+            std::snprintf(err, errlen, "computePixelStats failed: %s", D.geterror().c_str());
+            return 1;
+        }
+        o->depth_max_lsb = st.max[0];
+        o->depth_mean_lsb = st.sum[0] / (double)o->covered_both;
+        // locate the max (first in raster order) for the report
+        for (int y = 0, done = 0; y < h && !done; y++)
+            for (int x = 0; x < w; x++) {
+                float v;
+                D.getpixel(x, y, &v, 1);
+                if (v == st.max[0]) {
+                    o->depth_max_x = x;
+                    o->depth_max_y = y;
+                    done = 1;
+                    break;
+                }
+            }
+    }
+
+    if (diff_rgb) {
+        // |a - b| per channel, max over channels, x8 so 32 levels saturate.
+        ImageBuf AD = ImageBufAlgo::absdiff(A, B);
+        ImageBuf M = ImageBufAlgo::maxchan(AD);
+        ImageBuf S = ImageBufAlgo::mul(M, 255.0f / 32.0f);
+        ImageBuf C = ImageBufAlgo::clamp(S, 0.0f, 1.0f);
+        ImageBuf H = ImageBufAlgo::color_map(C, 0, "inferno");
+        if (H.has_error() || !H.initialized()) {
+            std::snprintf(err, errlen, "heat map failed: %s", H.geterror().c_str());
+            return 1;
+        }
+        H.get_pixels(ROI(0, w, 0, h, 0, 1, 0, 3), TypeDesc::UINT8, diff_rgb);
+        for (size_t i = 0; i < npx; i++) {
+            if (cov[i] == 1) {          // only the core covers: cyan
+                diff_rgb[3 * i] = 0; diff_rgb[3 * i + 1] = 255; diff_rgb[3 * i + 2] = 255;
+            } else if (cov[i] == 2) {   // only the reference covers: magenta
+                diff_rgb[3 * i] = 255; diff_rgb[3 * i + 1] = 0; diff_rgb[3 * i + 2] = 255;
+            }
+        }
+    }
+    return 0;
+}

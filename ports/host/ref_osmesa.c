@@ -1,0 +1,598 @@
+/* OSMesa reference renderer (llvmpipe pinned).  GL gets the scene's own
+ * float parameters: it does its own transforms, clipping, rasterization,
+ * depth test and lighting; nothing computed by the core goes in.
+ *
+ * Lighting mapping (docs/host-port.md):
+ *   Blinn + flat/Gouraud        fixed-function GL lighting, LOCAL_VIEWER TRUE
+ *   Phong (r.v) model, or       GLSL 1.20 program reading the same GL light /
+ *   per-pixel (shading phong)   material state, per vertex or per fragment
+ *   flat                        GL_FLAT, and the face normal fed at all three
+ *                               vertices of each triangle (GL's flat colour is
+ *                               the provoking = last vertex's; the core's flat
+ *                               uses the face normal)
+ * Facts this relies on (Mesa 22.3, Debian 12): -lOSMesa alone exports the
+ * gl* entry points; glReadPixels rows are bottom-up; the buffer is complete
+ * only after glFinish; an unknown GALLIUM_DRIVER crashes inside
+ * OSMesaCreateContextExt, so the name is checked first; asking for depth 16
+ * with stencil > 0 silently gives 24+8, so stencil is 0 and the bits we got
+ * are verified.
+ */
+#define _POSIX_C_SOURCE 200809L
+#define GL_GLEXT_PROTOTYPES 1
+#include "ref.h"
+
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+static double now_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+/* ---- matrices (column-major, as GL) in double ------------------------ */
+
+static void perspective(double m[16], double fovy_deg, double aspect, double n, double f)
+{
+    /* gluPerspective */
+    double t = 1.0 / tan(fovy_deg * M_PI / 360.0);
+    memset(m, 0, 16 * sizeof *m);
+    m[0] = t / aspect;
+    m[5] = t;
+    m[10] = (f + n) / (n - f);
+    m[11] = -1.0;
+    m[14] = 2.0 * f * n / (n - f);
+}
+
+static void ortho(double m[16], double l, double r, double b, double t, double n, double f)
+{
+    /* glOrtho */
+    memset(m, 0, 16 * sizeof *m);
+    m[0] = 2.0 / (r - l);
+    m[5] = 2.0 / (t - b);
+    m[10] = -2.0 / (f - n);
+    m[12] = -(r + l) / (r - l);
+    m[13] = -(t + b) / (t - b);
+    m[14] = -(f + n) / (f - n);
+    m[15] = 1.0;
+}
+
+static void normalize3(double v[3])
+{
+    double l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (l > 0)
+        for (int i = 0; i < 3; i++)
+            v[i] /= l;
+}
+
+static void cross3(const double a[3], const double b[3], double c[3])
+{
+    c[0] = a[1] * b[2] - a[2] * b[1];
+    c[1] = a[2] * b[0] - a[0] * b[2];
+    c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+static void look_at(double m[16], const double eye[3], const double target[3], const double up[3])
+{
+    /* gluLookAt: rows s, u, -f; then translate by -eye */
+    double f[3] = {target[0] - eye[0], target[1] - eye[1], target[2] - eye[2]}, s[3], u[3];
+    normalize3(f);
+    cross3(f, up, s);
+    normalize3(s);
+    cross3(s, f, u);
+    memset(m, 0, 16 * sizeof *m);
+    for (int i = 0; i < 3; i++) {
+        m[i * 4 + 0] = s[i];
+        m[i * 4 + 1] = u[i];
+        m[i * 4 + 2] = -f[i];
+    }
+    m[12] = -(s[0] * eye[0] + s[1] * eye[1] + s[2] * eye[2]);
+    m[13] = -(u[0] * eye[0] + u[1] * eye[1] + u[2] * eye[2]);
+    m[14] = (f[0] * eye[0] + f[1] * eye[1] + f[2] * eye[2]);
+    m[15] = 1.0;
+}
+
+/* ---- GLSL program for the Phong (r.v) model and per-pixel shading ---- */
+
+/* The fixed-function equation (GL 2.1, 2.14.1) with the specular term
+   chosen by `phong_model`; reads the same GL light/material state the
+   fixed-function path uses, so both paths are set up identically. */
+static const char *glsl_light =
+    "uniform int nlights;\n"
+    "uniform int phong_model;\n"
+    "vec4 fxr_light(vec3 P, vec3 N) {\n"
+    "  vec3 c = gl_FrontLightModelProduct.sceneColor.rgb;\n"
+    "  vec3 V = normalize(-P);\n"
+    "  for (int i = 0; i < 8; i++) {\n"
+    "    if (i >= nlights) break;\n"
+    "    vec3 L; float att = 1.0;\n"
+    "    if (gl_LightSource[i].position.w == 0.0) {\n"
+    "      L = normalize(gl_LightSource[i].position.xyz);\n"
+    "    } else {\n"
+    "      vec3 d = gl_LightSource[i].position.xyz - P;\n"
+    "      float dist = length(d);\n"
+    "      L = d / dist;\n"
+    "      att = 1.0 / (gl_LightSource[i].constantAttenuation + gl_LightSource[i].linearAttenuation * dist\n"
+    "                   + gl_LightSource[i].quadraticAttenuation * dist * dist);\n"
+    "      if (gl_LightSource[i].spotCutoff != 180.0) {\n"
+    "        float sd = dot(-L, normalize(gl_LightSource[i].spotDirection));\n"
+    "        float e = gl_LightSource[i].spotExponent;\n"
+    "        att *= sd < gl_LightSource[i].spotCosCutoff ? 0.0 : (e == 0.0 ? 1.0 : pow(max(sd, 0.0), e));\n"
+    "      }\n"
+    "    }\n"
+    "    float ndl = dot(N, L);\n"
+    "    vec3 t = gl_FrontLightProduct[i].ambient.rgb + max(ndl, 0.0) * gl_FrontLightProduct[i].diffuse.rgb;\n"
+    "    if (ndl > 0.0) {\n"
+    "      float s = phong_model != 0 ? max(dot(reflect(-L, N), V), 0.0) : max(dot(N, normalize(L + V)), 0.0);\n"
+    "      float sh = gl_FrontMaterial.shininess;\n"
+    "      t += (sh == 0.0 ? 1.0 : pow(s, sh)) * gl_FrontLightProduct[i].specular.rgb;\n"
+    "    }\n"
+    "    c += att * t;\n"
+    "  }\n"
+    "  return vec4(clamp(c, 0.0, 1.0), gl_FrontMaterial.diffuse.a);\n"
+    "}\n";
+
+static const char *vs_vertex =
+    "void main() {\n"
+    "  vec4 pe = gl_ModelViewMatrix * gl_Vertex;\n"
+    "  vec3 n = normalize(gl_NormalMatrix * gl_Normal);\n"
+    "  gl_FrontColor = fxr_light(pe.xyz / pe.w, n);\n"
+    "  gl_BackColor = gl_FrontColor;\n"
+    "  gl_Position = ftransform();\n"
+    "}\n";
+static const char *fs_vertex =
+    "void main() { gl_FragColor = gl_Color; }\n";
+static const char *vs_pixel =
+    "varying vec3 vpos;\n"
+    "varying vec3 vnorm;\n"
+    "void main() {\n"
+    "  vec4 pe = gl_ModelViewMatrix * gl_Vertex;\n"
+    "  vpos = pe.xyz / pe.w;\n"
+    "  vnorm = gl_NormalMatrix * gl_Normal;\n"
+    "  gl_Position = ftransform();\n"
+    "}\n";
+static const char *fs_pixel =
+    "varying vec3 vpos;\n"
+    "varying vec3 vnorm;\n"
+    "void main() { gl_FragColor = fxr_light(vpos, normalize(vnorm)); }\n";
+
+static GLuint compile(GLenum type, const char *body, int with_light, char *err, size_t errlen)
+{
+    const char *src[3] = {"#version 120\n", with_light ? glsl_light : "", body};
+    GLuint sh = glCreateShader(type);
+    glShaderSource(sh, 3, src, NULL);
+    glCompileShader(sh);
+    GLint ok = 0;
+    glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[512] = "";
+        glGetShaderInfoLog(sh, sizeof log, NULL, log);
+        snprintf(err, errlen, "GLSL compile failed: %s", log);
+        glDeleteShader(sh);
+        return 0;
+    }
+    return sh;
+}
+
+static GLuint program(const char *vs, const char *fs, int fs_light, char *err, size_t errlen)
+{
+    GLuint v = compile(GL_VERTEX_SHADER, vs, 1, err, errlen);
+    if (!v)
+        return 0;
+    GLuint f = compile(GL_FRAGMENT_SHADER, fs, fs_light, err, errlen);
+    if (!f) {
+        glDeleteShader(v);
+        return 0;
+    }
+    GLuint p = glCreateProgram();
+    glAttachShader(p, v);
+    glAttachShader(p, f);
+    glLinkProgram(p);
+    glDeleteShader(v);
+    glDeleteShader(f);
+    GLint ok = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[512] = "";
+        glGetProgramInfoLog(p, sizeof log, NULL, log);
+        snprintf(err, errlen, "GLSL link failed: %s", log);
+        glDeleteProgram(p);
+        return 0;
+    }
+    return p;
+}
+
+/* ---- geometry -------------------------------------------------------- */
+
+/* Polygon normal: cross of the first two edges (normals face) or Newell's
+   sum over all edges (normals newell, and the fallback for a degenerate
+   first corner).  Unnormalized; GL_NORMALIZE normalizes after transform. */
+static void face_normal(const fxr_host_mesh *m, uint32_t f, int newell, double n[3])
+{
+    uint32_t s0 = m->face_start[f], cnt = m->face_start[f + 1] - s0;
+    const uint32_t *ix = m->face_idx + s0;
+    n[0] = n[1] = n[2] = 0;
+    if (!newell && cnt >= 3) {
+        const double *a = m->pos[ix[0]], *b = m->pos[ix[1]], *c = m->pos[ix[2]];
+        double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+        cross3(e1, e2, n);
+        if (n[0] != 0 || n[1] != 0 || n[2] != 0)
+            return;
+    }
+    for (uint32_t k = 0; k < cnt; k++) {
+        const double *a = m->pos[ix[k]], *b = m->pos[ix[(k + 1) % cnt]];
+        n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+        n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    }
+}
+
+/* Vertex normals when the mesh has none: the average of the unit normals of
+   the adjacent faces, normalized. */
+static double (*vertex_normals(const fxr_host_mesh *m))[3]
+{
+    double (*vn)[3] = calloc(m->nverts ? m->nverts : 1, sizeof *vn);
+    if (!vn)
+        return NULL;
+    for (uint32_t f = 0; f < m->nfaces; f++) {
+        double n[3];
+        face_normal(m, f, 1, n);
+        normalize3(n);
+        for (uint32_t k = m->face_start[f]; k < m->face_start[f + 1]; k++)
+            for (int c = 0; c < 3; c++)
+                vn[m->face_idx[k]][c] += n[c];
+    }
+    for (uint32_t v = 0; v < m->nverts; v++)
+        normalize3(vn[v]);
+    return vn;
+}
+
+static void emit(const fxr_host_mesh *m, uint32_t v, const double *n, int boundary)
+{
+    glEdgeFlag(boundary ? GL_TRUE : GL_FALSE);
+    glNormal3dv(n);
+    if (m->color)
+        glColor3ub(m->color[v][0], m->color[v][1], m->color[v][2]);
+    glVertex3dv(m->pos[v]);
+}
+
+/* Triangulates exactly as the core does: triangles as they are, quads
+   (a,b,c),(c,d,a), larger polygons as the fan (v0, vk, vk+1).  Edge flags
+   mark the polygon's own edges so line/point modes draw the polygon outline
+   (as GL_POLYGON would), not the triangulation's inner diagonals. */
+static void draw_mesh(const fxr_host_object *o, double (*vn)[3])
+{
+    const fxr_host_mesh *m = &o->mesh;
+    int per_face = o->normals != HS_NORMALS_VERTEX;
+    glBegin(GL_TRIANGLES);
+    for (uint32_t f = 0; f < m->nfaces; f++) {
+        uint32_t s0 = m->face_start[f], cnt = m->face_start[f + 1] - s0;
+        const uint32_t *ix = m->face_idx + s0;
+        if (cnt < 3)
+            continue;
+        double fn[3];
+        if (per_face)
+            face_normal(m, f, o->normals == HS_NORMALS_NEWELL, fn);
+#define N_(v) (per_face ? fn : vn[v])
+        if (cnt == 4) {
+            uint32_t a = ix[0], b = ix[1], c = ix[2], d = ix[3];
+            emit(m, a, N_(a), 1); emit(m, b, N_(b), 1); emit(m, c, N_(c), 0);
+            emit(m, c, N_(c), 1); emit(m, d, N_(d), 1); emit(m, a, N_(a), 0);
+        } else {
+            for (uint32_t k = 1; k + 1 < cnt; k++) {
+                uint32_t a = ix[0], b = ix[k], c = ix[k + 1];
+                emit(m, a, N_(a), k == 1);
+                emit(m, b, N_(b), 1);
+                emit(m, c, N_(c), k + 1 == cnt - 1);
+            }
+        }
+#undef N_
+    }
+    glEnd();
+}
+
+/* ---- the frame ------------------------------------------------------- */
+
+typedef struct {
+    GLuint prog_vertex, prog_pixel;
+    double (**vn)[3];            /* per object: vertex normals, or NULL */
+} gl_state;
+
+static void set_lights(const fxr_host_scene *s)
+{
+    GLfloat amb[4] = {(GLfloat)s->ambient[0], (GLfloat)s->ambient[1], (GLfloat)s->ambient[2], 1};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, amb);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    for (int i = 0; i < 8; i++)
+        glDisable(GL_LIGHT0 + i);
+    for (int i = 0; i < s->nlights; i++) {
+        const fxr_host_light *L = &s->lights[i];
+        GLenum li = GL_LIGHT0 + (GLenum)i;
+        GLfloat a[4] = {(GLfloat)L->ambient[0], (GLfloat)L->ambient[1], (GLfloat)L->ambient[2], 1};
+        GLfloat c[4] = {(GLfloat)L->color[0], (GLfloat)L->color[1], (GLfloat)L->color[2], 1};
+        glLightfv(li, GL_AMBIENT, a);
+        glLightfv(li, GL_DIFFUSE, c);
+        glLightfv(li, GL_SPECULAR, c);
+        if (L->type == HS_LIGHT_DIRECTIONAL) {
+            /* GL's w = 0 position points towards the light. */
+            GLfloat p[4] = {(GLfloat)-L->dir[0], (GLfloat)-L->dir[1], (GLfloat)-L->dir[2], 0};
+            glLightfv(li, GL_POSITION, p);
+            glLightf(li, GL_SPOT_CUTOFF, 180);
+        } else {
+            GLfloat p[4] = {(GLfloat)L->pos[0], (GLfloat)L->pos[1], (GLfloat)L->pos[2], 1};
+            glLightfv(li, GL_POSITION, p);
+            glLightf(li, GL_CONSTANT_ATTENUATION, (GLfloat)L->att[0]);
+            glLightf(li, GL_LINEAR_ATTENUATION, (GLfloat)L->att[1]);
+            glLightf(li, GL_QUADRATIC_ATTENUATION, (GLfloat)L->att[2]);
+            if (L->type == HS_LIGHT_SPOT) {
+                GLfloat d[3] = {(GLfloat)L->dir[0], (GLfloat)L->dir[1], (GLfloat)L->dir[2]};
+                glLightfv(li, GL_SPOT_DIRECTION, d);
+                glLightf(li, GL_SPOT_CUTOFF, (GLfloat)L->cutoff_deg);
+                glLightf(li, GL_SPOT_EXPONENT, (GLfloat)L->exponent);
+            } else {
+                glLightf(li, GL_SPOT_CUTOFF, 180);
+            }
+        }
+        glEnable(li);
+    }
+}
+
+static void draw_frame(const fxr_host_scene *s, const gl_state *g)
+{
+    glViewport(0, 0, s->width, s->height);
+    glClearColor((GLfloat)s->clear[0], (GLfloat)s->clear[1], (GLfloat)s->clear[2], 1.0f);
+    glClearDepth(1.0);
+    glDepthMask(GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (s->depth_enabled) {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(s->depth_func == HS_DEPTH_LEQUAL ? GL_LEQUAL : GL_LESS);
+    } else {
+        glDisable(GL_DEPTH_TEST);
+    }
+    glFrontFace(GL_CCW);
+    if (s->cull == HS_CULL_OFF) {
+        glDisable(GL_CULL_FACE);
+    } else {
+        glEnable(GL_CULL_FACE);
+        glCullFace(s->cull == HS_CULL_BACK ? GL_BACK : GL_FRONT);
+    }
+    double pm[16], vm[16];
+    if (s->ortho)
+        ortho(pm, s->left, s->right, s->bottom, s->top, s->znear, s->zfar);
+    else
+        perspective(pm, s->fovy, (double)s->width / s->height, s->znear, s->zfar);
+    look_at(vm, s->eye, s->target, s->up);
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixd(pm);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixd(vm);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_NORMALIZE);
+    set_lights(s);            /* positions/directions go through the view matrix */
+
+    for (int i = 0; i < s->nobjects; i++) {
+        const fxr_host_object *o = &s->objects[i];
+        const fxr_host_material *mt = &s->materials[o->material];
+        GLfloat a[4] = {(GLfloat)mt->ambient[0], (GLfloat)mt->ambient[1], (GLfloat)mt->ambient[2], 1};
+        GLfloat d[4] = {(GLfloat)mt->diffuse[0], (GLfloat)mt->diffuse[1], (GLfloat)mt->diffuse[2], 1};
+        GLfloat sp[4] = {(GLfloat)mt->specular[0], (GLfloat)mt->specular[1], (GLfloat)mt->specular[2], 1};
+        GLfloat e[4] = {0, 0, 0, 1};
+        glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, a);
+        glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, d);
+        glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, sp);
+        glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, e);
+        glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, (GLfloat)mt->shininess);
+        if (o->mesh.color) {
+            /* per-vertex colours replace the material's ambient and diffuse */
+            glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+            glEnable(GL_COLOR_MATERIAL);
+        } else {
+            glDisable(GL_COLOR_MATERIAL);
+        }
+        glShadeModel(o->shading == HS_SHADE_FLAT ? GL_FLAT : GL_SMOOTH);
+        GLuint prog = 0;
+        if (o->shading == HS_SHADE_PHONG)
+            prog = g->prog_pixel;
+        else if (mt->model == HS_MODEL_PHONG)
+            prog = g->prog_vertex;
+        glUseProgram(prog);
+        if (prog) {
+            glUniform1i(glGetUniformLocation(prog, "nlights"), s->nlights);
+            glUniform1i(glGetUniformLocation(prog, "phong_model"), mt->model == HS_MODEL_PHONG);
+        }
+        GLenum mode = o->mode == HS_MODE_LINE ? GL_LINE : o->mode == HS_MODE_POINT ? GL_POINT : GL_FILL;
+        glPolygonMode(GL_FRONT_AND_BACK, mode);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        glDisable(GL_POLYGON_OFFSET_LINE);
+        glDisable(GL_POLYGON_OFFSET_POINT);
+        if (o->offset_factor != 0.0 || o->offset_units != 0.0) {
+            glPolygonOffset((GLfloat)o->offset_factor, (GLfloat)o->offset_units);
+            glEnable(mode == GL_LINE ? GL_POLYGON_OFFSET_LINE : mode == GL_POINT ? GL_POLYGON_OFFSET_POINT : GL_POLYGON_OFFSET_FILL);
+        }
+        /* M = T * Rn..R1 * S: GL post-multiplies, so call in that order. */
+        glPushMatrix();
+        glTranslated(o->translate[0], o->translate[1], o->translate[2]);
+        for (int k = o->nrot - 1; k >= 0; k--)
+            glRotated(o->rot[k][0], o->rot[k][1], o->rot[k][2], o->rot[k][3]);
+        glScaled(o->scale[0], o->scale[1], o->scale[2]);
+        draw_mesh(o, g->vn[i]);
+        glPopMatrix();
+    }
+    glUseProgram(0);
+    glFinish();
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+int fxr_ref_osmesa_render(const fxr_host_scene *s, int frames, fxr_ref_image *out, char *err, size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    if (frames < 1)
+        frames = 1;
+    if (s->nlights > 8) {
+        snprintf(err, errlen, "the OSMesa reference draws at most 8 lights (GL_MAX_LIGHTS); the scene has %d", s->nlights);
+        return 2;
+    }
+    /* Pin the driver; a name Mesa does not know crashes it, so only the two
+       software rasterizers of this Mesa are accepted. */
+    const char *drv = getenv("FXR_REF_DRIVER");
+    if (!drv || !*drv)
+        drv = "llvmpipe";
+    if (strcmp(drv, "llvmpipe") != 0 && strcmp(drv, "softpipe") != 0) {
+        snprintf(err, errlen, "FXR_REF_DRIVER='%s': only llvmpipe or softpipe", drv);
+        return 1;
+    }
+    setenv("GALLIUM_DRIVER", drv, 1);
+    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+    /* One rasterizer thread, like the core (unless the caller chose). */
+    setenv("LP_NUM_THREADS", "0", 0);
+
+    int w = s->width, h = s->height;
+    size_t npx = (size_t)w * (size_t)h;
+    uint8_t *buf = malloc(npx * 4), *rows = malloc(npx * 4);
+    uint16_t *zrows = malloc(npx * sizeof *zrows);
+    gl_state g;
+    memset(&g, 0, sizeof g);
+    g.vn = calloc(s->nobjects ? (size_t)s->nobjects : 1, sizeof *g.vn);
+    OSMesaContext ctx = NULL;
+    int rc = 1;
+    double *times = calloc((size_t)frames, sizeof *times);
+    if (!buf || !rows || !zrows || !g.vn || !times) {
+        snprintf(err, errlen, "out of memory for a %dx%d reference image", w, h);
+        goto done;
+    }
+    ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
+    if (!ctx) {
+        snprintf(err, errlen, "OSMesaCreateContextExt(RGBA, depth 16, stencil 0) failed");
+        goto done;
+    }
+    if (!OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, w, h)) {
+        snprintf(err, errlen, "OSMesaMakeCurrent %dx%d failed", w, h);
+        goto done;
+    }
+    GLint zbits = 0, sbits = 0;
+    glGetIntegerv(GL_DEPTH_BITS, &zbits);
+    glGetIntegerv(GL_STENCIL_BITS, &sbits);
+    out->depth_bits = zbits;
+    if (zbits != 16 || sbits != 0) {
+        snprintf(err, errlen, "OSMesa context has %d depth / %d stencil bits, wanted 16 / 0", zbits, sbits);
+        goto done;
+    }
+    const char *ren = (const char *)glGetString(GL_RENDERER);
+    const char *ver = (const char *)glGetString(GL_VERSION);
+    snprintf(out->renderer, sizeof out->renderer, "%s", ren ? ren : "?");
+    snprintf(out->version, sizeof out->version, "%s", ver ? ver : "?");
+    if (!strstr(out->renderer, drv)) {
+        snprintf(err, errlen, "GL renderer is '%s', not the pinned %s", out->renderer, drv);
+        goto done;
+    }
+    g.prog_vertex = program(vs_vertex, fs_vertex, 0, err, errlen);
+    if (!g.prog_vertex)
+        goto done;
+    g.prog_pixel = program(vs_pixel, fs_pixel, 1, err, errlen);
+    if (!g.prog_pixel)
+        goto done;
+    for (int i = 0; i < s->nobjects; i++) {
+        const fxr_host_object *o = &s->objects[i];
+        if (o->normals != HS_NORMALS_VERTEX)
+            continue;
+        if (o->mesh.normal) {
+            g.vn[i] = malloc((size_t)o->mesh.nverts * sizeof *g.vn[i]);
+            if (g.vn[i])
+                memcpy(g.vn[i], o->mesh.normal, (size_t)o->mesh.nverts * sizeof *g.vn[i]);
+        } else {
+            g.vn[i] = vertex_normals(&o->mesh);
+        }
+        if (!g.vn[i]) {
+            snprintf(err, errlen, "out of memory for vertex normals");
+            goto done;
+        }
+    }
+    /* One untimed frame first: llvmpipe compiles its shaders and raster
+       state on the first draw (about 0.7 s here), which is not drawing. */
+    draw_frame(s, &g);
+    for (int f = 0; f < frames; f++) {
+        double t0 = now_ms();
+        draw_frame(s, &g);
+        times[f] = now_ms() - t0;
+    }
+    GLenum e = glGetError();
+    if (e != GL_NO_ERROR) {
+        snprintf(err, errlen, "GL error 0x%04x while drawing", (unsigned)e);
+        goto done;
+    }
+    qsort(times, (size_t)frames, sizeof *times, cmp_double);
+    out->ms = times[frames / 2];
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows);
+    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, zrows);
+    out->rgba = malloc(npx * 4);
+    out->depth = malloc(npx * sizeof *out->depth);
+    if (!out->rgba || !out->depth) {
+        snprintf(err, errlen, "out of memory");
+        goto done;
+    }
+    /* GL rows are bottom-up; ours top-down. */
+    for (int y = 0; y < h; y++) {
+        memcpy(out->rgba + (size_t)y * w * 4, rows + (size_t)(h - 1 - y) * w * 4, (size_t)w * 4);
+        memcpy(out->depth + (size_t)y * w, zrows + (size_t)(h - 1 - y) * w, (size_t)w * sizeof *zrows);
+    }
+    for (size_t i = 0; i < npx; i++)
+        out->rgba[i * 4 + 3] = 255;
+    out->width = w;
+    out->height = h;
+    rc = 0;
+done:
+    if (ctx) {
+        if (g.prog_vertex)
+            glDeleteProgram(g.prog_vertex);
+        if (g.prog_pixel)
+            glDeleteProgram(g.prog_pixel);
+        OSMesaDestroyContext(ctx);
+    }
+    if (g.vn)
+        for (int i = 0; i < s->nobjects; i++)
+            free(g.vn[i]);
+    free(g.vn);
+    free(times);
+    free(buf);
+    free(rows);
+    free(zrows);
+    if (rc)
+        fxr_ref_image_free(out);
+    return rc;
+}
+
+int fxr_ref_render(const char *name, const fxr_host_scene *s, int frames, fxr_ref_image *out, char *err, size_t errlen)
+{
+    if (strcmp(name, "osmesa") == 0)
+        return fxr_ref_osmesa_render(s, frames, out, err, errlen);
+    memset(out, 0, sizeof *out);
+    snprintf(err, errlen, "unknown reference '%s' (available: osmesa)", name);
+    return 2;
+}
+
+void fxr_ref_image_free(fxr_ref_image *img)
+{
+    free(img->rgba);
+    free(img->depth);
+    img->rgba = NULL;
+    img->depth = NULL;
+}
