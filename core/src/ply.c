@@ -480,8 +480,13 @@ static int read_ascii(reader *r, uint8_t type, int want, value *out)
         }
         r->pos++;
     }
-    if (r->pos == r->len)
+    if (r->pos == r->len) {
+        /* report the file's last line, not the empty one after its final
+           line end */
+        if (r->len > 0 && (b[r->len - 1] == '\n' || b[r->len - 1] == '\r') && r->line > 1)
+            r->line--;
         return rd_fail(r, FXR_PLY_E_BODY_TRUNC, r->pos);
+    }
     t0 = r->pos;
     r->last = t0;
     while (r->pos < r->len) {
