@@ -137,6 +137,14 @@ FXR_TEST(scene_error_limits)
     r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
     FXR_CHECK_EQ_INT("257 objects", r, 2);
     FXR_CHECK("257 objects message", strcmp(err, "t.scene:261: too many objects (at most 256)") == 0);
+    /* five 1024x1024 spheres: over the 4 Mi-vertex scene budget at the 4th */
+    strcpy(t, HEAD);
+    for (int i = 0; i < 5; i++)
+        strcat(t, "object sphere 1024 1024 material m\n");
+    r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+    FXR_CHECK_EQ_INT("vertex budget", r, 2);
+    FXR_CHECK("vertex budget message", strcmp(err, "t.scene:8: scene too large: more than 4194304 vertices in all meshes") == 0);
+    FXR_CHECK_EQ_INT("vertex budget frees", s->nobjects, 0);
     /* a line longer than 64 KiB */
     strcpy(t, HEAD "clear 0 0 0 ");
     size_t n = strlen(t);

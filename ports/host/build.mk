@@ -31,3 +31,19 @@ $(BUILD)/fxr-render: $(FXR_RENDER_OBJ) $(LIBFXR)
 ALL_TARGETS += $(BUILD)/fxr-render
 # Unit tests of the parser and shapes (host_tests/test_scene*.c).
 TEST_SRCS   += $(HOSTED_SCENE_SRC)
+
+# The reference's own checks (GLSL vs fixed-function, analytic pixels).
+HOSTED_PLY_SRC := $(filter-out %/core_bridge.c,$(HOSTED_OPT_SRC))
+FXR_REF_SELFTEST_OBJ := $(addprefix $(BUILD)/hostport/ports/host/,ref_selftest.o ref_osmesa.o image_oiio.o) \
+                        $(patsubst %.c,$(BUILD)/hostport/%.o,$(HOSTED_SCENE_SRC) $(HOSTED_PLY_SRC))
+
+$(BUILD)/fxr-ref-selftest: $(FXR_REF_SELFTEST_OBJ) $(LIBFXR)
+	$(CXX) -o $@ $(FXR_REF_SELFTEST_OBJ) $(LIBFXR) $(HOST_LIBS)
+
+test-ref: $(BUILD)/fxr-ref-selftest
+	$(BUILD)/fxr-ref-selftest host_tests/data/scenes/all_keywords.scene host_tests/data/scenes/nolight.scene \
+	    host_tests/data/scenes/ortho.scene $(wildcard examples/*.scene)
+
+.PHONY: test-ref
+ALL_TARGETS  += $(BUILD)/fxr-ref-selftest
+TEST_TARGETS += test-ref

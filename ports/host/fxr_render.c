@@ -117,8 +117,7 @@ int main(int argc, char **argv)
             usage();
             return 0;
         } else if (a[0] == '-' && a[1]) {
-            fprintf(stderr, "fxr-render: unknown option '%s'\n", a);
-            usage();
+            fprintf(stderr, "fxr-render: unknown option '%s' (fxr-render --help lists them)\n", a);
             return 2;
         } else {
             takes = 0;

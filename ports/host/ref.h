@@ -31,5 +31,8 @@ void fxr_ref_image_free(fxr_ref_image *img);
 
 /* Backends. */
 int fxr_ref_osmesa_render(const fxr_host_scene *s, int frames, fxr_ref_image *out, char *err, size_t errlen);
+/* Test hook: 1 = draw Blinn flat/Gouraud objects with the GLSL per-vertex
+   program instead of fixed-function GL (fxr-ref-selftest compares both). */
+void fxr_ref_osmesa_force_glsl(int on);
 
 #endif

@@ -304,6 +304,8 @@ static void draw_mesh(const fxr_host_object *o, double (*vn)[3])
 
 /* ---- the frame ------------------------------------------------------- */
 
+static int force_glsl;
+
 typedef struct {
     GLuint prog_vertex, prog_pixel;
     double (**vn)[3];            /* per object: vertex normals, or NULL */
@@ -406,7 +408,7 @@ static void draw_frame(const fxr_host_scene *s, const gl_state *g)
         GLuint prog = 0;
         if (o->shading == HS_SHADE_PHONG)
             prog = g->prog_pixel;
-        else if (mt->model == HS_MODEL_PHONG)
+        else if (mt->model == HS_MODEL_PHONG || force_glsl)
             prog = g->prog_vertex;
         glUseProgram(prog);
         if (prog) {
@@ -434,6 +436,10 @@ static void draw_frame(const fxr_host_scene *s, const gl_state *g)
     glUseProgram(0);
     glFinish();
 }
+
+/* Self-test hook (fxr-ref-selftest): draw Blinn objects with the GLSL
+   program too, to check it against fixed-function GL. */
+void fxr_ref_osmesa_force_glsl(int on) { force_glsl = on; }
 
 static int cmp_double(const void *a, const void *b)
 {

@@ -42,6 +42,7 @@
 #define HS_MAX_ATT 1.0e6
 #define HS_MAX_LINE 65536         /* bytes per logical line */
 #define HS_MAX_TOKENS 256         /* tokens per logical line */
+#define HS_MAX_SCENE_VERTS (4u << 20)   /* vertices of all meshes together */
 
 typedef struct {
     const char *path;
@@ -680,11 +681,17 @@ static int tokenize(parser *p, char *from, int line)
     }
 }
 
-static int mesh_of(parser *p, fxr_host_object *o)
+/* Loads or generates o's mesh; *total counts the scene's vertices so far
+   (a budget that keeps a scene of many huge spheres from exhausting memory). */
+static int mesh_of(parser *p, fxr_host_object *o, uint32_t *total)
 {
     if (o->shape != HS_SHAPE_PLY) {
         int a = o->shape == HS_SHAPE_SPHERE ? o->slices : o->nx;
         int b = o->shape == HS_SHAPE_SPHERE ? o->stacks : o->ny;
+        uint32_t nv = o->shape == HS_SHAPE_CUBE ? 8u : o->shape == HS_SHAPE_QUAD ? 4u : (uint32_t)(a + 1) * (uint32_t)(b + 1);
+        if (nv > HS_MAX_SCENE_VERTS - *total)
+            return fail(p, o->line, "scene too large: more than %u vertices in all meshes", HS_MAX_SCENE_VERTS);
+        *total += nv;
         if (fxr_host_shape(&o->mesh, o->shape, a, b))
             return fail(p, o->line, "cannot generate the shape (out of memory)");
         return 0;
@@ -702,6 +709,9 @@ static int mesh_of(parser *p, fxr_host_object *o)
     }
     if (o->mesh.nverts == 0 || o->mesh.nfaces == 0)
         return fail(p, o->line, "'%s' has no faces", o->path);
+    if (o->mesh.nverts > HS_MAX_SCENE_VERTS - *total)
+        return fail(p, o->line, "scene too large: more than %u vertices in all meshes", HS_MAX_SCENE_VERTS);
+    *total += o->mesh.nverts;
     return 0;
 }
 
@@ -821,8 +831,9 @@ int fxr_host_scene_parse(fxr_host_scene *s, const char *text, size_t len, const 
         r = fail(&p, line, "no 'size W H' line");
     if (!r && !p.line_camera)
         r = fail(&p, line, "no 'camera' or 'camera-ortho' line");
+    uint32_t total = 0;
     for (int i = 0; !r && i < s->nobjects; i++)
-        r = mesh_of(&p, &s->objects[i]);
+        r = mesh_of(&p, &s->objects[i], &total);
     free(p.buf);
     if (r)
         fxr_host_scene_free(s);
