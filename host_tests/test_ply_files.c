@@ -442,3 +442,28 @@ FXR_TEST(ply_files_triangulate)
         fxr_host_mesh_free(&m);
     }
 }
+
+/* The hand-made fuzz seeds (fuzz/corpus/ply) are valid files: each loads. */
+FXR_TEST(ply_fuzz_seeds_load)
+{
+    static const struct { const char *name; uint32_t nv, nf; int normals, rgb; } seeds[] = {
+        { "all_types_le.ply", 3, 1, 1, 1 }, { "all_types_be.ply", 3, 1, 1, 1 },
+        { "cr_only_ascii.ply", 3, 1, 0, 0 }, { "face_first_concave.ply", 6, 1, 0, 0 },
+        { "numbers_ascii.ply", 4, 0, 0, 0 },
+    };
+    size_t i;
+    for (i = 0; i < sizeof seeds / sizeof seeds[0]; i++) {
+        char path[512], err[600];
+        fxr_host_mesh m;
+        snprintf(path, sizeof path, "%s/../../fuzz/corpus/ply/%s", fxr_test_data_dir(), seeds[i].name);
+        if (fxr_host_ply_load(&m, path, err, sizeof err) != 0) {
+            fxr_check_fail(__FILE__, __LINE__, "%s", err);
+            continue;
+        }
+        FXR_CHECK_EQ_INT(seeds[i].name, m.nverts, seeds[i].nv);
+        FXR_CHECK_EQ_INT(seeds[i].name, m.nfaces, seeds[i].nf);
+        FXR_CHECK_EQ_INT(seeds[i].name, m.normal != NULL, seeds[i].normals);
+        FXR_CHECK_EQ_INT(seeds[i].name, m.color != NULL, seeds[i].rgb);
+        fxr_host_mesh_free(&m);
+    }
+}
