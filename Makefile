@@ -16,7 +16,7 @@ CORE_DEFS  ?=
 WARN       := -std=c99 -pedantic -Wall -Wextra -Werror
 CORE_CFLAGS := $(WARN) -O2 -g -Icore/include $(CORE_DEFS)
 SAN        := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-TEST_CFLAGS := -std=c11 -D_DEFAULT_SOURCE -Wall -Wextra -Werror -O1 -g $(SAN) -Icore/include -Ihost_tests -Iports/hosted $(CORE_DEFS)
+TEST_CFLAGS := -std=c11 -Wall -Wextra -Werror -O1 -g $(SAN) -Icore/include -Ihost_tests -Iports/hosted $(CORE_DEFS)
 
 CORE_SRC   := $(wildcard core/src/*.c)
 CORE_HDR   := $(wildcard core/include/fxr/*.h)
@@ -34,7 +34,7 @@ ALL_TARGETS  := $(LIBFXR)
 .PHONY: all demo test deps unit-test firmware-check clean install help
 .DEFAULT_GOAL := all
 
--include $(sort $(wildcard ports/*/build.mk)) $(wildcard examples/build.mk) $(wildcard host_tests/*.mk) $(wildcard tools/build.mk)
+-include $(sort $(wildcard ports/*/build.mk)) $(wildcard examples/build.mk examples/*/build.mk) $(wildcard host_tests/*.mk) $(wildcard tools/build.mk)
 
 TEST_OBJ   := $(TEST_SRCS:%.c=$(BUILD)/san/%.o)
 

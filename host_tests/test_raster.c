@@ -1,3 +1,4 @@
+#define _DEFAULT_SOURCE /* M_PI */
 /* Rasterizer: fill rule, depth interpolation (plane vs the notes' bilinear
    scanline form), polygon offset (piglit-style slope check), formats, and
    bounds safety. */

@@ -16,6 +16,22 @@
 
 /* fxr_index (FXR_INDEX_BITS) is declared in fxr/shade.h. */
 
+/** Shading modes compiled in (1) or out (0); a scene object using a mode
+    that is compiled out makes fxr_render return FXR_ERR_FORMAT.  Default:
+    all three. */
+#ifndef FXR_ENABLE_FLAT
+#define FXR_ENABLE_FLAT 1
+#endif
+#ifndef FXR_ENABLE_GOURAUD
+#define FXR_ENABLE_GOURAUD 1
+#endif
+#ifndef FXR_ENABLE_PERPIXEL
+#define FXR_ENABLE_PERPIXEL 1
+#endif
+#if !FXR_ENABLE_FLAT && !FXR_ENABLE_GOURAUD && !FXR_ENABLE_PERPIXEL
+#error "enable at least one of FXR_ENABLE_FLAT, FXR_ENABLE_GOURAUD, FXR_ENABLE_PERPIXEL"
+#endif
+
 /* An indexed triangle mesh (polygons are triangulated before: fxr/mesh.h). */
 typedef struct {
     const fxr_vec3 *positions;      /* object space, Q16.16 */

@@ -1,0 +1,241 @@
+#define _DEFAULT_SOURCE /* M_PI */
+/* Scene rendering: band rendering is byte-identical to a full-frame render;
+   the vertex cache (scratch for every object or for one) changes nothing;
+   bad targets are rejected; random scenes never write outside the band. */
+#include "check.h"
+#include "fxr/render.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static uint32_t crc32_update(uint32_t crc, const uint8_t *p, size_t n)
+{
+    crc = ~crc;
+    while (n--) {
+        crc ^= *p++;
+        for (int k = 0; k < 8; k++)
+            crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    }
+    return ~crc;
+}
+
+static fxr_q16 Q(double v) { return (fxr_q16)floor(v * 65536.0 + 0.5); }
+static fxr_q14 Q14(double v) { return (fxr_q14)floor(v * 16384.0 + 0.5); }
+
+/* A UV sphere in doubles (test-local generator, same topology as the core's). */
+typedef struct {
+    fxr_vec3 pos[33 * 17];
+    fxr_vec3q14 nrm[33 * 17];
+    fxr_index idx[3 * 2 * 32 * 16];
+    fxr_mesh mesh;
+} sphere_mesh;
+
+static void make_sphere(sphere_mesh *s, int slices, int stacks)
+{
+    uint32_t n = 0, t = 0;
+    for (int i = 0; i <= stacks; i++)
+        for (int j = 0; j <= slices; j++, n++) {
+            double ph = M_PI * i / stacks, th = 2 * M_PI * j / slices;
+            double x = sin(ph) * sin(th), y = cos(ph), z = sin(ph) * cos(th);
+            s->pos[n].x = Q(x); s->pos[n].y = Q(y); s->pos[n].z = Q(z);
+            s->nrm[n].x = Q14(x); s->nrm[n].y = Q14(y); s->nrm[n].z = Q14(z);
+        }
+    for (int i = 0; i < stacks; i++)
+        for (int j = 0; j < slices; j++) {
+            fxr_index a = (fxr_index)(i * (slices + 1) + j), b = (fxr_index)((i + 1) * (slices + 1) + j);
+            fxr_index c = (fxr_index)(b + 1), d = (fxr_index)(a + 1);
+            if (i != stacks - 1) { s->idx[3 * t] = a; s->idx[3 * t + 1] = b; s->idx[3 * t + 2] = c; t++; }
+            if (i != 0) { s->idx[3 * t] = a; s->idx[3 * t + 1] = c; s->idx[3 * t + 2] = d; t++; }
+        }
+    s->mesh.positions = s->pos; s->mesh.normals = s->nrm; s->mesh.indices = s->idx;
+    s->mesh.face_normals = NULL; s->mesh.nverts = n; s->mesh.ntris = t;
+}
+
+typedef struct {
+    sphere_mesh sph;
+    fxr_vec3 qpos[4];
+    fxr_vec3q14 qnrm[4];
+    fxr_index qidx[6];
+    fxr_mesh quad;
+    fxr_pow_table pow;
+    fxr_material mat[3];
+    fxr_lighting L;
+    fxr_object obj[4];
+    fxr_scene scene;
+} test_scene;
+
+static void build_scene(test_scene *ts, int w, int h)
+{
+    memset(ts, 0, sizeof *ts);
+    make_sphere(&ts->sph, 32, 16);
+    /* a large ground quad that crosses the near plane and goes behind the eye */
+    const double qp[4][3] = { { -20, -1, 10 }, { 20, -1, 10 }, { 20, -1, -30 }, { -20, -1, -30 } };
+    for (int k = 0; k < 4; k++) {
+        ts->qpos[k].x = Q(qp[k][0]); ts->qpos[k].y = Q(qp[k][1]); ts->qpos[k].z = Q(qp[k][2]);
+        ts->qnrm[k].x = 0; ts->qnrm[k].y = Q14(1); ts->qnrm[k].z = 0;
+    }
+    const fxr_index qi[6] = { 0, 1, 2, 2, 3, 0 };
+    memcpy(ts->qidx, qi, sizeof qi);
+    ts->quad.positions = ts->qpos; ts->quad.normals = ts->qnrm; ts->quad.indices = ts->qidx;
+    ts->quad.nverts = 4; ts->quad.ntris = 2;
+    FXR_CHECK("pow table", fxr_pow_table_build(&ts->pow, Q(32)));
+    const double col[3][3] = { { 0.9, 0.3, 0.2 }, { 0.2, 0.6, 0.9 }, { 0.5, 0.5, 0.5 } };
+    for (int m = 0; m < 3; m++) {
+        ts->mat[m].ambient.r = ts->mat[m].diffuse.r = Q14(col[m][0]);
+        ts->mat[m].ambient.g = ts->mat[m].diffuse.g = Q14(col[m][1]);
+        ts->mat[m].ambient.b = ts->mat[m].diffuse.b = Q14(col[m][2]);
+        ts->mat[m].specular.r = ts->mat[m].specular.g = ts->mat[m].specular.b = Q14(0.6);
+        ts->mat[m].shininess = &ts->pow;
+        ts->mat[m].model = (uint8_t)(m == 1 ? FXR_MODEL_PHONG : FXR_MODEL_BLINN);
+    }
+    fxr_vec3 eye = { Q(0), Q(0.5), Q(4) }, tgt = { 0, 0, 0 }, up = { 0, Q(1), 0 };
+    fxr_mat4_look_at(&ts->scene.view, &eye, &tgt, &up);
+    fxr_projection_perspective(&ts->scene.proj, fxr_angle_from_deg(Q(60)), Q((double)w / h), Q(0.5), Q(50));
+    fxr_light wl;
+    memset(&wl, 0, sizeof wl);
+    wl.type = FXR_LIGHT_DIRECTIONAL;
+    wl.to_light.x = Q14(0.4); wl.to_light.y = Q14(0.7); wl.to_light.z = Q14(0.59);
+    wl.color.r = wl.color.g = wl.color.b = Q14(0.8);
+    wl.kc = FXR_Q16_ONE;
+    fxr_light_to_eye(&ts->L.light[0], &wl, &ts->scene.view);
+    memset(&wl, 0, sizeof wl);
+    wl.type = FXR_LIGHT_POINT;
+    wl.position.x = Q(2); wl.position.y = Q(2); wl.position.z = Q(2);
+    wl.color.r = Q14(0.5); wl.color.g = Q14(0.4); wl.color.b = Q14(0.3);
+    wl.kc = FXR_Q16_ONE; wl.kl = Q(0.1);
+    fxr_light_to_eye(&ts->L.light[1], &wl, &ts->scene.view);
+    ts->L.nlights = 2;
+    ts->L.global_ambient.r = ts->L.global_ambient.g = ts->L.global_ambient.b = Q14(0.2);
+    const uint8_t shade[4] = { FXR_SHADING_GOURAUD, FXR_SHADING_PHONG, FXR_SHADING_FLAT, FXR_SHADING_GOURAUD };
+    const double tx[4] = { -0.8, 0.8, 0, 0 };
+    for (int o = 0; o < 4; o++) {
+        ts->obj[o].mesh = o == 3 ? &ts->quad : &ts->sph.mesh;
+        ts->obj[o].material = &ts->mat[o == 3 ? 2 : o];
+        ts->obj[o].shading = shade[o];
+        fxr_mat4_translate(&ts->obj[o].model, Q(tx[o]), o == 2 ? Q(0.7) : 0, o == 2 ? Q(-1) : 0);
+    }
+    ts->obj[2].mode = FXR_MODE_FILL;
+    ts->obj[3].offset_factor = Q(1); ts->obj[3].offset_units = Q(1);
+    ts->scene.width = w; ts->scene.height = h;
+    ts->scene.clear_rgb[0] = 10; ts->scene.clear_rgb[1] = 20; ts->scene.clear_rgb[2] = 30;
+    ts->scene.depth_test = 1; ts->scene.depth_func = FXR_DEPTH_LESS; ts->scene.cull = FXR_CULL_BACK;
+    ts->scene.lighting = &ts->L;
+    ts->scene.objects = ts->obj; ts->scene.nobjects = 4;
+}
+
+typedef struct { uint32_t crc; int32_t next_row; int bad_order; size_t bytes; } band_sink;
+
+static void on_band(void *user, int32_t y0, int32_t rows, const fxr_framebuffer *fb)
+{
+    band_sink *s = (band_sink *)user;
+    if (y0 != s->next_row) s->bad_order++;
+    s->next_row = y0 + rows;
+    for (int32_t r = 0; r < rows; r++) {
+        s->crc = crc32_update(s->crc, (const uint8_t *)fb->color + (size_t)r * (size_t)fb->stride,
+                              (size_t)fb->width * 2);
+        s->bytes += (size_t)fb->width * 2;
+    }
+}
+
+static int render_bands(const fxr_scene *sc, int rows, uint32_t scratch_verts, band_sink *sink, fxr_stats *st)
+{
+    int w = sc->width;
+    uint16_t *color = malloc((size_t)w * (size_t)rows * 2);
+    uint16_t *depth = malloc((size_t)w * (size_t)rows * 2);
+    uint32_t sb = fxr_render_scratch_size(scratch_verts);
+    void *scratch = malloc(sb);
+    fxr_target t;
+    memset(&t, 0, sizeof t);
+    t.band.color = color; t.band.depth = depth; t.band.width = w; t.band.height = rows;
+    t.band.stride = w * 2; t.band.format = FXR_FMT_RGB565;
+    t.band_ready = on_band; t.user = sink;
+    t.scratch = scratch; t.scratch_bytes = sb;
+    memset(sink, 0, sizeof *sink);
+    int r = fxr_render(sc, &t, st);
+    free(color); free(depth); free(scratch);
+    return r;
+}
+
+FXR_TEST(render_bands_identical_to_full_frame)
+{
+    static test_scene ts;
+    build_scene(&ts, 320, 240);
+    uint32_t sum = 3 * ts.sph.mesh.nverts + 4;
+    band_sink full, b;
+    fxr_stats st;
+    FXR_CHECK_EQ_INT("full frame render", render_bands(&ts.scene, 240, sum, &full, &st), FXR_OK);
+    FXR_CHECK_GE("pixels drawn in the full frame", st.pixels_drawn, 20000);
+    FXR_CHECK_GE("triangles clipped (the ground quad crosses the near plane)", st.triangles_clipped, 1);
+    const int heights[] = { 1, 7, 8, 16, 60, 100, 240 };
+    for (size_t k = 0; k < sizeof heights / sizeof heights[0]; k++) {
+        char name[64];
+        snprintf(name, sizeof name, "band height %d, cached vertices", heights[k]);
+        FXR_CHECK_EQ_INT(name, render_bands(&ts.scene, heights[k], sum, &b, NULL), FXR_OK);
+        FXR_CHECK_EQ_INT(name, b.crc, full.crc);
+        FXR_CHECK_EQ_INT(name, b.bad_order, 0);
+        FXR_CHECK_EQ_INT(name, b.bytes, (size_t)320 * 240 * 2);
+        snprintf(name, sizeof name, "band height %d, per-band vertices", heights[k]);
+        FXR_CHECK_EQ_INT(name, render_bands(&ts.scene, heights[k], ts.sph.mesh.nverts, &b, NULL), FXR_OK);
+        FXR_CHECK_EQ_INT(name, b.crc, full.crc);
+    }
+}
+
+FXR_TEST(render_rejects_bad_targets)
+{
+    static test_scene ts;
+    build_scene(&ts, 64, 48);
+    band_sink b;
+    FXR_CHECK_EQ_INT("scratch too small", render_bands(&ts.scene, 16, 10, &b, NULL), FXR_ERR_SCRATCH);
+    fxr_target t;
+    memset(&t, 0, sizeof t);
+    FXR_CHECK_EQ_INT("no colour buffer", fxr_render(&ts.scene, &t, NULL), FXR_ERR_ARG);
+    ts.obj[0].shading = FXR_SHADING_GOURAUD;
+    ts.sph.mesh.normals = NULL;
+    FXR_CHECK_EQ_INT("smooth shading without normals", render_bands(&ts.scene, 16, 2000, &b, NULL), FXR_ERR_ARG);
+}
+
+/* Random model matrices (huge scales, translations through and behind the
+   eye, mirrored) and random band sizes: no write outside the band buffers
+   (canaries; ASan for the heap), and no sanitizer report. */
+FXR_TEST(render_random_scenes_stay_in_bounds)
+{
+    static test_scene ts;
+    uint64_t seed = 2024;
+    enum { W = 97, PAD = 256 };
+    int canary = 0;
+    for (int it = 0; it < 300; it++) {
+        build_scene(&ts, W, 61);
+        for (int o = 0; o < 4; o++) {
+            double sc = pow(10, fxr_rand_range(&seed, -3, 3.5));
+            fxr_mat4 S, T, R, tmp;
+            fxr_mat4_scale(&S, Q(sc * (fxr_rand_unit(&seed) < 0.2 ? -1 : 1)), Q(sc), Q(sc * fxr_rand_range(&seed, 0.01, 2)));
+            fxr_vec3 ax = { Q(fxr_rand_range(&seed, -1, 1)), Q(fxr_rand_range(&seed, -1, 1)), Q(fxr_rand_range(&seed, -1, 1)) };
+            fxr_mat4_rotate(&R, (fxr_angle)(fxr_rand_u64(&seed) & 0xFFFF), &ax);
+            fxr_mat4_translate(&T, Q(fxr_rand_range(&seed, -30, 30)), Q(fxr_rand_range(&seed, -30, 30)), Q(fxr_rand_range(&seed, -30, 30)));
+            fxr_mat4_mul(&tmp, &R, &S);
+            fxr_mat4_mul(&ts.obj[o].model, &T, &tmp);
+            ts.obj[o].mode = (uint8_t)(fxr_rand_u64(&seed) % 3);
+        }
+        int rows = 1 + (int)(fxr_rand_u64(&seed) % 61);
+        uint8_t *cmem = malloc((size_t)W * rows * 2 + 2 * PAD);
+        uint8_t *dmem = malloc((size_t)W * rows * 2 + 2 * PAD);
+        memset(cmem, 0x5A, (size_t)W * rows * 2 + 2 * PAD);
+        memset(dmem, 0x5A, (size_t)W * rows * 2 + 2 * PAD);
+        uint32_t sb = fxr_render_scratch_size(ts.sph.mesh.nverts);
+        void *scratch = malloc(sb);
+        fxr_target t;
+        memset(&t, 0, sizeof t);
+        t.band.color = cmem + PAD; t.band.depth = (uint16_t *)(void *)(dmem + PAD);
+        t.band.width = W; t.band.height = rows; t.band.stride = W * 2; t.band.format = FXR_FMT_RGB565;
+        t.scratch = scratch; t.scratch_bytes = sb;
+        FXR_CHECK_EQ_INT("random scene renders", fxr_render(&ts.scene, &t, NULL), FXR_OK);
+        for (int i = 0; i < PAD; i++) {
+            size_t e = PAD + (size_t)W * rows * 2 + (size_t)i;
+            if (cmem[i] != 0x5A || dmem[i] != 0x5A || cmem[e] != 0x5A || dmem[e] != 0x5A)
+                canary++;
+        }
+        free(cmem); free(dmem); free(scratch);
+    }
+    FXR_CHECK_EQ_INT("canary bytes overwritten around the band buffers", canary, 0);
+}

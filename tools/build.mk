@@ -1,0 +1,10 @@
+# fxr-bake: scene file -> C source + pruned config for firmware (tools/fxr-bake.c).
+# Built from the hosted scene loader and the core bridge (ports/hosted).
+BAKE_SRC := tools/fxr-bake.c ports/hosted/scene.c ports/hosted/shapes_host.c ports/hosted/core_bridge.c \
+            $(wildcard ports/hosted/ply_file.c ports/hosted/mesh_host.c)
+BAKE_OBJ := $(BAKE_SRC:%.c=$(BUILD)/hostport/%.o)
+
+$(BUILD)/fxr-bake: $(BAKE_OBJ) $(LIBFXR)
+	$(CC) -o $@ $(BAKE_OBJ) $(LIBFXR) -lm
+
+ALL_TARGETS += $(BUILD)/fxr-bake
