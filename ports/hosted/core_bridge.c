@@ -135,26 +135,19 @@ static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *h
     b->fnrm[oi] = calloc(ntris ? ntris : 1, sizeof(fxr_vec3q14));
     if (smooth)
         b->nrm[oi] = calloc(nverts ? nverts : 1, sizeof(fxr_vec3q14));
-    double (*acc)[3] = vertex_normals && !hm->normal ? calloc(hm->nverts ? hm->nverts : 1, sizeof *acc) : NULL;
-    if (!b->pos[oi] || !b->idx[oi] || !b->fnrm[oi] || (smooth && !b->nrm[oi]) || (vertex_normals && !hm->normal && !acc)) {
-        free(acc);
+    if (!b->pos[oi] || !b->idx[oi] || !b->fnrm[oi] || (smooth && !b->nrm[oi]))
         return fail(err, errlen, "%s:%d: out of memory", path, ho->line);
-    }
     if (!unshare) {
         for (uint32_t v = 0; v < hm->nverts; v++)
-            if (!vec3(&b->pos[oi][v], hm->pos[v])) {
-                free(acc);
+            if (!vec3(&b->pos[oi][v], hm->pos[v]))
                 return fail(err, errlen, "%s:%d: vertex %u outside the Q16.16 range", path, ho->line, v);
-            }
     }
     uint32_t t = 0;
     for (uint32_t f = 0; f < hm->nfaces; f++) {
         uint32_t tri[64][3];
         uint32_t n = face_tris(hm, f, tri, 64);
-        if (hm->face_start[f + 1] - hm->face_start[f] > 66) {
-            free(acc);
+        if (hm->face_start[f + 1] - hm->face_start[f] > 66)
             return fail(err, errlen, "%s:%d: face %u has more than 66 vertices", path, ho->line, f);
-        }
         double fn[3];
         face_normal(hm, f, ho->normals == HS_NORMALS_NEWELL, fn);
         for (uint32_t k = 0; k < n; k++, t++) {
@@ -163,10 +156,8 @@ static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *h
                 uint32_t src = tri[k][c];
                 if (unshare) {
                     uint32_t dst = 3 * t + (uint32_t)c;
-                    if (!vec3(&b->pos[oi][dst], hm->pos[src])) {
-                        free(acc);
+                    if (!vec3(&b->pos[oi][dst], hm->pos[src]))
                         return fail(err, errlen, "%s:%d: vertex %u outside the Q16.16 range", path, ho->line, src);
-                    }
                     b->idx[oi][3 * t + c] = (fxr_index)dst;
                     b->nrm[oi][dst].x = b->fnrm[oi][t].x;
                     b->nrm[oi][dst].y = b->fnrm[oi][t].y;
@@ -175,25 +166,16 @@ static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *h
                     b->idx[oi][3 * t + c] = (fxr_index)src;
                 }
             }
-            if (acc) {
-                /* area-weighted: the unnormalised cross product of each triangle */
-                const double *p0 = hm->pos[tri[k][0]], *p1 = hm->pos[tri[k][1]], *p2 = hm->pos[tri[k][2]];
-                double a[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
-                double bb[3] = { p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
-                double cr[3] = { a[1] * bb[2] - a[2] * bb[1], a[2] * bb[0] - a[0] * bb[2], a[0] * bb[1] - a[1] * bb[0] };
-                for (int c = 0; c < 3; c++)
-                    for (int d = 0; d < 3; d++)
-                        acc[tri[k][c]][d] += cr[d];
-            }
         }
     }
-    if (vertex_normals) {
-        for (uint32_t v = 0; v < hm->nverts; v++) {
-            const double *n = hm->normal ? hm->normal[v] : acc[v];
-            unit14(&b->nrm[oi][v], n[0], n[1], n[2]);
-        }
+    if (vertex_normals && hm->normal) {
+        for (uint32_t v = 0; v < hm->nverts; v++)
+            unit14(&b->nrm[oi][v], hm->normal[v][0], hm->normal[v][1], hm->normal[v][2]);
+    } else if (vertex_normals) {
+        /* the core's averaging: unit face normals of the triangles summed */
+        if (fxr_normals_vertex(b->nrm[oi], b->pos[oi], nverts, b->idx[oi], t) < 0)
+            return fail(err, errlen, "%s:%d: vertex normals: bad mesh indices", path, ho->line);
     }
-    free(acc);
     m->positions = b->pos[oi];
     m->normals = smooth ? b->nrm[oi] : NULL;
     m->indices = b->idx[oi];
