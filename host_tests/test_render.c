@@ -144,7 +144,7 @@ static int render_bands(const fxr_scene *sc, int rows, uint32_t scratch_verts, b
     uint16_t *color = malloc((size_t)w * (size_t)rows * 2);
     uint16_t *depth = malloc((size_t)w * (size_t)rows * 2);
     uint32_t sb = fxr_render_scratch_size(scratch_verts);
-    void *scratch = malloc(sb);
+    void *scratch = sb ? malloc(sb) : NULL;
     fxr_target t;
     memset(&t, 0, sizeof t);
     t.band.color = color; t.band.depth = depth; t.band.width = w; t.band.height = rows;
@@ -178,6 +178,13 @@ FXR_TEST(render_bands_identical_to_full_frame)
         snprintf(name, sizeof name, "band height %d, per-band vertices", heights[k]);
         FXR_CHECK_EQ_INT(name, render_bands(&ts.scene, heights[k], ts.sph.mesh.nverts, &b, NULL), FXR_OK);
         FXR_CHECK_EQ_INT(name, b.crc, full.crc);
+        /* direct-mapped vertex caches of 0, 5, 64 and 300 vertices */
+        const uint32_t caches[] = { 0, 5, 64, 300 };
+        for (size_t c = 0; c < 4; c++) {
+            snprintf(name, sizeof name, "band height %d, vertex cache of %u", heights[k], caches[c]);
+            FXR_CHECK_EQ_INT(name, render_bands(&ts.scene, heights[k], caches[c], &b, NULL), FXR_OK);
+            FXR_CHECK_EQ_INT(name, b.crc, full.crc);
+        }
     }
 }
 
@@ -186,7 +193,6 @@ FXR_TEST(render_rejects_bad_targets)
     static test_scene ts;
     build_scene(&ts, 64, 48);
     band_sink b;
-    FXR_CHECK_EQ_INT("scratch too small", render_bands(&ts.scene, 16, 10, &b, NULL), FXR_ERR_SCRATCH);
     fxr_target t;
     memset(&t, 0, sizeof t);
     FXR_CHECK_EQ_INT("no colour buffer", fxr_render(&ts.scene, &t, NULL), FXR_ERR_ARG);

@@ -13,6 +13,7 @@ typedef struct {
     uint8_t exact;          /* outcode against the view volume */
     uint8_t guard;          /* outcode against the guard band: 0 = projectable */
     int32_t vary[FXR_MAX_VARYINGS];
+    uint32_t tag;           /* vertex index held (direct-mapped cache mode) */
 } vcache;
 
 uint32_t fxr_render_scratch_size(uint32_t max_verts)
@@ -74,15 +75,16 @@ static void eye_normal(fxr_vec3q14 *out, const obj_xform *x, const fxr_vec3q14 *
     fxr_vec3_normalize_q14(out, &b);
 }
 
-static void process_vertices(vcache *vc, const fxr_scene *s, const fxr_object *o, const obj_xform *x,
-                             const fxr_viewport *vp)
+/* Transform, outcode, project and light vertex i of the object into c. */
+static void process_vertex(vcache *c, uint32_t i, const fxr_scene *s, const fxr_object *o, const obj_xform *x,
+                           const fxr_viewport *vp)
 {
     const fxr_mesh *m = o->mesh;
     int gouraud = FXR_ENABLE_GOURAUD && o->shading == FXR_SHADING_GOURAUD;
     int phong = FXR_ENABLE_PERPIXEL && o->shading == FXR_SHADING_PHONG;
-    for (uint32_t i = 0; i < m->nverts; i++) {
-        vcache *c = &vc[i];
+    {
         fxr_vec4 e;
+        c->tag = i;
         fxr_mat4_mul_point(&e, &x->mv, &m->positions[i]);
         c->eye.x = e.x; c->eye.y = e.y; c->eye.z = e.z;
         fxr_projection_apply(&c->clip, &s->proj, &c->eye);
@@ -103,6 +105,66 @@ static void process_vertices(vcache *vc, const fxr_scene *s, const fxr_object *o
             }
         }
     }
+}
+
+static void process_vertices(vcache *vc, const fxr_scene *s, const fxr_object *o, const obj_xform *x,
+                             const fxr_viewport *vp)
+{
+    for (uint32_t i = 0; i < o->mesh->nverts; i++)
+        process_vertex(&vc[i], i, s, o, x, vp);
+}
+
+/* Where an object's processed vertices come from.  full: vc holds every
+   vertex (index = slot).  Otherwise vc is a direct-mapped cache of `mask +
+   1` slots (a power of two, possibly 1) filled on demand: any scratch size
+   works, a larger one repeats less vertex work. */
+typedef struct {
+    vcache *vc;
+    uint32_t mask;
+    int full;
+    const fxr_scene *s;
+    const fxr_object *o;
+    const obj_xform *x;
+    const fxr_viewport *vp;
+    vcache tmp[2];          /* for triangle vertices whose slots collide */
+    vcache own[4];          /* the cache when the caller's scratch is smaller */
+} vsource;
+
+/* Sets up the vertex source of object o for one band (or the frame). */
+static void vsource_init(vsource *src, vcache *scratch, uint32_t entries, int full,
+                         const fxr_scene *s, const fxr_object *o, const obj_xform *x, const fxr_viewport *vp)
+{
+    src->s = s; src->o = o; src->x = x; src->vp = vp;
+    src->full = full;
+    src->vc = scratch;
+    if (full)
+        return;
+    if (entries < 4) {
+        src->vc = src->own;
+        entries = 4;
+    }
+    uint32_t cap = 1;
+    while (cap <= entries / 2)
+        cap *= 2;
+    src->mask = cap - 1;
+    for (uint32_t k = 0; k < cap; k++)
+        src->vc[k].tag = 0xFFFFFFFFu;       /* no vertex index reaches this */
+}
+
+static const vcache *fetch(vsource *src, uint32_t i, const vcache *a, const vcache *b, int k)
+{
+    if (src->full)
+        return &src->vc[i];
+    vcache *c = &src->vc[i & src->mask];
+    if ((c == a && a->tag != i) || (c == b && b->tag != i)) {
+        /* the slot holds another vertex of this same triangle: keep it */
+        c = &src->tmp[k];
+        process_vertex(c, i, src->s, src->o, src->x, src->vp);
+        return c;
+    }
+    if (c->tag != i)
+        process_vertex(c, i, src->s, src->o, src->x, src->vp);
+    return c;
 }
 
 typedef struct {
@@ -160,7 +222,7 @@ static int culled(const fxr_scene *s, int64_t area2)
 }
 
 static void flat_colour(int32_t *vary, const fxr_scene *s, const fxr_object *o, const obj_xform *x,
-                        const vcache *vc, const fxr_index *idx, uint32_t t)
+                        const vcache *c0, const vcache *c1, const vcache *c2, uint32_t t)
 {
     const fxr_mesh *m = o->mesh;
     fxr_vec3q14 n;
@@ -170,17 +232,17 @@ static void flat_colour(int32_t *vary, const fxr_scene *s, const fxr_object *o, 
     } else {
         /* cross product in eye space: no model normal matrix needed */
         fxr_vec3 e1, e2, cr;
-        fxr_vec3_sub(&e1, &vc[idx[1]].eye, &vc[idx[0]].eye);
-        fxr_vec3_sub(&e2, &vc[idx[2]].eye, &vc[idx[0]].eye);
+        fxr_vec3_sub(&e1, &c1->eye, &c0->eye);
+        fxr_vec3_sub(&e2, &c2->eye, &c0->eye);
         fxr_vec3_cross(&cr, &e1, &e2);
         fxr_vec3_normalize_q14(&n, &cr);
     }
     /* GL's flat shading takes the provoking (last) vertex's lit colour */
-    fxr_shade(s->lighting, o->material, &vc[idx[2]].eye, &n, &col);
+    fxr_shade(s->lighting, o->material, &c2->eye, &n, &col);
     set_rgb_vary(vary, &col);
 }
 
-static void draw_object_band(draw_ctx *d, const vcache *vc, const obj_xform *x, const fxr_viewport *vp)
+static void draw_object_band(draw_ctx *d, vsource *src, const obj_xform *x, const fxr_viewport *vp)
 {
     const fxr_object *o = d->o;
     const fxr_mesh *m = o->mesh;
@@ -189,13 +251,15 @@ static void draw_object_band(draw_ctx *d, const vcache *vc, const obj_xform *x, 
     int nv = d->nvary;
     for (uint32_t t = 0; t < m->ntris; t++) {
         const fxr_index *idx = &m->indices[3 * t];
-        const vcache *c0 = &vc[idx[0]], *c1 = &vc[idx[1]], *c2 = &vc[idx[2]];
+        const vcache *c0 = fetch(src, idx[0], NULL, NULL, 0);
+        const vcache *c1 = fetch(src, idx[1], c0, NULL, 0);
+        const vcache *c2 = fetch(src, idx[2], c0, c1, 1);
         if (c0->exact & c1->exact & c2->exact)
             continue;                                  /* trivially outside */
         int32_t fv[FXR_MAX_VARYINGS];
         const int32_t *v0 = c0->vary, *v1 = c1->vary, *v2 = c2->vary;
         if (flat) {
-            flat_colour(fv, s, o, x, vc, idx, t);
+            flat_colour(fv, s, o, x, c0, c1, c2, t);
             v0 = v1 = v2 = fv;
         }
         if ((c0->guard | c1->guard | c2->guard) == 0) {
@@ -244,6 +308,25 @@ static void draw_object_band(draw_ctx *d, const vcache *vc, const obj_xform *x, 
     }
 }
 
+/* False when no triangle of the object can touch the band: every vertex is
+   projectable (inside the guard band) and all lie above or all below it.
+   Clipped geometry stays inside the hull of its vertices, so this is exact
+   for the projectable case; any unprojectable vertex keeps the object. */
+static int object_in_band(const vcache *vc, uint32_t n, const fxr_framebuffer *fb)
+{
+    int32_t top = fb->y0 * FXR_SUBPIXEL_ONE, bot = (fb->y0 + fb->height) * FXR_SUBPIXEL_ONE;
+    int above = 1, below = 1;
+    for (uint32_t i = 0; i < n; i++) {
+        if (vc[i].guard)
+            return 1;
+        if (vc[i].win.y >= top) above = 0;
+        if (vc[i].win.y <= bot) below = 0;
+        if (!above && !below)
+            return 1;
+    }
+    return n == 0 ? 0 : !(above || below);
+}
+
 static int check_scene(const fxr_scene *s, const fxr_target *t, uint32_t *max_verts, uint32_t *sum_verts)
 {
     const fxr_framebuffer *fb = &t->band;
@@ -280,7 +363,7 @@ static int check_scene(const fxr_scene *s, const fxr_target *t, uint32_t *max_ve
             *max_verts = o->mesh->nverts;
         *sum_verts += o->mesh->nverts;
     }
-    if (t->scratch_bytes < fxr_render_scratch_size(*max_verts) || (*max_verts && !t->scratch))
+    if (t->scratch_bytes && !t->scratch)
         return FXR_ERR_SCRATCH;
     return FXR_OK;
 }
@@ -302,10 +385,13 @@ int fxr_render(const fxr_scene *s, fxr_target *t, fxr_stats *stats)
     fxr_viewport vp;
     vp.x = 0; vp.y = 0; vp.width = s->width; vp.height = s->height;
     vcache *vc = (vcache *)t->scratch;
-    /* Enough scratch for every object's vertices: transform and light once
-       per frame.  Otherwise once per band and object (RAM for time). */
-    int cached = t->scratch_bytes >= fxr_render_scratch_size(sum_verts);
-    if (cached) {
+    uint32_t entries = t->scratch ? t->scratch_bytes / (uint32_t)sizeof(vcache) : 0;
+    /* Scratch for every object's vertices: transform and light once per
+       frame, and skip an object in the bands its vertices cannot reach.
+       Else per band: all of an object's vertices when they fit, or a
+       direct-mapped cache of what fits (RAM traded for time). */
+    int frame_cached = entries >= sum_verts;
+    if (frame_cached) {
         uint32_t base = 0;
         for (uint32_t i = 0; i < s->nobjects; i++) {
             obj_xform x;
@@ -326,10 +412,18 @@ int fxr_render(const fxr_scene *s, fxr_target *t, fxr_stats *stats)
         for (uint32_t i = 0; i < s->nobjects; i++) {
             const fxr_object *o = &s->objects[i];
             obj_xform x;
+            vsource src;
             object_xform(&x, s, o);
-            vcache *ov = cached ? vc + base : vc;
-            if (!cached)
-                process_vertices(ov, s, o, &x, &vp);
+            if (frame_cached) {
+                vsource_init(&src, vc + base, 0, 1, s, o, &x, &vp);
+                if (!object_in_band(vc + base, o->mesh->nverts, &fb))
+                    { base += o->mesh->nverts; continue; }
+            } else if (entries >= o->mesh->nverts) {
+                process_vertices(vc, s, o, &x, &vp);
+                vsource_init(&src, vc, 0, 1, s, o, &x, &vp);
+            } else {
+                vsource_init(&src, vc, entries, 0, s, o, &x, &vp);
+            }
             base += o->mesh->nverts;
             draw_ctx d;
             phong_ctx pc;
@@ -346,7 +440,7 @@ int fxr_render(const fxr_scene *s, fxr_target *t, fxr_stats *stats)
             d.st.nvary = d.nvary;
             d.st.frag = perpixel ? phong_frag : (fxr_frag_fn)0;
             d.st.frag_user = &pc;
-            draw_object_band(&d, ov, &x, &vp);
+            draw_object_band(&d, &src, &x, &vp);
         }
         if (t->band_ready)
             t->band_ready(t->user, fb.y0, fb.height, &fb);

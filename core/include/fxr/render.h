@@ -87,11 +87,17 @@ typedef struct {
     uint32_t scratch_bytes;
 } fxr_target;
 
-/* Bytes of vertex scratch needed for meshes of up to max_verts vertices. */
+/* Bytes of vertex scratch that hold max_verts processed vertices.  Any
+   scratch size works (even none): with room for every vertex of every
+   object, vertices are transformed and lit once per frame; with room for
+   the largest object, once per band; with less, the scratch is a
+   direct-mapped vertex cache (fewer bytes, more repeated vertex work).  The
+   pixels are the same in every case. */
 uint32_t fxr_render_scratch_size(uint32_t max_verts);
 
 /* Renders the scene.  Returns 0, or a negative FXR_ERR_* when the target is
-   unusable (no buffers, scratch too small, band wider than the frame). */
+   unusable (no buffers, band not as wide as the frame, scratch_bytes without
+   scratch) or the scene needs a feature compiled out (FXR_ERR_FORMAT). */
 int fxr_render(const fxr_scene *s, fxr_target *t, fxr_stats *stats);
 
 enum { FXR_OK = 0, FXR_ERR_ARG = -1, FXR_ERR_SCRATCH = -2, FXR_ERR_FORMAT = -3 };
