@@ -66,10 +66,27 @@ void fxr_fb_get(const fxr_framebuffer *fb, int32_t x, int32_t row, uint8_t rgb[3
 
 void fxr_fb_clear(const fxr_framebuffer *fb, const uint8_t rgb[3], uint16_t depth)
 {
+    int bpp = fxr_format_bpp(fb->format);
+    if (bpp == 0 || fb->width <= 0)
+        return;
+#if FXR_DITHER
+    int dither = fb->format == FXR_FMT_RGB565 || fb->format == FXR_FMT_RGB565_BE;
+#else
+    int dither = 0;
+#endif
     for (int32_t row = 0; row < fb->height; row++) {
         uint8_t *p = (uint8_t *)fb->color + (size_t)row * (size_t)fb->stride;
-        for (int32_t x = 0; x < fb->width; x++)
-            fxr_pack_px(fb->format, p, x, row + fb->y0, rgb[0], rgb[1], rgb[2]);
+        if (dither || row == 0) {
+            /* pack the pixel (once: a dithered 565 clear differs per row) */
+            for (int32_t x = 0; x < fb->width; x++)
+                fxr_pack_px(fb->format, p, x, row + fb->y0, rgb[0], rgb[1], rgb[2]);
+        } else {
+            /* copy row 0: byte-exact and no per-pixel packing */
+            const uint8_t *src = (const uint8_t *)fb->color;
+            size_t nbytes = (size_t)fb->width * (size_t)bpp;
+            for (size_t k = 0; k < nbytes; k++)
+                p[k] = src[k];
+        }
         if (fb->depth) {
             uint16_t *d = fb->depth + (size_t)row * (size_t)fb->width;
             for (int32_t x = 0; x < fb->width; x++)

@@ -162,16 +162,47 @@ static inline int depth_pass(int func, uint32_t z, uint32_t d)
     return func == FXR_DEPTH_LEQUAL ? z <= d : z < d;
 }
 
-/* One span: n pixels from pixel i of band row `row`, Gouraud colour. */
-static uint32_t span(const fxr_framebuffer *fb, const fxr_raster_state *st, int32_t row, int32_t fy,
-                     int32_t i, int32_t n, int64_t z, int64_t gz, const int32_t *v, const int32_t *gv)
+/* Gouraud colours travel through the planes in the framebuffer's own
+   channel scale, Q.16 with the rounding half pre-added, so a span stores a
+   pixel with shifts and masks only:
+     RGB565(_BE)  r, b in 0..31, g in 0..63  (one rounding: round(c 31/255))
+     L8           luma (Rec. 601 weights 77/150/29 of 256) in channel 0
+     RGB888/XRGB  8-bit channels
+   chan_to_rgb8 maps a stored channel value back to 8 bits for the generic
+   path; fxr_pack_px of that gives the same pixel. */
+static void to_channels(int fmt, const int32_t *v, int64_t *c)
+{
+    int64_t r = v[0], g = v[1], b = v[2];   /* Q8.16 */
+    if (fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE) {
+        c[0] = r * 31 / 255; c[1] = g * 63 / 255; c[2] = b * 31 / 255;
+    } else if (fmt == FXR_FMT_L8) {
+        c[0] = (r * 77 + g * 150 + b * 29) / 256; c[1] = c[2] = 0;
+    } else {
+        c[0] = r; c[1] = g; c[2] = b;
+    }
+}
+
+static void chan_to_rgb8(int fmt, uint32_t r, uint32_t g, uint32_t b, int32_t *o)
+{
+    r >>= 16; g >>= 16; b >>= 16;
+    if (fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE) {
+        r = r > 31 ? 31 : r; g = g > 63 ? 63 : g; b = b > 31 ? 31 : b;
+        o[0] = (int32_t)((r << 3) | (r >> 2)); o[1] = (int32_t)((g << 2) | (g >> 4)); o[2] = (int32_t)((b << 3) | (b >> 2));
+    } else if (fmt == FXR_FMT_L8) {
+        r = r > 255 ? 255 : r;
+        o[0] = o[1] = o[2] = (int32_t)r;
+    } else {
+        o[0] = (int32_t)(r > 255 ? 255 : r); o[1] = (int32_t)(g > 255 ? 255 : g); o[2] = (int32_t)(b > 255 ? 255 : b);
+    }
+}
+
+/* The general span: depth that needs clamping, per-pixel shading, dither. */
+static uint32_t span_general(const fxr_framebuffer *fb, const fxr_raster_state *st, int32_t row, int32_t fy,
+                             int32_t i, int32_t n, int64_t z, int64_t gz, int clampz,
+                             const int32_t *v, const int32_t *gv)
 {
     uint8_t *cp = (uint8_t *)fb->color + (size_t)row * (size_t)fb->stride;
     uint16_t *dp = fb->depth ? fb->depth + (size_t)row * (size_t)fb->width : NULL;
-    int64_t zlast = z + gz * (n - 1);
-    /* the fast path steps depth in 32 bits: only when every value of the
-       span is inside the depth range (then no clamp is needed either) */
-    int clampz = z < 0 || z > FXR_Z14_FAR || zlast < 0 || zlast > FXR_Z14_FAR;
     /* steps wrap harmlessly in unsigned arithmetic after the last pixel */
     uint32_t gz32 = clampz ? 0u : (uint32_t)(int32_t)gz;
     uint32_t zz = (uint32_t)(int32_t)z;
@@ -180,7 +211,6 @@ static uint32_t span(const fxr_framebuffer *fb, const fxr_raster_state *st, int3
     int test = FXR_ENABLE_DEPTH && st->depth_test && dp, write = st->depth_write, func = st->depth_func;
     /* varyings step in unsigned arithmetic: inside the triangle they are in
        range; the step after the last pixel may wrap, harmlessly */
-    uint32_t r = (uint32_t)v[0], g = (uint32_t)v[1], b = (uint32_t)v[2];
     uint32_t vv[FXR_MAX_VARYINGS];
     int32_t fv[FXR_MAX_VARYINGS];
     for (int k = 0; k < st->nvary; k++)
@@ -197,27 +227,186 @@ static uint32_t span(const fxr_framebuffer *fb, const fxr_raster_state *st, int3
         if (!test || depth_pass(func, d16, dp[x])) {
             if (test && write)
                 dp[x] = (uint16_t)d16;
+            int32_t c[3];
             if (st->frag) {
-                int32_t fr, fg, fbb;
                 for (int k = 0; k < st->nvary; k++)
                     fv[k] = (int32_t)vv[k];
-                st->frag(st->frag_user, fv, &fr, &fg, &fbb);
-                fxr_pack_px(fmt, cp, x, fy, fr, fg, fbb);
+                st->frag(st->frag_user, fv, &c[0], &c[1], &c[2]);
             } else {
-                fxr_pack_px(fmt, cp, x, fy, (int32_t)((r + 32768u) >> 16), (int32_t)((g + 32768u) >> 16),
-                            (int32_t)((b + 32768u) >> 16));
+                chan_to_rgb8(fmt, vv[0], vv[1], vv[2], c);
             }
+            fxr_pack_px(fmt, cp, x, fy, c[0], c[1], c[2]);
             drawn++;
         }
-        if (st->frag) {
-            for (int k = 0; k < st->nvary; k++)
-                vv[k] += (uint32_t)gv[k];
-        } else {
-            r += (uint32_t)gv[0]; g += (uint32_t)gv[1]; b += (uint32_t)gv[2];
-        }
+        for (int k = 0; k < st->nvary; k++)
+            vv[k] += (uint32_t)gv[k];
     }
     return drawn;
 }
+
+/* The fast Gouraud span: depth in range, colours in channel scale.  Per
+   pixel: depth load, compare, store, three colour steps, pack, store. */
+#define FXR_SPAN_LOOP(PTR_T, PTR_INIT, STORE)                                        \
+    do {                                                                             \
+        PTR_T px = PTR_INIT;                                                         \
+        if (test) {                                                                  \
+            const uint16_t *dend = dp + n;                                           \
+            for (; dp < dend; dp++, px += PX_STEP) {                                 \
+                int32_t d = (int32_t)zz >> 14;                                       \
+                if (d < (int32_t)*dp) {                                              \
+                    *dp = (uint16_t)(d + leq);                                       \
+                    STORE;                                                           \
+                    drawn++;                                                         \
+                }                                                                    \
+                zz += gz; r += gr; g += gg; b += gb;                                 \
+            }                                                                        \
+        } else {                                                                     \
+            for (int32_t k = 0; k < n; k++, px += PX_STEP) {                         \
+                STORE;                                                               \
+                r += gr; g += gg; b += gb;                                           \
+            }                                                                        \
+            drawn += (uint32_t)n;                                                    \
+        }                                                                            \
+    } while (0)
+
+/* Kept out of line: its loop then has the registers to itself. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static uint32_t span_fast(const fxr_framebuffer *fb, const fxr_raster_state *st, int32_t row,
+                          int32_t i, int32_t n, int64_t z, int64_t gz64, const int32_t *v, const int32_t *gv)
+{
+    uint8_t *cp = (uint8_t *)fb->color + (size_t)row * (size_t)fb->stride;
+    uint16_t *dp = fb->depth ? fb->depth + (size_t)row * (size_t)fb->width + i : NULL;
+    int test = FXR_ENABLE_DEPTH && st->depth_test && dp;
+    /* LEQUAL is LESS on d - 1: pre-subtract one depth unit, compare
+       signed (d - 1 = -1 at the near plane passes), add it back on store;
+       rounding half pre-added */
+    int32_t leq = st->depth_func == FXR_DEPTH_LEQUAL;
+    uint32_t zz = (uint32_t)(int32_t)z + (1u << 13) - (uint32_t)leq * (1u << 14);
+    uint32_t gz = (uint32_t)(int32_t)gz64;
+    uint32_t r = (uint32_t)v[0], g = (uint32_t)v[1], b = (uint32_t)v[2];
+    uint32_t gr = (uint32_t)gv[0], gg = (uint32_t)gv[1], gb = (uint32_t)gv[2];
+    uint32_t drawn = 0;
+    switch (fb->format) {
+#if FXR_FORMATS & (1 << FXR_FMT_RGB565)
+    case FXR_FMT_RGB565:
+#define PX_STEP 1
+        FXR_SPAN_LOOP(uint16_t *, (uint16_t *)(void *)cp + i,
+                      *px = (uint16_t)(((r >> 5) & 0xF800u) | ((g >> 11) & 0x07E0u) | (b >> 16)));
+#undef PX_STEP
+        break;
+#endif
+#if FXR_FORMATS & (1 << FXR_FMT_RGB565_BE)
+    case FXR_FMT_RGB565_BE:
+#define PX_STEP 2
+        FXR_SPAN_LOOP(uint8_t *, cp + 2 * i,
+                      { uint32_t p565 = ((r >> 5) & 0xF800u) | ((g >> 11) & 0x07E0u) | (b >> 16);
+                        px[0] = (uint8_t)(p565 >> 8); px[1] = (uint8_t)p565; });
+#undef PX_STEP
+        break;
+#endif
+#if FXR_FORMATS & (1 << FXR_FMT_RGB888)
+    case FXR_FMT_RGB888:
+#define PX_STEP 3
+        FXR_SPAN_LOOP(uint8_t *, cp + 3 * i,
+                      { px[0] = (uint8_t)(r >> 16); px[1] = (uint8_t)(g >> 16); px[2] = (uint8_t)(b >> 16); });
+#undef PX_STEP
+        break;
+#endif
+#if FXR_FORMATS & (1 << FXR_FMT_XRGB8888)
+    case FXR_FMT_XRGB8888:
+#define PX_STEP 1
+        FXR_SPAN_LOOP(uint32_t *, (uint32_t *)(void *)cp + i,
+                      *px = ((r >> 16) << 16) | ((g >> 16) << 8) | (b >> 16));
+#undef PX_STEP
+        break;
+#endif
+#if FXR_FORMATS & (1 << FXR_FMT_L8)
+    case FXR_FMT_L8:
+#define PX_STEP 1
+        FXR_SPAN_LOOP(uint8_t *, cp + i, *px = (uint8_t)(r >> 16));
+#undef PX_STEP
+        break;
+#endif
+    default:
+        break;
+    }
+    return drawn;
+}
+
+/* One span of n pixels from pixel i of band row `row` (frame row fy). */
+static uint32_t span(const fxr_framebuffer *fb, const fxr_raster_state *st, int32_t row, int32_t fy,
+                     int32_t i, int32_t n, int64_t z, int64_t gz, const int32_t *v, const int32_t *gv)
+{
+    int64_t zlast = z + gz * (n - 1);
+    /* the fast path steps depth in 32 bits: only when every value of the
+       span is inside the depth range (then no clamp is needed either) */
+    int clampz = z < 0 || z > FXR_Z14_FAR || zlast < 0 || zlast > FXR_Z14_FAR;
+    if (!clampz && !st->frag && !FXR_DITHER && (st->depth_write || !st->depth_test))
+        return span_fast(fb, st, row, i, n, z, gz, v, gv);
+    return span_general(fb, st, row, fy, i, n, z, gz, clampz, v, gv);
+}
+
+#if FXR_PERSPECTIVE
+/* Perspective-correct varyings through perspective barycentrics: with
+   q_i = w_min / w_i (Q0.30), the window-linear planes U = l1 q1, V = l2 q2
+   and Q = sum l_i q_i give b1 = U / Q, b2 = V / Q, and every varying is
+   a0 + b1 (a1 - a0) + b2 (a2 - a0): three planes whatever the number of
+   varyings, one reciprocal (table + Newton, no divide) per evaluation. */
+typedef struct {
+    plane pu, pv, pq;
+    int64_t a0[FXR_MAX_VARYINGS], d1[FXR_MAX_VARYINGS], d2[FXR_MAX_VARYINGS];
+    int nv;
+} persp;
+
+/* round(65536 / k), k = 1..16: per-pixel steps of a segment of k pixels */
+static const uint16_t persp_rstep[17] = {
+    0, 65535, 32768, 21845, 16384, 13107, 10923, 9362, 8192, 7282, 6554, 5958, 5461, 5041, 4681, 4369, 4096
+};
+
+static void persp_eval(const persp *P, const fxr_rvert *v0, int32_t i, int32_t j, int32_t *out)
+{
+    int64_t U = plane_at(&P->pu, v0, i, j), V = plane_at(&P->pv, v0, i, j), Q = plane_at(&P->pq, v0, i, j);
+    if (Q < 1) Q = 1;                      /* a centre on an edge: rounding */
+    if (U < 0) U = 0;
+    if (V < 0) V = 0;
+    if (U > Q) U = Q;
+    if (V > Q - U) V = Q - U;
+    /* Q = m 2^e with m in [2^16, 2^17): R = 2^32 / m; b = U 2^30 / Q = (U R) >> (2 + e) */
+    /* Q < 2^31 here (q_i <= 2^30, sum of l_i q_i within rounding) */
+    if (Q > INT32_MAX) Q = INT32_MAX;
+    int e = 15 - fxr_clz32((uint32_t)Q);    /* bit length - 17 */
+    int32_t m = (int32_t)(e >= 0 ? Q >> e : Q << -e);
+    int64_t R = fxr_recip(m);
+    int sh = 2 + e;
+    int64_t b1 = sh >= 0 ? (U * R) >> sh : (U * R) << -sh;
+    int64_t b2 = sh >= 0 ? (V * R) >> sh : (V * R) << -sh;
+    for (int k = 0; k < P->nv; k++)
+        out[k] = fxr_sat64(P->a0[k] + ((b1 * P->d1[k] + b2 * P->d2[k]) >> 30));
+}
+
+static void persp_setup(persp *P, const fxr_rvert *v0, const fxr_rvert *v1, const fxr_rvert *v2,
+                        int64_t area, int64_t lim, const int64_t *a0, const int64_t *a1, const int64_t *a2, int nv)
+{
+    int64_t wmin = v0->w;
+    if (v1->w < wmin) wmin = v1->w;
+    if (v2->w < wmin) wmin = v2->w;
+    if (wmin < 1) wmin = 1;
+    int64_t q0 = fxr_div64_round(wmin << 30, v0->w > 0 ? v0->w : 1);
+    int64_t q1 = fxr_div64_round(wmin << 30, v1->w > 0 ? v1->w : 1);
+    int64_t q2 = fxr_div64_round(wmin << 30, v2->w > 0 ? v2->w : 1);
+    plane_setup(&P->pu, 0, q1, 0, v0, v1, v2, area, lim);
+    plane_setup(&P->pv, 0, 0, q2, v0, v1, v2, area, lim);
+    plane_setup(&P->pq, q0, q1, q2, v0, v1, v2, area, lim);
+    P->nv = nv;
+    for (int k = 0; k < nv; k++) {
+        P->a0[k] = a0[k];
+        P->d1[k] = a1[k] - a0[k];
+        P->d2[k] = a2[k] - a0[k];
+    }
+}
+#endif
 
 uint32_t fxr_raster_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h,
                              const fxr_raster_state *st,
@@ -253,13 +442,50 @@ uint32_t fxr_raster_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t
     int nv = st->nvary;
     int64_t lim = grad_limit(v0, v1, v2);
     plane_setup(&pz, v0->z14, v1->z14, v2->z14, v0, v1, v2, area, lim);
-    for (int k = 0; k < nv; k++)
-        plane_setup(&pv[k], v0->v[k], v1->v[k], v2->v[k], v0, v1, v2, area, lim);
+    /* varying values at the three vertices: as given for per-pixel shading,
+       in the framebuffer's channel scale (rounding half pre-added: the fast
+       span truncates) for Gouraud colours */
+    int64_t a0[FXR_MAX_VARYINGS], a1[FXR_MAX_VARYINGS], a2[FXR_MAX_VARYINGS];
+    if (st->frag) {
+        for (int k = 0; k < nv; k++) {
+            a0[k] = v0->v[k]; a1[k] = v1->v[k]; a2[k] = v2->v[k];
+        }
+    } else {
+        nv = 3;
+        to_channels(fb->format, v0->v, a0);
+        to_channels(fb->format, v1->v, a1);
+        to_channels(fb->format, v2->v, a2);
+        for (int k = 0; k < 3; k++) {
+            a0[k] += 32768; a1[k] += 32768; a2[k] += 32768;
+        }
+    }
+#if FXR_PERSPECTIVE
+    /* equal w (orthographic, or a face parallel to the screen): window-
+       linear is exact, keep the affine path */
+    int32_t wlo = v0->w, whi = v0->w;
+    if (v1->w < wlo) wlo = v1->w;
+    if (v1->w > whi) whi = v1->w;
+    if (v2->w < wlo) wlo = v2->w;
+    if (v2->w > whi) whi = v2->w;
+    /* a triangle whose w varies by less than w_min / 2^FXR_PERSPECTIVE_AFFINE_SHIFT
+       is interpolated affinely: the error is below 2^-(shift+2) of a varying's
+       change across it (0: always correct) */
+    int use_persp = FXR_PERSPECTIVE_AFFINE_SHIFT == 0 ? wlo != whi
+                  : ((int64_t)whi - wlo) << FXR_PERSPECTIVE_AFFINE_SHIFT >= (int64_t)wlo;
+    persp P;
+    if (use_persp)
+        persp_setup(&P, v0, v1, v2, area, lim, a0, a1, a2, nv);
+#else
+    const int use_persp = 0;
+#endif
+    if (!use_persp)
+        for (int k = 0; k < nv; k++)
+            plane_setup(&pv[k], a0[k], a1[k], a2[k], v0, v1, v2, area, lim);
     int64_t zoff = 0;
     if (st->offset_on)
         zoff = fxr_polygon_offset_z14(v0, v1, v2, st->offset_factor, st->offset_units);
     int32_t gv[FXR_MAX_VARYINGS], vv[FXR_MAX_VARYINGS];
-    for (int k = 0; k < nv; k++)
+    for (int k = 0; k < nv && !use_persp; k++)
         gv[k] = fxr_sat64(pv[k].gx);   /* varyings: bounded formats, see raster.h */
 
     edge_walk longe, shorte;
@@ -280,12 +506,33 @@ uint32_t fxr_raster_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t
         int32_t ir = long_left ? shorte.i : longe.i;
         if (il < 0) il = 0;
         if (ir > xmax) ir = xmax;
-        if (il < ir) {
+        if (il < ir && !use_persp) {
             int64_t z = plane_at(&pz, v0, il, j) + zoff;
             for (int k = 0; k < nv; k++)
                 vv[k] = fxr_sat64(plane_at(&pv[k], v0, il, j));
             drawn += span(fb, st, j - fb->y0, j, il, ir - il, z, pz.gx, vv, gv);
         }
+#if FXR_PERSPECTIVE
+        /* segments of FXR_PERSPECTIVE pixels: exact at each start and at the
+           span's last pixel, linear between */
+        for (int32_t x = il; use_persp && x < ir;) {
+            int32_t L = ir - x < FXR_PERSPECTIVE ? ir - x : FXR_PERSPECTIVE;
+            int32_t xt = x + L < ir ? x + L : ir - 1;
+            int32_t steps = xt - x, vt[FXR_MAX_VARYINGS];
+            persp_eval(&P, v0, x, j, vv);
+            if (steps > 0) {
+                persp_eval(&P, v0, xt, j, vt);
+                for (int k = 0; k < nv; k++)
+                    gv[k] = fxr_sat64((((int64_t)vt[k] - vv[k]) * persp_rstep[steps]) >> 16);
+            } else {
+                for (int k = 0; k < nv; k++)
+                    gv[k] = 0;
+            }
+            int64_t z = plane_at(&pz, v0, x, j) + zoff;
+            drawn += span(fb, st, j - fb->y0, j, x, L, z, pz.gx, vv, gv);
+            x += L;
+        }
+#endif
         edge_step(&longe);
         edge_step(&shorte);
     }

@@ -176,9 +176,9 @@ typedef struct {
     int nvary;
 } draw_ctx;
 
-static void to_rvert(fxr_rvert *r, const fxr_window *w, const int32_t *vary, int nvary)
+static void to_rvert(fxr_rvert *r, const fxr_window *w, int32_t cw, const int32_t *vary, int nvary)
 {
-    r->x = w->x; r->y = w->y; r->z14 = w->z14;
+    r->x = w->x; r->y = w->y; r->z14 = w->z14; r->w = cw;
     for (int k = 0; k < nvary; k++)
         r->v[k] = vary[k];
 }
@@ -264,9 +264,9 @@ static void draw_object_band(draw_ctx *d, vsource *src, const obj_xform *x, cons
         }
         if ((c0->guard | c1->guard | c2->guard) == 0) {
             fxr_rvert a, b, c;
-            to_rvert(&a, &c0->win, v0, nv);
-            to_rvert(&b, &c1->win, v1, nv);
-            to_rvert(&c, &c2->win, v2, nv);
+            to_rvert(&a, &c0->win, c0->clip.w, v0, nv);
+            to_rvert(&b, &c1->win, c1->clip.w, v1, nv);
+            to_rvert(&c, &c2->win, c2->clip.w, v2, nv);
             if (culled(s, fxr_tri_area2(&a, &b, &c))) {
                 d->stats->triangles_culled++;
                 continue;
@@ -292,7 +292,7 @@ static void draw_object_band(draw_ctx *d, vsource *src, const obj_xform *x, cons
         for (int k = 0; k < n && ok; k++) {
             fxr_window w;
             ok = fxr_project(&w, &out[k].pos, vp);
-            to_rvert(&rv[k], &w, out[k].attr, nv);
+            to_rvert(&rv[k], &w, out[k].pos.w, out[k].attr, nv);
         }
         if (!ok)
             continue;

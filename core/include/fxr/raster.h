@@ -28,13 +28,14 @@
 #ifndef FXR_ENABLE_DEPTH
 #define FXR_ENABLE_DEPTH 1
 #endif
-/** Perspective-correct attribute interpolation (colours, normals, eye
-    positions; depth is always window-linear, as in GL): 0 affine
-    (window-space linear, like the notes' bilinear scheme).  Default 0.
-    (Per-span-segment and per-pixel correction are not implemented yet:
-    other values are an error, not silently ignored.) */
+/** Perspective-correct interpolation of triangle varyings (colours,
+    normals, eye positions; depth is always window-linear, as in GL).
+    Values: 0 affine (window-space linear, the notes' bilinear scheme);
+    16 or 8: exact at the start of every 16 (8) pixel segment of a span and
+    at its last pixel, linear between; 1: exact at every pixel.  Default 16.
+    Lines and points interpolate affinely in every mode. */
 #ifndef FXR_PERSPECTIVE
-#define FXR_PERSPECTIVE 0
+#define FXR_PERSPECTIVE 16
 #endif
 /** Ordered 4x4 dithering when converting to RGB565: 0 off (default), 1 on. */
 #ifndef FXR_DITHER
@@ -45,8 +46,20 @@
 #define FXR_ENABLE_LINES 1
 #endif
 
-#if FXR_PERSPECTIVE != 0
-#error "FXR_PERSPECTIVE: only 0 (affine) is implemented"
+/** Triangles whose clip w varies by less than w_min / 2^N are interpolated
+    affinely even when FXR_PERSPECTIVE is on: the affine error there is below
+    2^-(N+2) of a varying's change across the triangle, and most triangles of
+    a tessellated mesh are that small.  Values 0 (always correct) .. 12;
+    default 6. */
+#ifndef FXR_PERSPECTIVE_AFFINE_SHIFT
+#define FXR_PERSPECTIVE_AFFINE_SHIFT 6
+#endif
+#if FXR_PERSPECTIVE_AFFINE_SHIFT < 0 || FXR_PERSPECTIVE_AFFINE_SHIFT > 12
+#error "FXR_PERSPECTIVE_AFFINE_SHIFT must be 0..12"
+#endif
+
+#if FXR_PERSPECTIVE != 0 && FXR_PERSPECTIVE != 1 && FXR_PERSPECTIVE != 8 && FXR_PERSPECTIVE != 16
+#error "FXR_PERSPECTIVE must be 0 (affine), 1 (per pixel), 8 or 16 (per span segment)"
 #endif
 
 enum {
@@ -94,6 +107,7 @@ void fxr_fb_clear(const fxr_framebuffer *fb, const uint8_t rgb[3], uint16_t dept
 typedef struct {
     int32_t x, y;                    /* window, subpixel units */
     int32_t z14;                     /* depth << 14 */
+    int32_t w;                       /* clip w, Q16.16, > 0 (perspective correction) */
     int32_t v[FXR_MAX_VARYINGS];     /* varyings (formats set by the caller) */
 } fxr_rvert;
 
