@@ -104,7 +104,7 @@ static void set_vert(fxr_clip_vert *v, fxr_q16 x, fxr_q16 y, fxr_q16 z, fxr_q16 
 
 static const fxr_viewport vp240 = { 0, 0, 240, 240 };
 
-typedef struct { long tris, out_tris, verts; double max_area_err, max_rel_err, max_attr_err, max_vert_lsb, max_area_ratio; long count_diff, matched, over4; } homog_stats;
+typedef struct { long tris, out_tris, verts; double max_area_err, max_rel_err, max_attr_err, max_vert_lsb, max_area_ratio; long count_diff, matched, over4; int max_n; } homog_stats;
 
 /* Clip with fxr and the reference, check the postcondition, attributes,
    winding and area. */
@@ -120,6 +120,7 @@ static void check_tri(const char *name, homog_stats *s, const fxr_clip_vert *in,
     int rn = ref_clip_tri(rout, rin);
     double ra = ndc_area_ref(rout, rn), fa = ndc_area_fxr(out, n);
     if (n) s->out_tris++;
+    if (n > s->max_n) s->max_n = n;
     s->verts += n;
     for (int i = 0; i < n; i++) {
         const fxr_vec4 *c = &out[i].pos;
@@ -246,6 +247,13 @@ FXR_TEST(clip_homog_behind_eye_cases)
     }
     set_vert(&t[0], Q(1), Q(2), Q(-1), Q(-1)); set_vert(&t[1], Q(-1), Q(2), Q(3), Q(-2)); set_vert(&t[2], Q(1), Q(-2), Q(0), Q(-0.5));
     FXR_CHECK_EQ_INT("all w < 0", fxr_clip_triangle(out, &t[0], &t[1], &t[2], 4, FXR_CLIP_ALL_PLANES), 0);
+    /* A triangle cut by six planes into a 9-gon (found by a random search
+       of 2e7 triangles; 9 was the largest count seen, FXR_CLIP_MAX_VERTS
+       allows 10 for the w plane). */
+    set_vert(&t[0], -6455296, 1769472, -1417216, 846848); set_vert(&t[1], -1794048, -6094848, -638976, 926720);
+    set_vert(&t[2], 7782400, 4866048, 2031616, 399360);
+    FXR_CHECK_EQ_INT("nine-gon", fxr_clip_triangle(out, &t[0], &t[1], &t[2], 4, 0), 9);
+    check_tri("nine-gon", &s, t, 0);
     FXR_CHECK_EQ_INT("bad nattr", fxr_clip_triangle(out, &t[0], &t[1], &t[2], FXR_CLIP_MAX_ATTR + 1, 0), FXR_CLIP_EBADINPUT);
     FXR_CHECK_LE("attribute error (raw units)", s.max_attr_err, FXR_GUARD_BAND + 2);
     printf("  clip_homog cases: clip-space boundary distance max %.2f LSB, area error max %.3g (NDC units^2), attribute error max %.1f raw\n", s.max_vert_lsb, s.max_area_err, s.max_attr_err);
@@ -320,9 +328,9 @@ FXR_TEST(clip_homog_random_100k)
     FXR_CHECK_LE("attribute error (raw units)", s.max_attr_err, FXR_GUARD_BAND + 2);
     printf("  clip_homog random: %ld triangles, %ld visible (%ld vertices), visibility differs from ref %ld, "
            "clip-space boundary distance max %.2f LSB (%ld compared, %ld over 4 LSB), NDC area error max %.3g, relative (area > 1e-3) %.3g, "
-           "worst area error / bound %.3f, attribute error max %.1f raw\n",
+           "worst area error / bound %.3f, attribute error max %.1f raw, largest polygon %d vertices\n",
            s.tris, s.out_tris, s.verts, s.count_diff, s.max_vert_lsb, s.matched, s.over4, s.max_area_err, s.max_rel_err,
-           s.max_area_ratio, s.max_attr_err);
+           s.max_area_ratio, s.max_attr_err, s.max_n);
 }
 
 FXR_TEST(clip_homog_lines)
