@@ -118,6 +118,12 @@ static void check_tri(const char *name, homog_stats *s, const fxr_clip_vert *in,
     rv4 rin[3], rout[16];
     for (int i = 0; i < 3; i++) { rin[i].x = D(in[i].pos.x); rin[i].y = D(in[i].pos.y); rin[i].z = D(in[i].pos.z); rin[i].w = D(in[i].pos.w); }
     int rn = ref_clip_tri(rout, rin);
+    static const unsigned bits[7] = { FXR_CLIP_WMIN, FXR_CLIP_NEAR, FXR_CLIP_FAR, FXR_CLIP_LEFT, FXR_CLIP_RIGHT, FXR_CLIP_BOTTOM, FXR_CLIP_TOP };
+    for (int i = 0; i < 3; i++) {   /* outcode = the planes the vertex is outside */
+        unsigned want = 0;
+        for (int k = 0; k < 7; k++) if (rdist(k, &rin[i]) < 0) want |= bits[k];
+        FXR_CHECK_EQ_INT(name, fxr_clip_outcode_guard(&in[i].pos), want);
+    }
     double ra = ndc_area_ref(rout, rn), fa = ndc_area_fxr(out, n);
     if (n) s->out_tris++;
     if (n > s->max_n) s->max_n = n;

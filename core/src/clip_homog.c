@@ -35,9 +35,17 @@ static int64_t plane_dist(int k, const fxr_vec4 *c)
 
 unsigned fxr_clip_outcode_guard(const fxr_vec4 *c)
 {
+    /* Called per vertex by the pipeline: one G*w, then plain compares (the
+       same inequalities as plane_dist(k) < 0). */
+    int64_t w = c->w, gw = (int64_t)FXR_GUARD_BAND * w;
     unsigned code = 0;
-    for (int k = 0; k < NPLANES; k++)
-        if (plane_dist(k, c) < 0) code |= plane_bit[k];
+    if (w < FXR_CLIP_W_MIN) code |= FXR_CLIP_WMIN;
+    if (c->z < -w) code |= FXR_CLIP_NEAR;
+    if (c->z > w) code |= FXR_CLIP_FAR;
+    if (c->x < -gw) code |= FXR_CLIP_LEFT;
+    if (c->x > gw) code |= FXR_CLIP_RIGHT;
+    if (c->y < -gw) code |= FXR_CLIP_BOTTOM;
+    if (c->y > gw) code |= FXR_CLIP_TOP;
     return code;
 }
 

@@ -81,7 +81,8 @@ unsigned fxr_clip_outcode_guard(const fxr_vec4 *c);
     remain (zero area); FXR_CLIP_EBADINPUT when nattr is outside
     0..FXR_CLIP_MAX_ATTR.  Postcondition: every output vertex has w >=
     FXR_CLIP_W_MIN, |x|,|y| <= FXR_GUARD_BAND*w and |z| <= w (so
-    fxr_project() accepts it); the winding of the input is preserved. */
+    fxr_project() accepts it); the winding of the input is preserved.
+    out must not overlap v0, v1, v2; attributes beyond nattr are not written. */
 int fxr_clip_triangle(fxr_clip_vert *out, const fxr_clip_vert *v0, const fxr_clip_vert *v1,
                       const fxr_clip_vert *v2, int nattr, unsigned planes);
 
