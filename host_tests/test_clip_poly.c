@@ -182,6 +182,16 @@ FXR_TEST(clip_region_round_panel)
     }
     FXR_CHECK_EQ_INT("OUTSIDE triangles touching the glass", wrong, 0);
     printf("  clip_region: 20000 random screen triangles: %ld rejected outright, %ld inside, %ld crossing\n", rejected, inside, crossing);
+    /* the pipeline's form: projected window vertices in subpixels */
+    fxr_window wv[3];
+    for (int k = 0; k < 3; k++) { wv[k].x = (int32_t)(corner[k].x >> (16 - FXR_SUBPIXEL_BITS)); wv[k].y = (int32_t)(corner[k].y >> (16 - FXR_SUBPIXEL_BITS)); wv[k].z14 = 0; }
+    FXR_CHECK_EQ_INT("window corner triangle", fxr_region_classify_window(&r, wv, 3), FXR_REGION_OUTSIDE);
+    for (int k = 0; k < 3; k++) { wv[k].x = (int32_t)(mid[k].x >> (16 - FXR_SUBPIXEL_BITS)); wv[k].y = (int32_t)(mid[k].y >> (16 - FXR_SUBPIXEL_BITS)); }
+    FXR_CHECK_EQ_INT("window centre triangle", fxr_region_classify_window(&r, wv, 3), FXR_REGION_INSIDE);
+    wv[0].x = 20000 * FXR_SUBPIXEL_ONE;   /* beyond FXR_CLIP2D_LIMIT: conservative */
+    FXR_CHECK_EQ_INT("window far vertex", fxr_region_classify_window(&r, wv, 3), FXR_REGION_CROSSING);
+    wv[1].x = wv[2].x = 30000 * FXR_SUBPIXEL_ONE;   /* all far right: the box rejects */
+    FXR_CHECK_EQ_INT("window all far right", fxr_region_classify_window(&r, wv, 3), FXR_REGION_OUTSIDE);
     fxr_pt2 bad[3] = { P2(0, 0), P2(2, 2), P2(4, 4) };
     FXR_CHECK("collinear region rejected", !fxr_region_init(&r, bad, 3));
     FXR_CHECK_EQ_INT("empty region", fxr_region_classify(&r, mid, 3), FXR_CLIP_EBADINPUT);

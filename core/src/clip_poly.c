@@ -135,6 +135,25 @@ int fxr_region_classify(const fxr_region *r, const fxr_pt2 *pts, int n)
     return all_in ? FXR_REGION_INSIDE : FXR_REGION_CROSSING;
 }
 
+int fxr_region_classify_window(const fxr_region *r, const fxr_window *v, int n)
+{
+    if (r->n < 3 || n < 1 || n > FXR_CLIP_MAX_VERTS) return FXR_CLIP_EBADINPUT;
+    fxr_pt2 p[FXR_CLIP_MAX_VERTS];
+    int lft = 1, rgt = 1, bot = 1, top = 1, in_range = 1;
+    for (int i = 0; i < n; i++) {
+        /* subpixels -> Q16.16 pixels, in 64 bits (a guard-band vertex may
+           not fit Q16.16) */
+        int64_t x = (int64_t)v[i].x * (1 << (16 - FXR_SUBPIXEL_BITS));
+        int64_t y = (int64_t)v[i].y * (1 << (16 - FXR_SUBPIXEL_BITS));
+        lft &= x < r->xmin; rgt &= x > r->xmax; bot &= y < r->ymin; top &= y > r->ymax;
+        if (x < -FXR_CLIP2D_LIMIT || x > FXR_CLIP2D_LIMIT || y < -FXR_CLIP2D_LIMIT || y > FXR_CLIP2D_LIMIT) in_range = 0;
+        else { p[i].x = (fxr_q16)x; p[i].y = (fxr_q16)y; }
+    }
+    if (lft | rgt | bot | top) return FXR_REGION_OUTSIDE;
+    if (!in_range) return FXR_REGION_CROSSING;
+    return fxr_region_classify(r, p, n);
+}
+
 int fxr_region_clip_poly(const fxr_region *r, fxr_pt2 *out, fxr_pt2 *scratch, int cap, const fxr_pt2 *subj, int n)
 {
     if (r->n < 3) return FXR_CLIP_EBADINPUT;

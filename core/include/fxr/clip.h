@@ -268,6 +268,13 @@ enum { FXR_REGION_OUTSIDE = 0, FXR_REGION_INSIDE = 1, FXR_REGION_CROSSING = 2 };
     Conservative: OUTSIDE is only returned for truly invisible geometry. */
 int fxr_region_classify(const fxr_region *r, const fxr_pt2 *pts, int n);
 
+/** The same for projected vertices as fxr_project() writes them (window
+    subpixels, converted exactly: x << (16 - FXR_SUBPIXEL_BITS)), for the
+    render pipeline's per-triangle test.  A vertex beyond FXR_CLIP2D_LIMIT
+    pixels (possible inside a wide guard band) gives FXR_REGION_CROSSING
+    unless the bounding box already rejects: never a wrong OUTSIDE. */
+int fxr_region_classify_window(const fxr_region *r, const fxr_window *v, int n);
+
 /** Sutherland-Hodgman of a screen-space polygon against the region. */
 int fxr_region_clip_poly(const fxr_region *r, fxr_pt2 *out, fxr_pt2 *scratch, int cap, const fxr_pt2 *subj, int n);
 
