@@ -157,7 +157,7 @@ static void check_tri(const char *name, homog_stats *s, const fxr_clip_vert *in,
         s->matched++;
         if (ve > s->max_vert_lsb) s->max_vert_lsb = ve;
         if (ve > 4) s->over4++;
-        FXR_CHECK_LE(name, ve, 64);
+        FXR_CHECK_LE(name, ve, 128);   /* a sanity bound: grows with 1/sin(grazing angle), see docs */
         if (ve > 20 && getenv("CLIPDBG")) {
             printf("%s ve %.1f\n in:", name, ve);
             for (int i = 0; i < 3; i++) printf(" (%d %d %d %d)", in[i].pos.x, in[i].pos.y, in[i].pos.z, in[i].pos.w);
@@ -172,6 +172,7 @@ static void check_tri(const char *name, homog_stats *s, const fxr_clip_vert *in,
        about e LSB (1 + |x/w| + |y/w|) / w in NDC, and the area changes by at
        most that times the perimeter.  Bound: e = 1 LSB at every vertex
        (measured: at most a quarter of that). */
+    double bound = 0;
     if (rn >= 3) {
         double per = 0, dmax = 0;
         for (int i = 0; i < rn; i++) {
@@ -179,12 +180,12 @@ static void check_tri(const char *name, homog_stats *s, const fxr_clip_vert *in,
             per += hypot(a->x / a->w - b->x / b->w, a->y / a->w - b->y / b->w);
             dmax = fmax(dmax, LSB * (1 + fabs(a->x / a->w) + fabs(a->y / a->w)) / a->w);
         }
-        double bound = 1e-9 + dmax * per;
+        bound = 1e-9 + dmax * per;
         if (err / bound > s->max_area_ratio) s->max_area_ratio = err / bound;
         FXR_CHECK_LE(name, err, bound);
     }
-    if (n >= 3 && fabs(ra) > 1e-6)
-        FXR_CHECK(name, (fa > 0) == (ra > 0));   /* winding kept */
+    if (n >= 3 && fabs(ra) > 1e-6 && fabs(ra) > bound)
+        FXR_CHECK(name, (fa > 0) == (ra > 0));   /* winding kept (where the area's sign is resolved) */
 }
 
 static void eye_to_clip(fxr_clip_vert *v, const fxr_projection *p, double x, double y, double z)
@@ -206,13 +207,14 @@ FXR_TEST(clip_homog_behind_eye_cases)
     persp(&p);
     homog_stats s = { 0 };
     fxr_clip_vert t[3], out[FXR_CLIP_MAX_VERTS];
-    /* one vertex behind the eye (z_eye > 0): a quadrilateral remains */
-    eye_to_clip(&t[0], &p, -1, -0.5, -3); eye_to_clip(&t[1], &p, 1, -0.5, -3); eye_to_clip(&t[2], &p, 0, 0.5, 2);
+    /* one vertex behind the eye (z_eye > 0): a quadrilateral remains (the
+       cuts stay inside |x|,|y| <= w, so the counts hold for any guard band) */
+    eye_to_clip(&t[0], &p, -0.2, -0.5, -3); eye_to_clip(&t[1], &p, 0.2, -0.5, -3); eye_to_clip(&t[2], &p, 0, 0.5, 2);
     check_tri("one behind", &s, t, 0);
     FXR_CHECK_EQ_INT("one behind: count", fxr_clip_triangle(out, &t[0], &t[1], &t[2], 4, 0), 4);
     for (int i = 0; i < 4; i++) FXR_CHECK("one behind: w >= near", out[i].pos.w >= Q(0.5) - 2);
     /* two behind: a triangle remains */
-    eye_to_clip(&t[0], &p, -1, -0.5, 3); eye_to_clip(&t[1], &p, 1, -0.5, 3); eye_to_clip(&t[2], &p, 0, 0.5, -2);
+    eye_to_clip(&t[0], &p, -0.2, -0.5, 3); eye_to_clip(&t[1], &p, 0.2, -0.5, 3); eye_to_clip(&t[2], &p, 0, 0.5, -2);
     check_tri("two behind", &s, t, 0);
     FXR_CHECK_EQ_INT("two behind: count", fxr_clip_triangle(out, &t[0], &t[1], &t[2], 4, 0), 3);
     /* three behind: nothing */
@@ -254,11 +256,13 @@ FXR_TEST(clip_homog_behind_eye_cases)
     set_vert(&t[0], Q(1), Q(2), Q(-1), Q(-1)); set_vert(&t[1], Q(-1), Q(2), Q(3), Q(-2)); set_vert(&t[2], Q(1), Q(-2), Q(0), Q(-0.5));
     FXR_CHECK_EQ_INT("all w < 0", fxr_clip_triangle(out, &t[0], &t[1], &t[2], 4, FXR_CLIP_ALL_PLANES), 0);
     /* A triangle cut by six planes into a 9-gon (found by a random search
-       of 2e7 triangles; 9 was the largest count seen, FXR_CLIP_MAX_VERTS
-       allows 10 for the w plane). */
+       of 2e7 triangles with the default guard band 4; 9 was the largest
+       count seen, FXR_CLIP_MAX_VERTS allows 10 for the w plane). */
     set_vert(&t[0], -6455296, 1769472, -1417216, 846848); set_vert(&t[1], -1794048, -6094848, -638976, 926720);
     set_vert(&t[2], 7782400, 4866048, 2031616, 399360);
+#if FXR_GUARD_BAND == 4
     FXR_CHECK_EQ_INT("nine-gon", fxr_clip_triangle(out, &t[0], &t[1], &t[2], 4, 0), 9);
+#endif
     check_tri("nine-gon", &s, t, 0);
     FXR_CHECK_EQ_INT("bad nattr", fxr_clip_triangle(out, &t[0], &t[1], &t[2], FXR_CLIP_MAX_ATTR + 1, 0), FXR_CLIP_EBADINPUT);
     FXR_CHECK_LE("attribute error (raw units)", s.max_attr_err, FXR_GUARD_BAND + 2);

@@ -23,8 +23,9 @@
  *     dropped and zero-area loops discarded.
  * Formats: points Q16.16 within FXR_CLIP2D_LIMIT (2^29 raw); doubled
  * coordinates < 2^30; all predicates are exact int64 products < 2^62.
- * Intersection points are rounded to Q16.16 once (<= 0.5 LSB per axis for
- * edges shorter than 2^14 units... see fxr_clip_lerp).
+ * Intersection points are rounded to Q16.16 once: 0.5 LSB per axis plus
+ * 2^-29 of the edge length (fxr_clip_lerp), under 0.01 LSB for edges
+ * shorter than 64 units.
  */
 #include "clip_internal.h"
 
