@@ -6,8 +6,10 @@
  * Conventions:
  *   - 2D points are fxr_pt2 in Q16.16.  Every 2D clipper accepts coordinates
  *     with |x|, |y| <= FXR_CLIP2D_LIMIT (8192.0) and returns FXR_CLIP_EBADINPUT
- *     otherwise: with that limit every edge vector fits 31 bits, every cross
- *     product fits 63 bits, and no intermediate can overflow.
+ *     otherwise: with that limit (2^29 raw) every edge vector fits 30 bits,
+ *     every cross product 61 bits, the doubled coordinates of the
+ *     Weiler-Atherton midpoint test 31 bits: no intermediate can overflow
+ *     (host_tests/test_clip_limits.c runs the limits under UBSan).
  *   - Regions are closed: a point on an edge is inside.  A segment that only
  *     touches a region is accepted as a zero-length segment (both ends equal).
  *   - Every output array comes with its capacity; nothing is allocated.
