@@ -10,11 +10,15 @@ FXR_TEST(clip_sh_exact_cases)
     fxr_pt2 tri[3] = { P2(2, -2), P2(6, 2), P2(2, 6) };   /* counter-clockwise */
     fxr_pt2 out[16], scr[16];
     int n = fxr_clip_sutherland_hodgman(out, scr, 16, tri, 3, sq, 4);
-    /* triangle ∩ square = pentagon (2,0) (4,0)... exact: the cuts are at
-       integer points */
-    const double want[6][2] = { {4, 0}, {4, 4}, {2, 4}, {2, 0}, {0, 0}, {0, 0} };
+    /* triangle ∩ square = the rectangle [2,4] x [0,4]; (4,4) lies on the
+       triangle's edge x + y = 8 and is kept once, the cuts are exact */
+    const double want[4][2] = { {2, 0}, {4, 0}, {4, 4}, {2, 4} };
     FXR_CHECK_EQ_INT("triangle vs square: count", n, 4);
-    (void)want;
+    for (int w = 0; w < 4 && n == 4; w++) {
+        int found = 0;
+        for (int i = 0; i < n; i++) found += out[i].x == Q(want[w][0]) && out[i].y == Q(want[w][1]);
+        FXR_CHECK_EQ_INT("triangle vs square: exact vertex", found, 1);
+    }
     double a = fxr_area(out, n);
     FXR_CHECK_LE("triangle vs square: area (want 8)", fabs(a - 8), 0);
     FXR_CHECK("triangle vs square: keeps winding", a > 0);
@@ -143,7 +147,7 @@ FXR_TEST(clip_region_round_panel)
     FXR_CHECK_EQ_INT("big triangle: crossing", fxr_region_classify(&r, big, 3), FXR_REGION_CROSSING);
     fxr_pt2 out[64], scr[64];
     int n = fxr_region_clip_poly(&r, out, scr, 64, huge, 3);
-    FXR_CHECK(n > 0 ? "clipped" : "clipped", n >= 3);
+    FXR_CHECK("huge triangle clipped", n >= 3);
     /* the huge triangle covers the whole panel: the clipped polygon is the
        region polygon itself, whose area is n tan(pi/n) r^2 inflated by
        (1 + 1/4096)^2 */
