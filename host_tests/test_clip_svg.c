@@ -161,4 +161,41 @@ FXR_TEST(clip_svg)
     }
     svg_caption(&g, "240x240 round panel as a 32-gon: rejected (grey), inside (green), clipped (red)");
     FXR_CHECK("write", svg_close(&g));
+
+    /* 5: a ground grid running from behind the eye to the horizon, clipped
+       in clip space and projected into a 240x240 viewport (window y down) */
+    fxr_projection pr;
+    FXR_CHECK("projection", fxr_projection_perspective(&pr, fxr_angle_from_deg(Q(60)), Q(1), Q(0.5), Q(100)));
+    const fxr_viewport vp = { 0, 0, 240, 240 };
+    /* the guard band spans 120 +- 120 G pixels */
+    double gb = 120.0 * FXR_GUARD_BAND;
+    FXR_CHECK("open", svg_open(&g, "clip-homog.svg", 120 - gb - 20, 120 - gb - 20, 120 + gb + 20, 120 + gb + 40, 520));
+    if (g.f) fprintf(g.f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" style=\"fill:none;stroke:#888;stroke-dasharray:6,4\"/>\n"
+                          "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" style=\"fill:#eef;stroke:#000\"/>\n",
+                     SX(&g, 120 - gb), SY(&g, 120 + gb), 2 * gb * g.s, 2 * gb * g.s, SX(&g, 0), SY(&g, 240), 240 * g.s, 240 * g.s);
+    int drawn = 0;
+    for (int gx = -10; gx < 10; gx++)
+        for (int gz = -10; gz < 10; gz++) {
+            double wx[4] = { gx * 4.0, gx * 4.0 + 4, gx * 4.0 + 4, gx * 4.0 }, wz[4] = { gz * 4.0, gz * 4.0, gz * 4.0 + 4, gz * 4.0 + 4 };
+            fxr_clip_vert v[4], co[FXR_CLIP_MAX_VERTS];
+            for (int k = 0; k < 4; k++) {
+                fxr_vec3 e = { Q(wx[k]), Q(-0.5), Q(wz[k]) };
+                fxr_projection_apply(&v[k].pos, &pr, &e);
+            }
+            const int tri[2][3] = { { 0, 2, 1 }, { 0, 3, 2 } };
+            for (int h = 0; h < 2; h++) {
+                int n = fxr_clip_triangle(co, &v[tri[h][0]], &v[tri[h][1]], &v[tri[h][2]], 0, 0);
+                fxr_pt2 wp[FXR_CLIP_MAX_VERTS];
+                for (int k = 0; k < n; k++) {
+                    fxr_window w;
+                    FXR_CHECK("projects", fxr_project(&w, &co[k].pos, &vp));
+                    /* window y is down; the picture's y is up */
+                    wp[k].x = w.x * (1 << (16 - FXR_SUBPIXEL_BITS)); wp[k].y = (240 * FXR_SUBPIXEL_ONE - w.y) * (1 << (16 - FXR_SUBPIXEL_BITS));
+                }
+                if (n >= 3) { svg_poly(&g, wp, n, "stroke:#d00;stroke-width:0.7;fill:#f88;fill-opacity:0.25"); drawn++; }
+            }
+        }
+    FXR_CHECK("ground drawn", drawn > 0);
+    svg_caption(&g, "80x80 ground grid around the eye (height 0.5), clipped and projected; solid: 240x240 viewport, dashed: guard band");
+    FXR_CHECK("write", svg_close(&g));
 }
