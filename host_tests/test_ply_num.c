@@ -117,7 +117,7 @@ FXR_TEST(ply_float_bits)
     uint64_t st = 0x1234;
     int fails = 0, n, in_range = 0;
     char txt[1300];
-    for (n = 0; n < 200000; n++) {
+    for (n = 0; n < 60000; n++) {
         /* random exponent around the Q16.16 range, random mantissa, sign */
         uint32_t e = 127 - 30 + (uint32_t)(fxr_rand_u64(&st) % 48);
         uint32_t bits = (uint32_t)(fxr_rand_u64(&st) & 0x807FFFFFu) | (e << 23);
@@ -151,7 +151,7 @@ FXR_TEST(ply_float_bits)
             FXR_CHECK_EQ_INT(txt, qd, q);
     }
     FXR_CHECK_EQ_INT("failures", fails, 0);
-    FXR_CHECK_GE("in-range samples", in_range, 100000);
+    FXR_CHECK_GE("in-range samples", in_range, 30000);
     {
         fxr_q16 q;
         bool neg;

@@ -122,6 +122,10 @@ int fxr_host_ply_load(fxr_host_mesh *m, const char *path, char *err, size_t errl
         goto done;
     }
     if (fxr_ply_parse(buf, len, &lim, &pm, &e) != FXR_PLY_OK) {
+        /* max_indices is the most a body of this size can hold, so
+           reaching it means the lists are longer than the file */
+        if (e.code == FXR_PLY_E_TOO_MANY_INDICES)
+            e.code = FXR_PLY_E_BODY_TRUNC;
         ply_message(err, errlen, path, &e);
         rc = 2;
         goto done;

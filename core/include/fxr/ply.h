@@ -62,7 +62,8 @@
 #define FXR_PLY_MAX_ELEMENTS 16
 #endif
 /** Properties a header may declare, over all elements.  Values 3..65535,
-    default 64 (each costs 12 bytes of stack in the parser). */
+    default 64 (each costs 16 bytes of stack in the parser; with the
+    defaults fxr_ply_parse needs about 1.7 KB of stack on Cortex-M4). */
 #ifndef FXR_PLY_MAX_PROPERTIES
 #define FXR_PLY_MAX_PROPERTIES 64
 #endif
@@ -88,7 +89,7 @@ enum {
     FXR_PLY_E_NO_XYZ,          /* vertex element lacks x, y or z */
     FXR_PLY_E_NO_INDICES,      /* face element lacks vertex_indices */
     FXR_PLY_E_PROP_KIND,       /* x/y/z/nx../red.. declared as a list, indices as a scalar or with a float item type */
-    FXR_PLY_E_TOO_MANY_VERTS,  /* vertex count > limit (or > the index type) */
+    FXR_PLY_E_TOO_MANY_VERTS,  /* vertex count > limit */
     FXR_PLY_E_TOO_MANY_FACES,  /* face count > limit */
     FXR_PLY_E_TOO_MANY_INDICES,/* sum of polygon sizes > limit */
     FXR_PLY_E_POLY_TOO_BIG,    /* a face list count > max polygon size */
@@ -102,8 +103,8 @@ enum {
     FXR_PLY_E_COUNT_
 };
 
-/* Hard limits on every count; each must be >= 1 except max_faces and
-   max_indices (0 allowed: point clouds). */
+/* Hard limits on every count: max_verts >= 1, max_poly >= 3 (else
+   FXR_PLY_E_ARG); max_faces and max_indices may be 0 (point clouds). */
 typedef struct {
     uint32_t max_verts;        /* entries of pos / normal / rgb */
     uint32_t max_faces;        /* face_start has max_faces + 1 entries */
