@@ -19,7 +19,7 @@ fuzz-ply: $(FUZZ_PLY_BIN)
 	$(FUZZ_PLY_BIN) -max_total_time=$(FUZZ_SECONDS) -max_len=16384 -timeout=10 -rss_limit_mb=1024 \
 	    -dict=fuzz/ply.dict -artifact_prefix=$(BUILD)/fuzz/ -print_final_stats=1 \
 	    $(BUILD)/fuzz/ply-corpus fuzz/corpus/ply host_tests/data/ply 2>&1 | \
-	    grep -E '^(#[0-9]+ +DONE|INFO: seed|stat::number_of_executed_units|stat::peak_rss|==[0-9]+==|SUMMARY|artifact_prefix|Test unit written)' ; \
+	    grep -E '^(#[0-9]+[[:space:]]+DONE|INFO: seed|stat::number_of_executed_units|stat::peak_rss|==[0-9]+==|SUMMARY|artifact_prefix|Test unit written)' ; \
 	    exit $${PIPESTATUS[0]}
 
 fuzz-ply-short:
