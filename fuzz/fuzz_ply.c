@@ -55,6 +55,34 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     if (hrc != FXR_PLY_OK || m.nverts != info.nverts || m.nfaces != info.nfaces)
         abort();
+    /* the header's sizing promise to hosted callers */
+    if (m.nindices > info.max_indices_bound || m.has_normals != info.has_normals || m.has_rgb != info.has_rgb)
+        abort();
+    /* tight limits (what small firmware passes): either the same mesh or a
+       limit error, never anything else */
+    {
+        static fxr_vec3 pos2[8];
+        static uint32_t fs2[9], fi2[24];
+        fxr_ply_limits tight = { 8, 8, 24, 4 };
+        fxr_ply_mesh t;
+        fxr_ply_error e2;
+        int rc2;
+        memset(&t, 0, sizeof t);
+        t.pos = pos2;
+        t.face_start = fs2;
+        t.face_idx = fi2;
+        rc2 = fxr_ply_parse(data, size, &tight, &t, &e2);
+        if (rc2 == FXR_PLY_OK) {
+            if (t.nverts != m.nverts || t.nindices != m.nindices || t.has_normals || t.has_rgb ||
+                memcmp(pos2, pos, sizeof(fxr_vec3) * t.nverts) != 0 || memcmp(fi2, fidx, 4u * t.nindices) != 0)
+                abort();
+        } else if (rc2 != FXR_PLY_E_TOO_MANY_VERTS && rc2 != FXR_PLY_E_TOO_MANY_FACES &&
+                   rc2 != FXR_PLY_E_TOO_MANY_INDICES && rc2 != FXR_PLY_E_POLY_TOO_BIG) {
+            abort();
+        } else if (t.nverts || t.nfaces || t.nindices) {
+            abort();
+        }
+    }
     if (m.face_start[0] != 0 || (m.nfaces && m.face_start[m.nfaces] != m.nindices))
         abort();
     for (f = 0; f < m.nfaces; f++) {
