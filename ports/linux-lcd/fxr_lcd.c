@@ -1,0 +1,366 @@
+/* fxr-lcd: renders frames band by band and pushes them to an ST7789 or
+   ILI9341 SPI panel through spidev, driving DC/RESET/BL/PROBE with libgpiod.
+   Run with --help for the options; docs/linux-lcd.md for wiring. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "frames.h"
+#include "lcd_gpio.h"
+#include "panel.h"
+#include "panel_model.h"
+#include "spidev.h"
+
+typedef struct {
+    const char *spi_path, *chip_name, *dc, *reset, *bl, *probe, *consumer;
+    int panel_type, native_w, native_h, rotation;
+    uint32_t speed_hz;
+    size_t xfer;
+    int band_rows;
+    long frames;               /* 0 = until SIGINT/SIGTERM */
+    int example;               /* LCD_EXAMPLE_*, -1 = scene file */
+    const char *scene;
+    int print_crc, dry_run;
+} options;
+
+typedef struct {
+    lcd_spi spi;
+    lcd_gpio_chip *chip;
+    lcd_gpio_line *line[4];    /* DC, RESET, BL, PROBE */
+    int dc_state;              /* level the DC line drives now, -1 unknown */
+    int dry_run;
+    lcd_panel panel;
+    int err;                   /* first error inside a band callback */
+    uint32_t crc;              /* CRC-32 of the frame so far (RGB565_BE rows) */
+    size_t row_bytes;
+} lcd_ctx;
+
+enum { L_DC = 0, L_RESET = 1, L_BL = 2, L_PROBE = 3 };
+
+static volatile sig_atomic_t stop_requested;
+static void on_signal(int sig) { (void)sig; stop_requested = 1; }
+
+/* ---- the lcd_bus over spidev + libgpiod -------------------------------- */
+
+static int bus_write(void *c, int dc, const uint8_t *b, size_t n)
+{
+    lcd_ctx *x = c;
+    int r;
+    if (x->dry_run)
+        return 0;
+    if (dc != x->dc_state) {   /* DC settles before the first clock of the transfer */
+        if ((r = lcd_gpio_set(x->line[L_DC], dc)))
+            return r;
+        x->dc_state = dc;
+    }
+    return lcd_spi_write(&x->spi, b, n);
+}
+
+static int bus_set_line(void *c, int line, int value)
+{
+    lcd_ctx *x = c;
+    lcd_gpio_line *l = line == LCD_LINE_RESET ? x->line[L_RESET]
+                     : line == LCD_LINE_BL ? x->line[L_BL] : x->line[L_PROBE];
+    if (x->dry_run || !l)
+        return 0;   /* PROBE is optional */
+    return lcd_gpio_set(l, value);
+}
+
+static int bus_delay_ms(void *c, uint32_t ms)
+{
+    lcd_ctx *x = c;
+    struct timespec t, rem;
+    if (x->dry_run)
+        return 0;
+    t.tv_sec = ms / 1000;
+    t.tv_nsec = (long)(ms % 1000) * 1000000L;
+    while (nanosleep(&t, &rem) < 0) {   /* at least ms, also when a signal arrives */
+        if (errno != EINTR)
+            return -errno;
+        t = rem;
+    }
+    return 0;
+}
+
+/* The band callback (fxr_band_fn): what fxr_render() will call too. */
+static void push_band(void *user, int32_t y0, int32_t rows, const fxr_framebuffer *band)
+{
+    lcd_ctx *x = user;
+    for (int32_t i = 0; i < rows; i++)
+        x->crc = lcd_crc32(x->crc, (const uint8_t *)band->color + (size_t)i * (size_t)band->stride, x->row_bytes);
+    if (x->err)
+        return;
+    x->err = lcd_panel_band(&x->panel, y0, rows, band->color, (size_t)band->stride,
+                            x->dry_run ? (size_t)-1 : x->spi.xfer);
+}
+
+/* ---- command line ------------------------------------------------------ */
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+        "usage: fxr-lcd --spi /dev/spidev0.0 --chip gpiochip0 --dc 24 --reset 25 --bl 18 [--probe 23]\n"
+        "               [--panel st7789|ili9341] [--size 240x240] [--rotate 0..3] [--speed 32000000]\n"
+        "               [--xfer 4096] [--band 16] [--frames N] [--crc] [--consumer fxr-lcd]\n"
+        "               SCENE | --example pattern|cube\n"
+        "       fxr-lcd --dry-run [--size ...] [--frames N] --example NAME   (no devices: prints CRCs)\n"
+        "  lines: an offset on the chip or a line name; --chip: name, path, label or number\n"
+        "  --size: the panel's portrait size (st7789: 240x240, 240x320; ili9341: 240x320)\n"
+        "  --frames 0 runs until SIGINT/SIGTERM; --crc prints each frame's CRC-32 (RGB565_BE rows)\n");
+}
+
+static int parse_long(const char *s, long lo, long hi, long *out)
+{
+    char *end;
+    long v;
+    errno = 0;
+    v = strtol(s, &end, 10);
+    if (errno || end == s || *end || v < lo || v > hi)
+        return -1;
+    *out = v;
+    return 0;
+}
+
+static int parse_args(int argc, char **argv, options *o)
+{
+    long v;
+    memset(o, 0, sizeof *o);
+    o->spi_path = "/dev/spidev0.0";
+    o->chip_name = "gpiochip0";
+    o->consumer = "fxr-lcd";
+    o->panel_type = LCD_ST7789;
+    o->native_w = 240; o->native_h = 240;
+    o->speed_hz = 32000000;
+    o->xfer = 4096;
+    o->band_rows = 16;
+    o->frames = 100;
+    o->example = -1;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        const char *val = i + 1 < argc ? argv[i + 1] : NULL;
+#define NEED_VAL() do { if (!val) { fprintf(stderr, "fxr-lcd: %s needs a value\n", a); return -1; } i++; } while (0)
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(stdout); exit(0); }
+        else if (!strcmp(a, "--spi")) { NEED_VAL(); o->spi_path = val; }
+        else if (!strcmp(a, "--chip")) { NEED_VAL(); o->chip_name = val; }
+        else if (!strcmp(a, "--dc")) { NEED_VAL(); o->dc = val; }
+        else if (!strcmp(a, "--reset")) { NEED_VAL(); o->reset = val; }
+        else if (!strcmp(a, "--bl")) { NEED_VAL(); o->bl = val; }
+        else if (!strcmp(a, "--probe")) { NEED_VAL(); o->probe = val; }
+        else if (!strcmp(a, "--consumer")) { NEED_VAL(); o->consumer = val; }
+        else if (!strcmp(a, "--panel")) {
+            NEED_VAL();
+            if ((o->panel_type = lcd_panel_type_from_name(val)) < 0) {
+                fprintf(stderr, "fxr-lcd: unknown panel '%s' (st7789 or ili9341)\n", val);
+                return -1;
+            }
+        } else if (!strcmp(a, "--size")) {
+            int w, h;
+            char c;
+            NEED_VAL();
+            if (sscanf(val, "%dx%d%c", &w, &h, &c) != 2 || w <= 0 || h <= 0) {
+                fprintf(stderr, "fxr-lcd: --size '%s': expected WIDTHxHEIGHT, e.g. 240x240\n", val);
+                return -1;
+            }
+            o->native_w = w; o->native_h = h;
+        } else if (!strcmp(a, "--rotate")) {
+            NEED_VAL();
+            if (parse_long(val, 0, 3, &v)) { fprintf(stderr, "fxr-lcd: --rotate '%s': 0..3\n", val); return -1; }
+            o->rotation = (int)v;
+        } else if (!strcmp(a, "--speed")) {
+            NEED_VAL();
+            if (parse_long(val, 1000, 125000000, &v)) {
+                fprintf(stderr, "fxr-lcd: --speed '%s': 1000..125000000 Hz\n", val);
+                return -1;
+            }
+            o->speed_hz = (uint32_t)v;
+        } else if (!strcmp(a, "--xfer")) {
+            NEED_VAL();
+            if (parse_long(val, 1, 1 << 22, &v)) { fprintf(stderr, "fxr-lcd: --xfer '%s': 1..4194304 bytes\n", val); return -1; }
+            o->xfer = (size_t)v;
+        } else if (!strcmp(a, "--band")) {
+            NEED_VAL();
+            if (parse_long(val, 1, 320, &v)) { fprintf(stderr, "fxr-lcd: --band '%s': 1..320 rows\n", val); return -1; }
+            o->band_rows = (int)v;
+        } else if (!strcmp(a, "--frames")) {
+            NEED_VAL();
+            if (parse_long(val, 0, 1000000000L, &v)) { fprintf(stderr, "fxr-lcd: --frames '%s': 0..1e9\n", val); return -1; }
+            o->frames = v;
+        } else if (!strcmp(a, "--example")) {
+            NEED_VAL();
+            if ((o->example = lcd_example_find(val)) < 0) {
+                fprintf(stderr, "fxr-lcd: unknown example '%s' (pattern or cube)\n", val);
+                return -1;
+            }
+        } else if (!strcmp(a, "--crc")) o->print_crc = 1;
+        else if (!strcmp(a, "--dry-run")) o->dry_run = 1;
+        else if (a[0] == '-' && a[1]) { fprintf(stderr, "fxr-lcd: unknown option '%s' (--help)\n", a); return -1; }
+        else if (o->scene) { fprintf(stderr, "fxr-lcd: more than one scene ('%s', '%s')\n", o->scene, a); return -1; }
+        else o->scene = a;
+#undef NEED_VAL
+    }
+    if (o->scene && o->example >= 0) {
+        fprintf(stderr, "fxr-lcd: give a SCENE or --example, not both\n");
+        return -1;
+    }
+    if (!o->scene && o->example < 0) {
+        fprintf(stderr, "fxr-lcd: nothing to show: give a SCENE file or --example pattern|cube\n");
+        return -1;
+    }
+    if (!o->dry_run && (!o->dc || !o->reset || !o->bl)) {
+        fprintf(stderr, "fxr-lcd: --dc, --reset and --bl are required (line offsets or names)\n");
+        return -1;
+    }
+    return 0;
+}
+
+/* ---- main -------------------------------------------------------------- */
+
+static void cleanup(lcd_ctx *x)
+{
+    for (int i = 0; i < 4; i++)
+        lcd_gpio_release(x->line[i]);
+    lcd_gpio_close(x->chip);
+    lcd_spi_close(&x->spi);
+}
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + (double)t.tv_nsec * 1e-9;
+}
+
+int main(int argc, char **argv)
+{
+    options o;
+    lcd_ctx x;
+    lcd_bus bus;
+    fxr_framebuffer band;
+    uint8_t *pixels;
+    char err[256];
+    int r;
+    long done = 0;
+    double t0, t1;
+    uint64_t bytes0, xfers0;
+
+    if (parse_args(argc, argv, &o)) {
+        usage(stderr);
+        return 2;
+    }
+    memset(&x, 0, sizeof x);
+    x.spi.fd = -1;
+    x.dc_state = -1;
+    x.dry_run = o.dry_run;
+    bus.ctx = &x;
+    bus.write = bus_write;
+    bus.set_line = bus_set_line;
+    bus.delay_ms = bus_delay_ms;
+    if (lcd_panel_setup(&x.panel, o.panel_type, o.native_w, o.native_h, o.rotation, &bus, err, sizeof err)) {
+        fprintf(stderr, "fxr-lcd: wrong panel size: %s\n", err);
+        return 2;
+    }
+    if (o.scene) {
+        /* Scene files go through fxr_render() with push_band as band_ready;
+           that renderer is not part of this build yet. */
+        fprintf(stderr, "fxr-lcd: %s: scene files need the core's fxr_render(), not in this build yet; "
+                "use --example pattern|cube\n", o.scene);
+        return 2;
+    }
+
+    if (!o.dry_run) {
+        struct { const char *spec, *role; int initial; } want[4] = {
+            { o.dc, "DC", 0 }, { o.reset, "RESET", 1 }, { o.bl, "BL", 0 }, { o.probe, "PROBE", 0 } };
+        if ((r = lcd_gpio_open(&x.chip, o.chip_name, err, sizeof err))) {
+            fprintf(stderr, "fxr-lcd: %s\n", err);
+            return 1;
+        }
+        for (int i = 0; i < 4; i++) {
+            if (!want[i].spec)
+                continue;
+            r = lcd_gpio_request_output(&x.line[i], x.chip, want[i].spec, want[i].role, o.consumer,
+                                        want[i].initial, err, sizeof err);
+            if (r) {
+                fprintf(stderr, "fxr-lcd: %s\n", err);
+                cleanup(&x);
+                return 1;
+            }
+        }
+        x.dc_state = 0;
+        if ((r = lcd_spi_open(&x.spi, o.spi_path, o.speed_hz, o.xfer, err, sizeof err))) {
+            fprintf(stderr, "fxr-lcd: %s\n", err);
+            cleanup(&x);
+            return 1;
+        }
+    }
+
+    pixels = calloc((size_t)o.band_rows, (size_t)x.panel.width * 2);
+    if (!pixels) {
+        fprintf(stderr, "fxr-lcd: out of memory for a %d-row band\n", o.band_rows);
+        cleanup(&x);
+        return 1;
+    }
+    memset(&band, 0, sizeof band);
+    band.color = pixels;
+    band.width = x.panel.width;
+    band.height = o.band_rows;
+    band.stride = x.panel.width * 2;
+    band.format = FXR_FMT_RGB565_BE;
+    x.row_bytes = (size_t)x.panel.width * 2;
+
+    signal(SIGINT, on_signal);
+    signal(SIGTERM, on_signal);
+
+    r = lcd_panel_init(&x.panel);
+    if (!r) r = lcd_panel_backlight(&x.panel, 1);
+    if (r) {
+        fprintf(stderr, "fxr-lcd: panel init on %s failed: %s\n", o.spi_path, strerror(-r));
+        free(pixels);
+        cleanup(&x);
+        return 1;
+    }
+    bytes0 = x.panel.cmd_bytes + x.panel.data_bytes;
+    xfers0 = x.spi.transfers;
+    t0 = now_s();
+    while ((o.frames == 0 || done < o.frames) && !stop_requested) {
+        x.crc = 0;
+        if ((r = lcd_panel_frame_begin(&x.panel)))
+            break;
+        if (lcd_example_render(o.example, (uint32_t)done, x.panel.width, x.panel.height, &band,
+                               push_band, &x) != FXR_OK) {
+            fprintf(stderr, "fxr-lcd: frame source rejected the %dx%d band\n", band.width, band.height);
+            r = -EINVAL;
+            break;
+        }
+        if ((r = x.err) || (r = lcd_panel_frame_end(&x.panel)))
+            break;
+        if (o.print_crc)
+            printf("frame %ld crc32 0x%08x\n", done, (unsigned)x.crc);
+        done++;
+    }
+    t1 = now_s();
+    if (r) {
+        lcd_panel_frame_end(&x.panel);
+        fprintf(stderr, "fxr-lcd: SPI/GPIO write failed after %ld frames on %s: %s\n", done,
+                o.spi_path, strerror(-r));
+        free(pixels);
+        cleanup(&x);
+        return 1;
+    }
+    if (done) {
+        double per = (double)(x.panel.cmd_bytes + x.panel.data_bytes - bytes0) / (double)done;
+        double dt = t1 - t0;
+        printf("fxr-lcd: %s %dx%d rot %d, %s: %ld frames in %.3f s = %.2f frames/s, "
+               "%.0f SPI bytes/frame (%d pixel bytes), %.1f transfers/frame%s\n",
+               lcd_panel_type_name(o.panel_type), x.panel.width, x.panel.height, o.rotation,
+               lcd_example_name(o.example), done, dt, dt > 0 ? (double)done / dt : 0.0, per,
+               x.panel.width * x.panel.height * 2, (double)(x.spi.transfers - xfers0) / (double)done,
+               o.dry_run ? " (dry run: no devices)" : "");
+    }
+    free(pixels);
+    cleanup(&x);
+    return 0;
+}
