@@ -17,15 +17,14 @@ HDR="$KROOT/root/usr/src/linux-headers-$ABI"
 [ -f "$HDR/Makefile" ] || die "no kernel headers at $HDR (run fetch-kernel.sh first)"
 TAR=/usr/src/linux-source-6.1.tar.xz
 [ -f "$TAR" ] || die "$TAR missing: install linux-source-6.1 (scripts/deps lcd)"
-
 if [ -f "$MOD/fxr_spisim.ko" ] && [ -f "$MOD/gpio-sim.ko" ] && [ -f "$MOD/irq_sim.ko" ] \
    && [ "$MOD/fxr_spisim.ko" -nt "$HERE/fxr_spisim.c" ] && [ "$MOD/fxr_spisim.ko" -nt "$HDR/Makefile" ] \
-   && [ "$MOD/fxr_spisim.ko" -nt "$HERE/build-modules.sh" ]; then
+   && [ "$MOD/fxr_spisim.ko" -nt "$HERE/build-modules.sh" ] && [ "$MOD/fxr_spisim.ko" -nt "$TAR" ]; then
     exit 0
 fi
 
 # Only the three files we need, out of the 130 MB source tarball.
-if [ ! -f "$MOD/src/.done" ]; then
+if [ ! -f "$MOD/src/.done" ] || [ "$TAR" -nt "$MOD/src/.done" ]; then
     rm -rf "$MOD/src"; mkdir -p "$MOD/src"
     tar -xJf "$TAR" -C "$MOD/src" --strip-components=1 \
         linux-source-6.1/drivers/gpio/gpio-sim.c linux-source-6.1/drivers/gpio/gpiolib.h \

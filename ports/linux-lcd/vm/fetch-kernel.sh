@@ -14,12 +14,17 @@ die() { echo "fetch-kernel: $*" >&2; exit 1; }
 srcver=$(dpkg-query -W -f='${Version}' linux-source-6.1 2>/dev/null) \
     || die "linux-source-6.1 is not installed (scripts/deps lcd)"
 # linux-image-amd64 of the same version names the ABI (6.1.0-N-amd64).
-abi=$(apt-cache depends "linux-image-amd64=$srcver" 2>/dev/null \
-      | sed -n 's/.*Depends: linux-image-\(6\.1\.0-[0-9]*-amd64\).*/\1/p' | head -n1)
+abi_of() { apt-cache depends "$@" 2>/dev/null \
+           | sed -n 's/.*Depends: linux-image-\(6\.1\.0-[0-9]*-amd64\).*/\1/p' | head -n1; }
+abi=$(abi_of "linux-image-amd64=$srcver")
+if [ -z "$abi" ] && [ "$(id -u)" = 0 ]; then
+    # a fresh container may have no package lists yet
+    timeout 300 apt-get update -qq >/dev/null 2>&1 || true
+    abi=$(abi_of "linux-image-amd64=$srcver")
+fi
 if [ -z "$abi" ]; then
     # apt lists may be stale or the version superseded: take what apt offers.
-    abi=$(apt-cache depends linux-image-amd64 2>/dev/null \
-          | sed -n 's/.*Depends: linux-image-\(6\.1\.0-[0-9]*-amd64\).*/\1/p' | head -n1)
+    abi=$(abi_of linux-image-amd64)
     [ -n "$abi" ] || die "apt knows no linux-image-amd64 (run apt-get update)"
     echo "fetch-kernel: warning: no kernel for linux-source-6.1 $srcver; using $abi" >&2
 fi

@@ -14,7 +14,13 @@
  *        u32 magic 0x46585253 ("SRXF"), u8 dc, probe, reset, bl (line
  *        values: 0 or 1, 0xff = line not found or not configured),
  *        u16 bits_per_word, u16 0, u32 speed_hz, u32 len,
- *        u64 CLOCK_MONOTONIC ns, then len bytes (the transmitted data)
+ *        u64 CLOCK_MONOTONIC ns, then len bytes (the transmitted data);
+ *        and, in the same order as they happened, every GPIO value the
+ *        kernel sets (the gpio_value tracepoint, "set" only): u32 magic
+ *        0x46585247 ("GRXF"), u32 global GPIO number, u32 value, u32 0,
+ *        u64 CLOCK_MONOTONIC ns.  One buffer for both, so "PROBE rose,
+ *        then these transfers, then PROBE fell" is an exact order, not a
+ *        comparison of timestamps.
  *   /sys/kernel/debug/fxr_spisim/stats  one text line of counters
  *
  * When the log buffer is full further transfers are still completed but
@@ -26,11 +32,11 @@
 #include <linux/gpio/driver.h>
 #include <linux/ktime.h>
 #include <linux/module.h>
-#include <linux/mutex.h>
 #include <linux/platform_device.h>
 #include <linux/slab.h>
 #include <linux/spi/spi.h>
 #include <linux/string.h>
+#include <linux/tracepoint.h>
 #include <linux/vmalloc.h>
 
 static char *chip_label = "fxr-lcd-sim";
@@ -53,6 +59,12 @@ module_param(log_kib, uint, 0444);
 MODULE_PARM_DESC(log_kib, "size of the transfer log in KiB");
 
 #define SPISIM_MAGIC 0x46585253u
+#define SPISIM_GPIO_MAGIC 0x46585247u
+
+struct spisim_gpio_rec {
+	__le32 magic, gpio, value, pad;
+	__le64 t_ns;
+} __packed;
 
 struct spisim_rec {
 	__le32 magic;
@@ -67,10 +79,12 @@ static struct platform_device *spisim_pdev;
 static struct spi_controller *spisim_ctlr;
 static struct spi_device *spisim_spi;
 static struct dentry *spisim_dir;
-static DEFINE_MUTEX(spisim_lock);
+/* A spinlock: the tracepoint probe runs with preemption disabled. */
+static DEFINE_SPINLOCK(spisim_lock);
+static struct tracepoint *tp_gpio_value;
 static u8 *spisim_log;
 static size_t spisim_log_size, spisim_log_used;
-static u64 n_transfers, n_bytes, dropped_bytes, n_dc_unknown;
+static u64 n_transfers, n_bytes, dropped_bytes, n_dc_unknown, n_gpio_events;
 
 static int match_label(struct gpio_chip *gc, void *data)
 {
@@ -121,7 +135,7 @@ static int spisim_transfer_one(struct spi_controller *ctlr, struct spi_device *s
 	rec.speed_hz = cpu_to_le32(xfer->speed_hz);
 	rec.len = cpu_to_le32(xfer->len);
 
-	mutex_lock(&spisim_lock);
+	spin_lock_irq(&spisim_lock);
 	n_transfers++;
 	n_bytes += xfer->len;
 	if (rec.dc == 0xff)
@@ -133,27 +147,59 @@ static int spisim_transfer_one(struct spi_controller *ctlr, struct spi_device *s
 	} else {
 		dropped_bytes += xfer->len;
 	}
-	mutex_unlock(&spisim_lock);
+	spin_unlock_irq(&spisim_lock);
 	return 0;   /* completed synchronously */
+}
+
+/* gpio_value tracepoint probe: TP_PROTO(unsigned gpio, int get, int value). */
+static void spisim_gpio_probe(void *data, unsigned int gpio, int get, int value)
+{
+	struct spisim_gpio_rec rec;
+	unsigned long flags;
+
+	if (get)
+		return;   /* our own reads of DC/PROBE, and anybody's */
+	rec.magic = cpu_to_le32(SPISIM_GPIO_MAGIC);
+	rec.gpio = cpu_to_le32(gpio);
+	rec.value = cpu_to_le32(value);
+	rec.pad = 0;
+	rec.t_ns = cpu_to_le64(ktime_get_ns());
+	spin_lock_irqsave(&spisim_lock, flags);
+	n_gpio_events++;
+	if (spisim_log_used + sizeof(rec) <= spisim_log_size) {
+		memcpy(spisim_log + spisim_log_used, &rec, sizeof(rec));
+		spisim_log_used += sizeof(rec);
+	} else {
+		dropped_bytes += sizeof(rec);
+	}
+	spin_unlock_irqrestore(&spisim_lock, flags);
+}
+
+static void find_tp(struct tracepoint *tp, void *priv)
+{
+	if (strcmp(tp->name, "gpio_value") == 0)
+		tp_gpio_value = tp;
 }
 
 static ssize_t log_read(struct file *f, char __user *buf, size_t count, loff_t *ppos)
 {
-	ssize_t r;
+	size_t used;
 
-	mutex_lock(&spisim_lock);
-	r = simple_read_from_buffer(buf, count, ppos, spisim_log, spisim_log_used);
-	mutex_unlock(&spisim_lock);
-	return r;
+	/* Records below `used` are complete and never change until a clear,
+	   so the copy to user space (which may sleep) runs unlocked. */
+	spin_lock_irq(&spisim_lock);
+	used = spisim_log_used;
+	spin_unlock_irq(&spisim_lock);
+	return simple_read_from_buffer(buf, count, ppos, spisim_log, used);
 }
 
 /* Any write empties the log (between test phases). */
 static ssize_t log_write(struct file *f, const char __user *buf, size_t count, loff_t *ppos)
 {
-	mutex_lock(&spisim_lock);
+	spin_lock_irq(&spisim_lock);
 	spisim_log_used = 0;
-	n_transfers = n_bytes = dropped_bytes = n_dc_unknown = 0;
-	mutex_unlock(&spisim_lock);
+	n_transfers = n_bytes = dropped_bytes = n_dc_unknown = n_gpio_events = 0;
+	spin_unlock_irq(&spisim_lock);
 	return count;
 }
 
@@ -166,10 +212,10 @@ static const struct file_operations log_fops = {
 
 static int stats_show(struct seq_file *s, void *unused)
 {
-	mutex_lock(&spisim_lock);
-	seq_printf(s, "transfers %llu bytes %llu logged %zu dropped_bytes %llu dc_unknown %llu\n",
-		   n_transfers, n_bytes, spisim_log_used, dropped_bytes, n_dc_unknown);
-	mutex_unlock(&spisim_lock);
+	spin_lock_irq(&spisim_lock);
+	seq_printf(s, "transfers %llu bytes %llu gpio_sets %llu logged %zu dropped_bytes %llu dc_unknown %llu\n",
+		   n_transfers, n_bytes, n_gpio_events, spisim_log_used, dropped_bytes, n_dc_unknown);
+	spin_unlock_irq(&spisim_lock);
 	return 0;
 }
 DEFINE_SHOW_ATTRIBUTE(stats);
@@ -184,10 +230,20 @@ static int __init spisim_init(void)
 	if (!spisim_log)
 		return -ENOMEM;
 
+	for_each_kernel_tracepoint(find_tp, NULL);
+	if (!tp_gpio_value) {
+		pr_err("fxr_spisim: no gpio_value tracepoint in this kernel\n");
+		ret = -ENOENT;
+		goto err_log;
+	}
+	ret = tracepoint_probe_register(tp_gpio_value, spisim_gpio_probe, NULL);
+	if (ret)
+		goto err_log;
+
 	spisim_pdev = platform_device_register_simple("fxr-spisim", -1, NULL, 0);
 	if (IS_ERR(spisim_pdev)) {
 		ret = PTR_ERR(spisim_pdev);
-		goto err_log;
+		goto err_tp;
 	}
 	spisim_ctlr = spi_alloc_master(&spisim_pdev->dev, 0);
 	if (!spisim_ctlr) {
@@ -237,6 +293,9 @@ err_ctlr:
 	spi_unregister_controller(spisim_ctlr);
 err_pdev:
 	platform_device_unregister(spisim_pdev);
+err_tp:
+	tracepoint_probe_unregister(tp_gpio_value, spisim_gpio_probe, NULL);
+	tracepoint_synchronize_unregister();
 err_log:
 	vfree(spisim_log);
 	return ret;
@@ -248,6 +307,8 @@ static void __exit spisim_exit(void)
 	spi_unregister_device(spisim_spi);
 	spi_unregister_controller(spisim_ctlr);
 	platform_device_unregister(spisim_pdev);
+	tracepoint_probe_unregister(tp_gpio_value, spisim_gpio_probe, NULL);
+	tracepoint_synchronize_unregister();
 	vfree(spisim_log);
 }
 

@@ -35,6 +35,8 @@ typedef struct { uint64_t t_ns; int role, value; } gpio_event;   /* role: L_* */
 enum { L_DC = 0, L_RESET = 1, L_BL = 2, L_PROBE = 3 };
 
 typedef struct {
+    int gpio_event;            /* 1: a GPIO set (gpio, value); 0: an SPI transfer */
+    unsigned gpio; int value;
     uint8_t dc, probe, reset, bl;
     uint32_t speed, len;
     uint64_t t_ns;
@@ -215,21 +217,44 @@ int main(int argc, char **argv)
     if (!log) { fail("cannot read %s: %s", log_path, strerror(errno)); return 1; }
     size_t nx = 0, cap = 4096;
     xfer *xs = malloc(cap * sizeof *xs);
+    size_t nspi = 0, ngpio_log = 0, first_spi = (size_t)-1;
     for (size_t p = 0; p < loglen;) {
-        if (loglen - p < 32 || le32(log + p) != 0x46585253u) { fail("SPI log corrupt at byte %zu", p); return 1; }
+        uint32_t magic = loglen - p >= 24 ? le32(log + p) : 0;
         if (nx == cap) { cap *= 2; xs = realloc(xs, cap * sizeof *xs); if (!xs) return 1; }
-        xfer *x = &xs[nx++];
+        xfer *x = &xs[nx];
+        memset(x, 0, sizeof *x);
+        if (magic == 0x46585247u) {   /* GPIO set, in order with the transfers */
+            x->gpio_event = 1;
+            x->gpio = le32(log + p + 4);
+            x->value = (int)le32(log + p + 8);
+            x->t_ns = le32(log + p + 16) | ((uint64_t)le32(log + p + 20) << 32);
+            p += 24;
+            nx++;
+            ngpio_log++;
+            continue;
+        }
+        if (loglen - p < 28 || magic != 0x46585253u) { fail("SPI log corrupt at byte %zu", p); return 1; }
         x->dc = log[p + 4]; x->probe = log[p + 5]; x->reset = log[p + 6]; x->bl = log[p + 7];
         x->speed = le32(log + p + 12);
         x->len = le32(log + p + 16);
         x->t_ns = le32(log + p + 20) | ((uint64_t)le32(log + p + 24) << 32);
         x->data = log + p + 28;
-        if (x->len > loglen - p - 28) { fail("SPI log record %zu truncated", nx - 1); return 1; }
+        if (x->len > loglen - p - 28) { fail("SPI log record %zu truncated", nx); return 1; }
+        if (first_spi == (size_t)-1) first_spi = nx;
         p += 28 + x->len;
+        nx++;
+        nspi++;
     }
-    printf("lcd-vm-check: %zu SPI transfers (%zu log bytes), %d GPIO set events, chip %s base %d\n",
-           nx, loglen, nev, label, base);
-    if (nx == 0) { fail("no SPI transfer recorded"); return 1; }
+    printf("lcd-vm-check: %zu SPI transfers + %zu GPIO sets in the kernel log (%zu bytes), "
+           "%d GPIO set trace events, chip %s base %d\n", nspi, ngpio_log, loglen, nev, label, base);
+    if (nspi == 0) { fail("no SPI transfer recorded"); return 1; }
+    {   /* the trace and the log see the same tracepoint: same sets of our lines */
+        int ours = 0;
+        for (size_t i = 0; i < nx; i++)
+            if (xs[i].gpio_event)
+                for (int r = 0; r < 4; r++) ours += (int)xs[i].gpio - base == off[r];
+        if (ours != nev) fail("kernel log holds %d sets of DC/RESET/BL/PROBE, the trace %d", ours, nev);
+    }
 
     /* ---- RESET pulse ---- */
     {
@@ -246,7 +271,7 @@ int main(int argc, char **argv)
         else if (!t_high) fail("RESET never went high again after the low");
         else if (last != 1) fail("RESET ended at %d", last);
         else {
-            double low_ms = (double)(t_high - t_low) / 1e6, wait_ms = (double)xs[0].t_ns / 1e6 - (double)t_high / 1e6;
+            double low_ms = (double)(t_high - t_low) / 1e6, wait_ms = (double)xs[first_spi].t_ns / 1e6 - (double)t_high / 1e6;
             if (low_ms < LCD_T_RESET_LOW_MS - 0.01) fail("RESET low for %.3f ms < %d ms", low_ms, LCD_T_RESET_LOW_MS);
             else if (wait_ms < LCD_T_RESET_MS - 0.01) fail("first SPI byte %.3f ms after reset release < %d ms", wait_ms, LCD_T_RESET_MS);
             else {
@@ -256,7 +281,7 @@ int main(int argc, char **argv)
             }
         }
         size_t bad = 0;
-        for (size_t i = 0; i < nx; i++) bad += xs[i].reset != 1;
+        for (size_t i = 0; i < nx; i++) bad += !xs[i].gpio_event && xs[i].reset != 1;
         if (bad) fail("%zu SPI transfers with RESET not high", bad);
     }
 
@@ -300,39 +325,42 @@ int main(int argc, char **argv)
         char err[200];
         int frame = -1, crc_ok = 0, in_frame = 0;
         size_t dc_bad = 0, speed_bad = 0, bl_bad = 0, dc_unknown = 0, data_outside = 0;
-        int ri = 0;   /* next RESET event to apply to the model */
+        int reset_level = -1;
+        size_t probe_mismatch = 0;
         if (lcd_panel_setup(&ref, type, nw, nh, rot, &bus, err, sizeof err)) { fail("%s", err); return 1; }
         lcd_panel_init(&ref);
         lcd_model_init(&m, type);
         for (size_t i = 0; i < nx; i++) {
             const xfer *x = &xs[i];
-            /* RESET rising edges before this transfer reset the model */
-            for (; ri < nev && ev[ri].t_ns <= x->t_ns; ri++)
-                if (ev[ri].role == L_RESET && ev[ri].value == 1 && ri > 0) {
-                    int prev_low = 0;
-                    for (int k = ri - 1; k >= 0; k--) if (ev[k].role == L_RESET) { prev_low = ev[k].value == 0; break; }
-                    if (prev_low) lcd_model_hw_reset(&m);
+            if (x->gpio_event) {   /* the wires the model sees besides SCL/SDA/DC */
+                int g = (int)x->gpio - base;
+                if (g == off[L_RESET]) {
+                    if (reset_level == 0 && x->value == 1) lcd_model_hw_reset(&m);
+                    reset_level = x->value;
+                } else if (g == off[L_PROBE]) {
+                    if (x->value && !in_frame) {          /* frame starts */
+                        lcd_model_flush(&m);
+                        lcd_model_frame_start(&m);
+                        frame++;
+                        in_frame = 1;
+                    } else if (!x->value && in_frame) {   /* frame ends */
+                        in_frame = 0;
+                        end_frame(&m, &ref, frame, nframes, want_crc, &crc_ok);
+                    }
                 }
+                continue;
+            }
             if (x->dc > 1 || x->probe > 1) { dc_unknown++; continue; }
+            if (x->probe != in_frame) probe_mismatch++;
             if (x->dc == 0 && x->len != 1) dc_bad++;
             if (speed && x->speed != speed) speed_bad++;
-            if (x->probe && !in_frame) {   /* frame starts */
-                lcd_model_flush(&m);
-                lcd_model_frame_start(&m);
-                frame++;
-                in_frame = 1;
-            } else if (!x->probe && in_frame) {
-                in_frame = 0;
-                end_frame(&m, &ref, frame, nframes, want_crc, &crc_ok);
-            }
-            if (x->bl != 1 && x->probe) bl_bad++;
-            if (x->dc == 1 && !x->probe && m.cmd == LCD_RAMWR) data_outside++;
+            if (x->bl != 1 && in_frame) bl_bad++;
+            if (x->dc == 1 && !in_frame && m.cmd == LCD_RAMWR) data_outside++;
             lcd_model_feed(&m, x->dc, x->data, x->len);
         }
-        /* the last frame's PROBE fall has no transfer after it */
-        if (in_frame)
-            end_frame(&m, &ref, frame, nframes, want_crc, &crc_ok);
+        if (in_frame) fail("the log ends inside frame %d: PROBE never fell", frame);
         lcd_model_flush(&m);
+        if (probe_mismatch) fail("%zu transfers where the sampled PROBE level disagrees with the edge order", probe_mismatch);
         if (dc_unknown) fail("%zu transfers where the kernel could not read DC/PROBE", dc_unknown);
         if (dc_bad) fail("%zu DC-low transfers longer than one command byte", dc_bad);
         if (speed_bad) fail("%zu transfers not at %u Hz", speed_bad, speed);

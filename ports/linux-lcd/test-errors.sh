@@ -1,0 +1,37 @@
+#!/bin/bash
+# make test-lcd-errors: fxr-lcd's errors that need no hardware.  Every case
+# must exit non-zero within 10 s and print the expected message naming the
+# device.  (EINVAL offset, EBUSY line and the spidev cases need a GPIO chip
+# and an SPI device: the VM test runs those against gpio-sim.)
+set -u
+LCD=${1:?usage: test-errors.sh path/to/fxr-lcd}
+fails=0; n=0
+tmp=$(mktemp); trap 'rm -f "$tmp"' EXIT
+check() {   # check WANT_RC TEXT ARGS...
+    local want_rc=$1 want=$2; shift 2
+    n=$((n + 1))
+    timeout 10 "$LCD" "$@" >"$tmp" 2>&1; local rc=$?
+    if [ $rc -ne "$want_rc" ]; then
+        echo "test-lcd-errors: FAIL: fxr-lcd $* exited $rc, want $want_rc: $(cat "$tmp")"; fails=$((fails + 1))
+    elif ! grep -qF -- "$want" "$tmp"; then
+        echo "test-lcd-errors: FAIL: fxr-lcd $*: '$(cat "$tmp")' lacks '$want'"; fails=$((fails + 1))
+    fi
+}
+L="--dc 24 --reset 25 --bl 18 --example pattern --frames 1"
+nochip=/dev/gpiochip-fxr-test-none
+[ -e $nochip ] && { echo "test-lcd-errors: $nochip exists?"; exit 1; }
+check 1 "gpio chip '$nochip': no such chip (ENOENT)" --chip $nochip $L
+check 1 "gpio chip 'gpiochip977': no such chip (ENOENT)" --chip gpiochip977 $L
+check 1 "gpio chip '/dev/null': not a GPIO chip (ENOTTY)" --chip /dev/null $L
+check 2 "wrong panel size: st7789 panels are 240x240 or 240x320, not 240x241" --size 240x241 $L
+check 2 "wrong panel size: ili9341 panels are 240x320, not 240x240" --panel ili9341 --size 240x240 $L
+check 2 "--size '240': expected WIDTHxHEIGHT" --size 240 $L
+check 2 "unknown panel 'st7735'" --panel st7735 $L
+check 2 "--dc, --reset and --bl are required" --example cube
+check 2 "nothing to show" --dc 1 --reset 2 --bl 3
+check 2 "unknown example 'teapot'" $L --example teapot
+check 2 "scene files need the core's fxr_render()" --dc 1 --reset 2 --bl 3 examples/x.scene
+check 2 "--speed '5': 1000..125000000 Hz" --speed 5 $L
+check 2 "unknown option '--bogus'" --bogus $L
+check 0 "dry run: no devices" --dry-run --example cube --frames 2
+if [ $fails -eq 0 ]; then echo "test-lcd-errors: PASS ($n cases)"; else echo "test-lcd-errors: FAIL ($fails of $n)"; exit 1; fi
