@@ -19,6 +19,7 @@ typedef struct {
     const char *spi_path, *chip_name, *dc, *reset, *bl, *probe, *consumer;
     int panel_type, native_w, native_h, rotation;
     uint32_t speed_hz;
+    int spi_mode;
     size_t xfer;
     int band_rows;
     long frames;               /* 0 = until SIGINT/SIGTERM */
@@ -105,11 +106,12 @@ static void usage(FILE *f)
     fprintf(f,
         "usage: fxr-lcd --spi /dev/spidev0.0 --chip gpiochip0 --dc 24 --reset 25 --bl 18 [--probe 23]\n"
         "               [--panel st7789|ili9341] [--size 240x240] [--rotate 0..3] [--speed 32000000]\n"
-        "               [--xfer 4096] [--band 16] [--frames N] [--crc] [--consumer fxr-lcd]\n"
+        "               [--mode 0..3] [--xfer 4096] [--band 16] [--frames N] [--crc] [--consumer fxr-lcd]\n"
         "               SCENE | --example pattern|cube\n"
         "       fxr-lcd --dry-run [--size ...] [--frames N] --example NAME   (no devices: prints CRCs)\n"
         "  lines: an offset on the chip or a line name; --chip: name, path, label or number\n"
         "  --size: the panel's portrait size (st7789: 240x240, 240x320; ili9341: 240x320)\n"
+        "  --mode: SPI mode (modules without a CS pin usually need 3); --xfer: bytes per transfer\n"
         "  --frames 0 runs until SIGINT/SIGTERM; --crc prints each frame's CRC-32 (RGB565_BE rows)\n");
 }
 
@@ -177,6 +179,10 @@ static int parse_args(int argc, char **argv, options *o)
                 return -1;
             }
             o->speed_hz = (uint32_t)v;
+        } else if (!strcmp(a, "--mode")) {
+            NEED_VAL();
+            if (parse_long(val, 0, 3, &v)) { fprintf(stderr, "fxr-lcd: --mode '%s': SPI mode 0..3\n", val); return -1; }
+            o->spi_mode = (int)v;
         } else if (!strcmp(a, "--xfer")) {
             NEED_VAL();
             if (parse_long(val, 1, 1 << 22, &v)) { fprintf(stderr, "fxr-lcd: --xfer '%s': 1..4194304 bytes\n", val); return -1; }
@@ -290,7 +296,7 @@ int main(int argc, char **argv)
             }
         }
         x.dc_state = 0;
-        if ((r = lcd_spi_open(&x.spi, o.spi_path, o.speed_hz, o.xfer, err, sizeof err))) {
+        if ((r = lcd_spi_open(&x.spi, o.spi_path, o.speed_hz, o.spi_mode, o.xfer, err, sizeof err))) {
             fprintf(stderr, "fxr-lcd: %s\n", err);
             cleanup(&x);
             return 1;

@@ -22,9 +22,9 @@ static unsigned long spidev_bufsiz(void)
     return v;
 }
 
-int lcd_spi_open(lcd_spi *s, const char *path, uint32_t speed_hz, size_t xfer, char *err, size_t errlen)
+int lcd_spi_open(lcd_spi *s, const char *path, uint32_t speed_hz, int spi_mode, size_t xfer, char *err, size_t errlen)
 {
-    uint8_t mode = SPI_MODE_0, bits = 8;
+    uint8_t mode = (uint8_t)(spi_mode & 3), bits = 8;   /* SPI_MODE_0..3 = CPOL/CPHA bits */
     unsigned long bufsiz;
     memset(s, 0, sizeof *s);
     s->fd = -1;
@@ -55,6 +55,15 @@ int lcd_spi_open(lcd_spi *s, const char *path, uint32_t speed_hz, size_t xfer, c
         int e = errno;
         snprintf(err, errlen, "%s: controller refuses 8-bit words at %u Hz: %s", path,
                  (unsigned)speed_hz, strerror(e));
+        close(s->fd);
+        s->fd = -1;
+        return -e;
+    }
+    uint8_t got = 0xFF;
+    errno = 0;
+    if (ioctl(s->fd, SPI_IOC_RD_MODE, &got) < 0 || got != mode) {
+        int e = errno ? errno : EINVAL;
+        snprintf(err, errlen, "%s: controller does not keep SPI mode %d", path, spi_mode);
         close(s->fd);
         s->fd = -1;
         return -e;

@@ -13,7 +13,7 @@
  *   /sys/kernel/debug/fxr_spisim/log    binary records (little-endian):
  *        u32 magic 0x46585253 ("SRXF"), u8 dc, probe, reset, bl (line
  *        values: 0 or 1, 0xff = line not found or not configured),
- *        u16 bits_per_word, u16 0, u32 speed_hz, u32 len,
+ *        u16 bits_per_word, u16 SPI mode bits (spi->mode), u32 speed_hz, u32 len,
  *        u64 CLOCK_MONOTONIC ns, then len bytes (the transmitted data);
  *        and, in the same order as they happened, every GPIO value the
  *        kernel sets (the gpio_value tracepoint, "set" only): u32 magic
@@ -69,7 +69,7 @@ struct spisim_gpio_rec {
 struct spisim_rec {
 	__le32 magic;
 	u8 dc, probe, reset, bl;
-	__le16 bits_per_word, pad;
+	__le16 bits_per_word, mode;
 	__le32 speed_hz;
 	__le32 len;
 	__le64 t_ns;
@@ -129,7 +129,7 @@ static int spisim_transfer_one(struct spi_controller *ctlr, struct spi_device *s
 	rec.probe = line_value(probe_line);
 	rec.reset = line_value(reset_line);
 	rec.bl = line_value(bl_line);
-	rec.pad = 0;
+	rec.mode = cpu_to_le16((u16)spi->mode);
 	rec.t_ns = cpu_to_le64(ktime_get_ns());
 	rec.bits_per_word = cpu_to_le16(xfer->bits_per_word);
 	rec.speed_hz = cpu_to_le32(xfer->speed_hz);

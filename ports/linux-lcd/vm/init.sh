@@ -73,14 +73,14 @@ echo 8192 > $T/buffer_size_kb
 echo mono > $T/trace_clock
 echo 'get == 0' > $T/events/gpio/gpio_value/filter
 echo 1 > $T/events/gpio/gpio_value/enable
-grep -v '^#' /etc/fxr/scenarios | while read name panel size rot ex frames band xfer; do
+grep -v '^#' /etc/fxr/scenarios | while read name panel size rot ex frames band xfer mode; do
     [ -n "$name" ] || continue
     echo clear > /sys/kernel/debug/fxr_spisim/log
     echo > $T/trace
     echo 1 > $T/tracing_on
     timeout 120 fxr-lcd --spi /dev/spidev0.0 --chip $LAB --dc DC --reset 1 --bl BL --probe PROBE \
         --panel $panel --size $size --rotate $rot --example $ex --frames $frames --band $band \
-        --xfer $xfer --speed 32000000 --crc > /tmp/out 2>&1
+        --xfer $xfer --mode $mode --speed 32000000 --crc > /tmp/out 2>&1
     rc=$?
     echo 0 > $T/tracing_on
     cat /tmp/out
@@ -90,7 +90,7 @@ grep -v '^#' /etc/fxr/scenarios | while read name panel size rot ex frames band 
         bad "$name: CRCs fxr-lcd computed in the VM differ from the host's"; echo 1 > /tmp/failed
     fi
     lcd-vm-check --label $LAB --lines 0,1,2,3 --panel $panel --size $size --rotate $rot --band $band \
-        --speed 32000000 --frames $frames --expect /etc/fxr/expect-$name.txt \
+        --speed 32000000 --mode $mode --frames $frames --expect /etc/fxr/expect-$name.txt \
         || { bad "$name: lcd-vm-check"; echo 1 > /tmp/failed; }
     # the checker must be able to fail: one wrong CRC has to be caught
     if [ "$name" = st7789-cube ]; then
@@ -100,6 +100,12 @@ grep -v '^#' /etc/fxr/scenarios | while read name panel size rot ex frames band 
                 --speed 32000000 --frames $frames --expect /tmp/tampered > /tmp/neg 2>&1; then
             bad "lcd-vm-check accepted a wrong frame CRC"; echo 1 > /tmp/failed
         else say "ok: lcd-vm-check rejects a wrong frame CRC: $(grep -m1 FAIL /tmp/neg)"; fi
+    fi
+    if [ "$name" = st7789-rot2 ]; then   # ... and a wrong SPI mode and rotation
+        if lcd-vm-check --label $LAB --lines 0,1,2,3 --panel $panel --size $size --rotate 0 --band $band \
+                --speed 32000000 --mode 0 --frames $frames --expect /etc/fxr/expect-$name.txt > /tmp/neg 2>&1; then
+            bad "lcd-vm-check accepted SPI mode 0 and rotation 0 for a mode 3, rotation 2 run"; echo 1 > /tmp/failed
+        else say "ok: lcd-vm-check rejects a wrong mode/rotation: $(grep FAIL /tmp/neg | head -n 3 | tr '\n' ' ')"; fi
     fi
 done
 [ -f /tmp/failed ] && fails=$((fails + 1))   # the loop ran in a subshell

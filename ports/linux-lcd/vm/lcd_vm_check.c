@@ -38,7 +38,7 @@ typedef struct {
     int gpio_event;            /* 1: a GPIO set (gpio, value); 0: an SPI transfer */
     unsigned gpio; int value;
     uint8_t dc, probe, reset, bl;
-    uint32_t speed, len;
+    uint32_t speed, len, mode;
     uint64_t t_ns;
     const uint8_t *data;
 } xfer;
@@ -132,6 +132,7 @@ int main(int argc, char **argv)
     int off[4] = { 0, 1, 2, 3 };
     int type = LCD_ST7789, nw = 240, nh = 240, rot = 0, band_rows = 16, nframes = 0;
     uint32_t speed = 0;
+    int spi_mode = -1;
     uint32_t want_crc[MAX_FRAMES];
     int nwant = 0;
 
@@ -147,6 +148,7 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--rotate")) rot = atoi(v), i++;
         else if (!strcmp(a, "--band")) band_rows = atoi(v), i++;
         else if (!strcmp(a, "--speed")) speed = (uint32_t)strtoul(v, NULL, 10), i++;
+        else if (!strcmp(a, "--mode")) spi_mode = atoi(v), i++;
         else if (!strcmp(a, "--frames")) nframes = atoi(v), i++;
         else if (!strcmp(a, "--expect")) expect_path = v, i++;
         else { fprintf(stderr, "lcd-vm-check: unknown argument %s\n", a); return 2; }
@@ -235,6 +237,7 @@ int main(int argc, char **argv)
         }
         if (loglen - p < 28 || magic != 0x46585253u) { fail("SPI log corrupt at byte %zu", p); return 1; }
         x->dc = log[p + 4]; x->probe = log[p + 5]; x->reset = log[p + 6]; x->bl = log[p + 7];
+        x->mode = (uint32_t)(log[p + 10] | (log[p + 11] << 8));
         x->speed = le32(log + p + 12);
         x->len = le32(log + p + 16);
         x->t_ns = le32(log + p + 20) | ((uint64_t)le32(log + p + 24) << 32);
@@ -324,7 +327,7 @@ int main(int argc, char **argv)
         lcd_bus bus = { &rb, ref_write, ref_line, ref_delay };
         char err[200];
         int frame = -1, crc_ok = 0, in_frame = 0;
-        size_t dc_bad = 0, speed_bad = 0, bl_bad = 0, dc_unknown = 0, data_outside = 0;
+        size_t mode_bad = 0, dc_bad = 0, speed_bad = 0, bl_bad = 0, dc_unknown = 0, data_outside = 0;
         int reset_level = -1;
         size_t probe_mismatch = 0;
         if (lcd_panel_setup(&ref, type, nw, nh, rot, &bus, err, sizeof err)) { fail("%s", err); return 1; }
@@ -354,6 +357,7 @@ int main(int argc, char **argv)
             if (x->probe != in_frame) probe_mismatch++;
             if (x->dc == 0 && x->len != 1) dc_bad++;
             if (speed && x->speed != speed) speed_bad++;
+            if (spi_mode >= 0 && (int)(x->mode & 3) != spi_mode) mode_bad++;
             if (x->bl != 1 && in_frame) bl_bad++;
             if (x->dc == 1 && !in_frame && m.cmd == LCD_RAMWR) data_outside++;
             lcd_model_feed(&m, x->dc, x->data, x->len);
@@ -363,6 +367,7 @@ int main(int argc, char **argv)
         if (probe_mismatch) fail("%zu transfers where the sampled PROBE level disagrees with the edge order", probe_mismatch);
         if (dc_unknown) fail("%zu transfers where the kernel could not read DC/PROBE", dc_unknown);
         if (dc_bad) fail("%zu DC-low transfers longer than one command byte", dc_bad);
+        if (mode_bad) fail("%zu transfers not in SPI mode %d", mode_bad, spi_mode);
         if (speed_bad) fail("%zu transfers not at %u Hz", speed_bad, speed);
         if (bl_bad) fail("%zu frame transfers with the backlight off", bl_bad);
         if (data_outside) fail("%zu pixel transfers outside a PROBE-high frame", data_outside);

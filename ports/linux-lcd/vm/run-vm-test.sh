@@ -17,7 +17,7 @@ t_start=$(date +%s.%N)
 command -v qemu-system-x86_64 >/dev/null || die "qemu-system-x86_64 missing (scripts/deps lcd)"
 [ -x /bin/busybox ] || [ -x /usr/bin/busybox ] || die "busybox missing (busybox-static)"
 BUSYBOX=$(command -v busybox)
-ldd "$BUSYBOX" 2>&1 | grep -q 'not a dynamic' || die "$BUSYBOX is not static: install busybox-static"
+{ ldd "$BUSYBOX" 2>&1 || true; } | grep -q 'not a dynamic' || die "$BUSYBOX is not static: install busybox-static"
 for f in fxr-lcd lcd-vm-check; do [ -x "$OUT/$f" ] || die "$OUT/$f not built (make test-gpio-vm builds it)"; done
 
 abi=$("$HERE/fetch-kernel.sh" "$OUT/kernel" | tail -n1) || die "could not fetch Debian's kernel (see above)"
@@ -49,7 +49,7 @@ for t in gpiodetect gpioinfo gpioset gpioget; do
 done
 # scenarios and the host's CRCs for each
 cp "$HERE/scenarios" "$R/etc/fxr/scenarios"
-grep -v '^#' "$HERE/scenarios" | while read -r name panel size rot ex frames band xfer; do
+grep -v '^#' "$HERE/scenarios" | while read -r name panel size rot ex frames band xfer mode; do
     [ -n "$name" ] || continue
     "$HOSTLCD" --dry-run --panel "$panel" --size "$size" --rotate "$rot" --example "$ex" \
         --frames "$frames" --crc | grep '^frame ' > "$R/etc/fxr/expect-$name.txt" \
@@ -62,7 +62,7 @@ done
 # meaningless under emulation and only logic is checked.
 set +e
 timeout --kill-after=10 "$VM_TIMEOUT" qemu-system-x86_64 -accel tcg -m 512M -smp 1 \
-    -nographic -no-reboot -monitor none -serial stdio \
+    -nographic -no-reboot -monitor none -serial stdio -net none \
     -kernel "$VMLINUZ" -initrd "$OUT/initrd.gz" \
     -append "console=ttyS0 quiet loglevel=3 panic=-1 rdinit=/init" \
     -device isa-debug-exit,iobase=0xf4,iosize=0x04 </dev/null > "$OUT/console.log" 2>&1
