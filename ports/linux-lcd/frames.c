@@ -79,13 +79,13 @@ static void cube_project(uint32_t frame, int32_t w, int32_t h, cube_pt pts[8])
     fxr_angle a = (fxr_angle)((frame * (FXR_ANGLE_TURN / 90u)) & (FXR_ANGLE_TURN - 1u));
     fxr_vec3_set(&axis, FXR_Q16_ONE, 2 * FXR_Q16_ONE, FXR_Q16_HALF);
     fxr_mat4_rotate(&rot, a, &axis);
-    fxr_vec3_set(&eye, 0, 0, FXR_Q16_INT(4));            /* Q16.16 world */
+    fxr_vec3_set(&eye, 0, 0, FXR_Q16_INT(7));            /* Q16.16 world: the corners (sqrt 3 out) stay inside 45 degrees */
     fxr_vec3_set(&target, 0, 0, 0);
     fxr_vec3_set(&up, 0, FXR_Q16_ONE, 0);
     fxr_mat4_look_at(&view, &eye, &target, &up);
     fxr_mat4_mul(&mv, &view, &rot);
     fxr_projection_perspective(&proj, fxr_angle_from_deg(FXR_Q16_INT(45)),
-                               fxr_div(FXR_Q16_INT(w), FXR_Q16_INT(h)), FXR_Q16_ONE, FXR_Q16_INT(10));
+                               fxr_div(FXR_Q16_INT(w), FXR_Q16_INT(h)), FXR_Q16_ONE, FXR_Q16_INT(20));
     vp.x = 0; vp.y = 0; vp.width = w; vp.height = h;
     for (int i = 0; i < 8; i++) {
         fxr_vec3 p, e;
