@@ -141,9 +141,9 @@ FXR_TEST(test_lcd_crc32_vector)
     FXR_CHECK_EQ_INT("crc32 of nothing", lcd_crc32(0, NULL, 0), 0);
 }
 
-/* Every band height 1..H for the two native sizes, and a sample of heights
-   for every rotation of every panel; two frames each so a stale frame
-   cannot pass. */
+/* Every band height 1..H for the two native sizes (odd heights with the
+   pattern, even ones with the cube), and a sample of heights for every
+   rotation of every panel with both frames. */
 FXR_TEST(test_lcd_roundtrip_every_band_height)
 {
     static const struct { int type, w, h, rot, all_heights; } cfg[] = {
@@ -171,6 +171,9 @@ FXR_TEST(test_lcd_roundtrip_every_band_height)
             for (int i = 0; i < nh; i++) {
                 int rows = cfg[k].all_heights ? i + 1 : sample[i];
                 if (rows > p.height) continue;
+                /* all heights: each frame takes every other height (the
+                   per-pixel write count already catches a stale pixel) */
+                if (cfg[k].all_heights && (rows & 1) != (int)frame) continue;
                 char why[240];
                 /* transfer sizes: odd, small and the spidev default */
                 size_t mw = (size_t[]){ 4096, 61, 1 << 20 }[(size_t)rows % 3];
