@@ -99,6 +99,17 @@ static void push_band(void *user, int32_t y0, int32_t rows, const fxr_framebuffe
                             x->dry_run ? (size_t)-1 : x->spi.xfer);
 }
 
+/* One frame from the frame source into the panel, band by band.  Scene
+   files will come through here too: fxr_render(&scene, &target, &stats) with
+   target.band = *band (plus a depth band when the scene tests depth),
+   target.band_ready = push_band and target.user = x. */
+static int render_frame(lcd_ctx *x, int example, uint32_t frame, fxr_framebuffer *band)
+{
+    if (lcd_example_render(example, frame, x->panel.width, x->panel.height, band, push_band, x) != FXR_OK)
+        return -EINVAL;
+    return x->err;
+}
+
 /* ---- command line ------------------------------------------------------ */
 
 static void usage(FILE *f)
@@ -335,13 +346,14 @@ int main(int argc, char **argv)
         x.crc = 0;
         if ((r = lcd_panel_frame_begin(&x.panel)))
             break;
-        if (lcd_example_render(o.example, (uint32_t)done, x.panel.width, x.panel.height, &band,
-                               push_band, &x) != FXR_OK) {
+        if ((r = render_frame(&x, o.example, (uint32_t)done, &band)) == -EINVAL && !x.err) {
             fprintf(stderr, "fxr-lcd: frame source rejected the %dx%d band\n", band.width, band.height);
-            r = -EINVAL;
-            break;
+            lcd_panel_frame_end(&x.panel);
+            free(pixels);
+            cleanup(&x);
+            return 1;
         }
-        if ((r = x.err) || (r = lcd_panel_frame_end(&x.panel)))
+        if (r || (r = lcd_panel_frame_end(&x.panel)))
             break;
         if (o.print_crc)
             printf("frame %ld crc32 0x%08x\n", done, (unsigned)x.crc);
@@ -356,7 +368,9 @@ int main(int argc, char **argv)
         cleanup(&x);
         return 1;
     }
-    if (done) {
+    if (!done)
+        printf("fxr-lcd: stopped before the first frame\n");
+    else {
         double per = (double)(x.panel.cmd_bytes + x.panel.data_bytes - bytes0) / (double)done;
         double dt = t1 - t0;
         printf("fxr-lcd: %s %dx%d rot %d, %s: %ld frames in %.3f s = %.2f frames/s, "
