@@ -188,6 +188,27 @@ FXR_TEST(test_lcd_roundtrip_every_band_height)
     }
 }
 
+/* A module with its glass elsewhere in memory (--offset). */
+FXR_TEST(test_lcd_roundtrip_offset)
+{
+    static lcd_model m;
+    static rec_bus b;
+    lcd_panel p;
+    lcd_bus bus;
+    char err[200], why[240];
+    bus_init(&b, &bus, &m, LCD_ST7789);
+    FXR_CHECK("setup", lcd_panel_setup(&p, LCD_ST7789, 240, 240, 1, &bus, err, sizeof err) == 0);
+    FXR_CHECK("offset", lcd_panel_set_offset(&p, 37, 0, err, sizeof err) == 0);
+    FXR_CHECK_EQ_INT("init", lcd_panel_init(&p), 0);
+    uint8_t *ref = reference_frame(LCD_EXAMPLE_CUBE, 3, p.width, p.height);
+    FXR_CHECK("reference", ref != NULL);
+    if (!ref) return;
+    long bad = roundtrip(&m, &p, &b, LCD_EXAMPLE_CUBE, 3, 16, 4096, ref, why, sizeof why);
+    FXR_CHECK_EQ_INT(why, bad, 0);
+    FXR_CHECK_EQ_INT("nothing written left of the offset", lcd_model_covered_once(&m, 0, 0, 37, 240), 0);
+    free(ref);
+}
+
 /* Position of the first command `c` in the timeline, -1 if absent. */
 static int find_cmd(const rec_bus *b, int c)
 {
@@ -277,6 +298,15 @@ FXR_TEST(test_lcd_rotation_and_sizes)
         FXR_CHECK("bad combination rejected", lcd_panel_setup(&p, bad[i].type, bad[i].w, bad[i].h, bad[i].rot, &bus, err, sizeof err) == -1);
         FXR_CHECK("with a reason", err[0] != 0);
     }
+    /* offsets must keep the window inside the 240x320 (MV: 320x240) memory */
+    lcd_panel_setup(&p, LCD_ST7789, 240, 240, 0, &bus, err, sizeof err);
+    FXR_CHECK_EQ_INT("offset 0,80 at rotation 0", lcd_panel_set_offset(&p, 0, 80, err, sizeof err), 0);
+    FXR_CHECK_EQ_INT("offset 0,81 at rotation 0", lcd_panel_set_offset(&p, 0, 81, err, sizeof err), -1);
+    FXR_CHECK_EQ_INT("offset 1,0 at rotation 0", lcd_panel_set_offset(&p, 1, 0, err, sizeof err), -1);
+    lcd_panel_setup(&p, LCD_ST7789, 240, 240, 1, &bus, err, sizeof err);
+    FXR_CHECK_EQ_INT("offset 80,0 at rotation 1", lcd_panel_set_offset(&p, 80, 0, err, sizeof err), 0);
+    FXR_CHECK_EQ_INT("offset 0,1 at rotation 1", lcd_panel_set_offset(&p, 0, 1, err, sizeof err), -1);
+    FXR_CHECK_EQ_INT("negative offset", lcd_panel_set_offset(&p, -1, 0, err, sizeof err), -1);
     /* windows outside the glass are refused before any byte goes out */
     lcd_panel_setup(&p, LCD_ST7789, 240, 240, 0, &bus, err, sizeof err);
     FXR_CHECK_EQ_INT("window x1 = width", lcd_panel_window(&p, 0, 0, 240, 10), -22);

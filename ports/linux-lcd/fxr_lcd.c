@@ -18,6 +18,7 @@
 typedef struct {
     const char *spi_path, *chip_name, *dc, *reset, *bl, *probe, *consumer;
     int panel_type, native_w, native_h, rotation;
+    int x_off, y_off, have_offset;
     uint32_t speed_hz;
     int spi_mode;
     size_t xfer;
@@ -116,12 +117,13 @@ static void usage(FILE *f)
 {
     fprintf(f,
         "usage: fxr-lcd --spi /dev/spidev0.0 --chip gpiochip0 --dc 24 --reset 25 --bl 18 [--probe 23]\n"
-        "               [--panel st7789|ili9341] [--size 240x240] [--rotate 0..3] [--speed 32000000]\n"
-        "               [--mode 0..3] [--xfer 4096] [--band 16] [--frames N] [--crc] [--consumer fxr-lcd]\n"
+        "               [--panel st7789|ili9341] [--size 240x240] [--rotate 0..3] [--offset X,Y]\n"
+        "               [--speed 32000000] [--mode 0..3] [--xfer 4096] [--band 16] [--frames N] [--crc] [--consumer fxr-lcd]\n"
         "               SCENE | --example pattern|cube\n"
         "       fxr-lcd --dry-run [--size ...] [--frames N] --example NAME   (no devices: prints CRCs)\n"
         "  lines: an offset on the chip or a line name; --chip: name, path, label or number\n"
         "  --size: the panel's portrait size (st7789: 240x240, 240x320; ili9341: 240x320)\n"
+        "  --offset: where the glass sits in the controller memory (default per rotation)\n"
         "  --mode: SPI mode (modules without a CS pin usually need 3); --xfer: bytes per transfer\n"
         "  --frames 0 runs until SIGINT/SIGTERM; --crc prints each frame's CRC-32 (RGB565_BE rows)\n");
 }
@@ -179,6 +181,15 @@ static int parse_args(int argc, char **argv, options *o)
                 return -1;
             }
             o->native_w = w; o->native_h = h;
+        } else if (!strcmp(a, "--offset")) {
+            int xo, yo;
+            char c;
+            NEED_VAL();
+            if (sscanf(val, "%d,%d%c", &xo, &yo, &c) != 2) {
+                fprintf(stderr, "fxr-lcd: --offset '%s': expected X,Y (GRAM columns, rows)\n", val);
+                return -1;
+            }
+            o->x_off = xo; o->y_off = yo; o->have_offset = 1;
         } else if (!strcmp(a, "--rotate")) {
             NEED_VAL();
             if (parse_long(val, 0, 3, &v)) { fprintf(stderr, "fxr-lcd: --rotate '%s': 0..3\n", val); return -1; }
@@ -277,6 +288,10 @@ int main(int argc, char **argv)
     bus.set_line = bus_set_line;
     bus.delay_ms = bus_delay_ms;
     if (lcd_panel_setup(&x.panel, o.panel_type, o.native_w, o.native_h, o.rotation, &bus, err, sizeof err)) {
+        fprintf(stderr, "fxr-lcd: wrong panel size: %s\n", err);
+        return 2;
+    }
+    if (o.have_offset && lcd_panel_set_offset(&x.panel, o.x_off, o.y_off, err, sizeof err)) {
         fprintf(stderr, "fxr-lcd: wrong panel size: %s\n", err);
         return 2;
     }

@@ -69,6 +69,20 @@ int lcd_panel_setup(lcd_panel *p, int type, int native_w, int native_h, int rota
     return 0;
 }
 
+int lcd_panel_set_offset(lcd_panel *p, int x_off, int y_off, char *err, size_t errlen)
+{
+    /* both controllers: 240 columns x 320 rows, exchanged by MADCTL MV */
+    int cols = (p->madctl & LCD_MADCTL_MV) ? 320 : 240, rows = (p->madctl & LCD_MADCTL_MV) ? 240 : 320;
+    if (x_off < 0 || y_off < 0 || x_off + p->width > cols || y_off + p->height > rows) {
+        snprintf(err, errlen, "offset %d,%d puts the %dx%d window outside the controller's %dx%d memory",
+                 x_off, y_off, p->width, p->height, cols, rows);
+        return -1;
+    }
+    p->x_off = x_off;
+    p->y_off = y_off;
+    return 0;
+}
+
 int lcd_panel_command(lcd_panel *p, uint8_t cmd, const uint8_t *params, size_t n)
 {
     int r = p->bus->write(p->bus->ctx, 0, &cmd, 1);

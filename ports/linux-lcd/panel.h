@@ -73,6 +73,11 @@ int lcd_panel_type_from_name(const char *name);
 int lcd_panel_setup(lcd_panel *p, int type, int native_w, int native_h, int rotation,
                     const lcd_bus *bus, char *err, size_t errlen);
 
+/* Overrides the GRAM offset for modules whose glass sits elsewhere in the
+   controller's 240x320 memory.  Returns 0, or -1 with a reason when the
+   shifted window leaves the memory. */
+int lcd_panel_set_offset(lcd_panel *p, int x_off, int y_off, char *err, size_t errlen);
+
 /* Hardware reset pulse (RESET low, then high) and the init sequence; the
    display is on and in 16-bit colour afterwards.  Backlight unchanged. */
 int lcd_panel_init(lcd_panel *p);

@@ -73,14 +73,15 @@ echo 8192 > $T/buffer_size_kb
 echo mono > $T/trace_clock
 echo 'get == 0' > $T/events/gpio/gpio_value/filter
 echo 1 > $T/events/gpio/gpio_value/enable
-grep -v '^#' /etc/fxr/scenarios | while read name panel size rot ex frames band xfer mode; do
+grep -v '^#' /etc/fxr/scenarios | while read name panel size rot ex frames band xfer mode offset; do
     [ -n "$name" ] || continue
+    off=""; [ "$offset" = - ] || off="--offset $offset"
     echo clear > /sys/kernel/debug/fxr_spisim/log
     echo > $T/trace
     echo 1 > $T/tracing_on
     timeout 120 fxr-lcd --spi /dev/spidev0.0 --chip $LAB --dc DC --reset 1 --bl BL --probe PROBE \
         --panel $panel --size $size --rotate $rot --example $ex --frames $frames --band $band \
-        --xfer $xfer --mode $mode --speed 32000000 --crc > /tmp/out 2>&1
+        --xfer $xfer --mode $mode $off --speed 32000000 --crc > /tmp/out 2>&1
     rc=$?
     echo 0 > $T/tracing_on
     cat /tmp/out
@@ -90,7 +91,7 @@ grep -v '^#' /etc/fxr/scenarios | while read name panel size rot ex frames band 
         bad "$name: CRCs fxr-lcd computed in the VM differ from the host's"; echo 1 > /tmp/failed
     fi
     lcd-vm-check --label $LAB --lines 0,1,2,3 --panel $panel --size $size --rotate $rot --band $band \
-        --speed 32000000 --mode $mode --frames $frames --expect /etc/fxr/expect-$name.txt \
+        --speed 32000000 --mode $mode $off --frames $frames --expect /etc/fxr/expect-$name.txt \
         || { bad "$name: lcd-vm-check"; echo 1 > /tmp/failed; }
     # the checker must be able to fail: one wrong CRC has to be caught
     if [ "$name" = st7789-cube ]; then

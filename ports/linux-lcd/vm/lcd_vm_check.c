@@ -132,7 +132,7 @@ int main(int argc, char **argv)
     int off[4] = { 0, 1, 2, 3 };
     int type = LCD_ST7789, nw = 240, nh = 240, rot = 0, band_rows = 16, nframes = 0;
     uint32_t speed = 0;
-    int spi_mode = -1;
+    int spi_mode = -1, xo = -1, yo = -1;
     uint32_t want_crc[MAX_FRAMES];
     int nwant = 0;
 
@@ -149,6 +149,7 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--band")) band_rows = atoi(v), i++;
         else if (!strcmp(a, "--speed")) speed = (uint32_t)strtoul(v, NULL, 10), i++;
         else if (!strcmp(a, "--mode")) spi_mode = atoi(v), i++;
+        else if (!strcmp(a, "--offset")) { sscanf(v, "%d,%d", &xo, &yo); i++; }
         else if (!strcmp(a, "--frames")) nframes = atoi(v), i++;
         else if (!strcmp(a, "--expect")) expect_path = v, i++;
         else { fprintf(stderr, "lcd-vm-check: unknown argument %s\n", a); return 2; }
@@ -330,7 +331,8 @@ int main(int argc, char **argv)
         size_t mode_bad = 0, dc_bad = 0, speed_bad = 0, bl_bad = 0, dc_unknown = 0, data_outside = 0;
         int reset_level = -1;
         size_t probe_mismatch = 0;
-        if (lcd_panel_setup(&ref, type, nw, nh, rot, &bus, err, sizeof err)) { fail("%s", err); return 1; }
+        if (lcd_panel_setup(&ref, type, nw, nh, rot, &bus, err, sizeof err)
+            || (xo >= 0 && lcd_panel_set_offset(&ref, xo, yo, err, sizeof err))) { fail("%s", err); return 1; }
         lcd_panel_init(&ref);
         lcd_model_init(&m, type);
         for (size_t i = 0; i < nx; i++) {

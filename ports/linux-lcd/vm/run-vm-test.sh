@@ -49,7 +49,7 @@ for t in gpiodetect gpioinfo gpioset gpioget; do
 done
 # scenarios and the host's CRCs for each
 cp "$HERE/scenarios" "$R/etc/fxr/scenarios"
-grep -v '^#' "$HERE/scenarios" | while read -r name panel size rot ex frames band xfer mode; do
+grep -v '^#' "$HERE/scenarios" | while read -r name panel size rot ex frames band xfer mode offset; do
     [ -n "$name" ] || continue
     "$HOSTLCD" --dry-run --panel "$panel" --size "$size" --rotate "$rot" --example "$ex" \
         --frames "$frames" --crc | grep '^frame ' > "$R/etc/fxr/expect-$name.txt" \
