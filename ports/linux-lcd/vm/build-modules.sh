@@ -23,7 +23,7 @@ if [ -f "$MOD/fxr_spisim.ko" ] && [ -f "$MOD/gpio-sim.ko" ] && [ -f "$MOD/irq_si
     exit 0
 fi
 
-# Only the three files we need, out of the 130 MB source tarball.
+# Only the three files we need, out of the 138 MB source tarball.
 if [ ! -f "$MOD/src/.done" ] || [ "$TAR" -nt "$MOD/src/.done" ]; then
     rm -rf "$MOD/src"; mkdir -p "$MOD/src"
     tar -xJf "$TAR" -C "$MOD/src" --strip-components=1 \

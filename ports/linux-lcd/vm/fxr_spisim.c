@@ -5,8 +5,8 @@
  * Registers SPI bus 0 with one device (chip select 0) bound to the kernel's
  * own spidev driver, so user space gets a real /dev/spidev0.0 and talks to
  * it with the real SPI_IOC_MESSAGE ioctl.  Each transfer that reaches the
- * controller is appended to a log together with the value the panel's DC
- * line (and the PROBE line) had at that moment, read from a GPIO chip found
+ * controller is appended to a log together with the values the panel's DC,
+ * PROBE, RESET and BL lines had at that moment, read from a GPIO chip found
  * by label - in the test, the gpio-sim bank the port drives.  The log is
  * read back from debugfs:
  *
@@ -24,8 +24,8 @@
  *   /sys/kernel/debug/fxr_spisim/stats  one text line of counters
  *
  * When the log buffer is full further transfers are still completed but
- * only counted (dropped_bytes): the checker reports that as a failure
- * rather than decoding a truncated stream.
+ * only counted (dropped_bytes in stats): the test (init.sh) fails on any
+ * drop rather than decoding a truncated stream.
  */
 #include <linux/debugfs.h>
 #include <linux/gpio/consumer.h>

@@ -85,7 +85,9 @@ grep -v '^#' /etc/fxr/scenarios | while read name panel size rot ex frames band 
     rc=$?
     echo 0 > $T/tracing_on
     cat /tmp/out
-    say "$name: $(cat /sys/kernel/debug/fxr_spisim/stats)"
+    stats=$(cat /sys/kernel/debug/fxr_spisim/stats)
+    say "$name: $stats"
+    case "$stats" in *" dropped_bytes 0 "*) ;; *) bad "$name: the SPI log overflowed"; echo 1 > /tmp/failed ;; esac
     [ $rc -eq 0 ] || { bad "$name: fxr-lcd exited $rc"; echo 1 > /tmp/failed; continue; }
     if ! grep '^frame ' /tmp/out | cmp -s - /etc/fxr/expect-$name.txt; then
         bad "$name: CRCs fxr-lcd computed in the VM differ from the host's"; echo 1 > /tmp/failed
