@@ -8,9 +8,12 @@
 LCD_DIR    := ports/linux-lcd
 LCD_SRC    := $(LCD_DIR)/panel.c $(LCD_DIR)/panel_model.c $(LCD_DIR)/frames.c \
               $(LCD_DIR)/spidev.c $(LCD_DIR)/lcd_gpio_v1.c $(LCD_DIR)/fxr_lcd.c
-LCD_HDR    := $(wildcard $(LCD_DIR)/*.h)
-LCD_OBJ    := $(LCD_SRC:%.c=$(BUILD)/lcd/%.o)
-LCD_CFLAGS := -std=c99 -pedantic -Wall -Wextra -Werror -O2 -g -Icore/include -I$(LCD_DIR) $(CORE_DEFS)
+# Scene files: the hosted loader and the core bridge (float -> fxr_scene).
+LCD_HOSTED_SRC := ports/hosted/scene.c ports/hosted/shapes_host.c ports/hosted/core_bridge.c \
+              ports/hosted/ply_file.c ports/hosted/mesh_host.c
+LCD_HDR    := $(wildcard $(LCD_DIR)/*.h ports/hosted/*.h)
+LCD_OBJ    := $(LCD_SRC:%.c=$(BUILD)/lcd/%.o) $(LCD_HOSTED_SRC:%.c=$(BUILD)/lcd/%.o)
+LCD_CFLAGS := -std=c99 -pedantic -Wall -Wextra -Werror -O2 -g -Icore/include -I$(LCD_DIR) -Iports/hosted $(CORE_DEFS)
 LCD_GPIOD_VERSION := $(shell pkg-config --modversion libgpiod 2>/dev/null)
 LCD_VM_DIR := $(BUILD)/lcd-vm
 
@@ -36,8 +39,13 @@ $(BUILD)/lcd/%.o: %.c $(LCD_HDR) $(CORE_HDR) | lcd-gpiod-check
 	@mkdir -p $(@D)
 	$(CC) $(LCD_CFLAGS) -c $< -o $@
 
+# ports/hosted is C11 code (as the host port builds it)
+$(BUILD)/lcd/ports/hosted/%.o: ports/hosted/%.c $(LCD_HDR) $(CORE_HDR)
+	@mkdir -p $(@D)
+	$(CC) -std=c11 -Wall -Wextra -Werror -O2 -g -Icore/include -Iports/hosted $(CORE_DEFS) -c $< -o $@
+
 $(BUILD)/fxr-lcd: $(LCD_OBJ) $(LIBFXR)
-	$(CC) -o $@ $(LCD_OBJ) $(LIBFXR) $(shell pkg-config --libs libgpiod 2>/dev/null || echo -lgpiod)
+	$(CC) -o $@ $(LCD_OBJ) $(LIBFXR) $(shell pkg-config --libs libgpiod 2>/dev/null || echo -lgpiod) -lm
 
 test-lcd-protocol: $(BUILD)/fxr-tests
 	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/fxr-tests test_lcd
@@ -49,7 +57,7 @@ test-lcd-errors: $(BUILD)/fxr-lcd
 # Static binaries for the initramfs (no loader or libraries to copy).
 $(LCD_VM_DIR)/fxr-lcd: $(LCD_OBJ) $(LIBFXR)
 	@mkdir -p $(@D)
-	$(CC) -static -o $@ $(LCD_OBJ) $(LIBFXR) -l:libgpiod.a
+	$(CC) -static -o $@ $(LCD_OBJ) $(LIBFXR) -l:libgpiod.a -lm
 
 $(LCD_VM_DIR)/lcd-vm-check: $(LCD_DIR)/vm/lcd_vm_check.c $(LCD_DIR)/panel.c $(LCD_DIR)/panel_model.c $(LCD_HDR)
 	@mkdir -p $(@D)

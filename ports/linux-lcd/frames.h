@@ -2,8 +2,8 @@
  *
  * A frame source fills one band of an RGB565_BE fxr_framebuffer at a time
  * and calls the band callback (fxr_band_fn, the same one fxr_render() calls)
- * after each band, so fxr-lcd pushes bands to the panel exactly as it will
- * for fxr_render() scenes.  Frames are deterministic functions of the frame
+ * after each band, so fxr-lcd pushes example bands and fxr_render() scene
+ * bands to the panel the same way.  Frames are deterministic functions of the frame
  * number: the host computes the same CRC the VM test decodes from SPI.
  *
  *   pattern  colour bars, a grey ramp, a 1-pixel border and a square that

@@ -9,10 +9,12 @@
 #include <string.h>
 #include <time.h>
 
+#include "bridge_build.h"
 #include "frames.h"
 #include "lcd_gpio.h"
 #include "panel.h"
 #include "panel_model.h"
+#include "scene.h"
 #include "spidev.h"
 
 typedef struct {
@@ -29,6 +31,17 @@ typedef struct {
     int print_crc, dry_run;
 } options;
 
+/* A scene file as a frame source: parsed (ports/hosted/scene.h), bridged to
+   a fixed-point fxr_scene (bridge_build.h) and drawn by fxr_render(). */
+typedef struct {
+    fxr_host_scene *hs;        /* heap: the struct is ~300 KB */
+    fxr_bridge_scene b;
+    int built;
+    uint16_t *depth;           /* one band of depth, or NULL (scene without depth test) */
+    void *scratch;
+    uint32_t scratch_bytes;
+} scene_source;
+
 typedef struct {
     lcd_spi spi;
     lcd_gpio_chip *chip;
@@ -39,9 +52,12 @@ typedef struct {
     int err;                   /* first error inside a band callback */
     uint32_t crc;              /* CRC-32 of the frame so far (RGB565_BE rows) */
     size_t row_bytes;
+    scene_source scene;        /* used when a SCENE file is given */
 } lcd_ctx;
 
 enum { L_DC = 0, L_RESET = 1, L_BL = 2, L_PROBE = 3 };
+
+
 
 static volatile sig_atomic_t stop_requested;
 static void on_signal(int sig) { (void)sig; stop_requested = 1; }
@@ -88,7 +104,7 @@ static int bus_delay_ms(void *c, uint32_t ms)
     return 0;
 }
 
-/* The band callback (fxr_band_fn): what fxr_render() will call too. */
+/* The band callback (fxr_band_fn) that fxr_render() and the examples call. */
 static void push_band(void *user, int32_t y0, int32_t rows, const fxr_framebuffer *band)
 {
     lcd_ctx *x = user;
@@ -100,14 +116,83 @@ static void push_band(void *user, int32_t y0, int32_t rows, const fxr_framebuffe
                             x->dry_run ? (size_t)-1 : x->spi.xfer);
 }
 
-/* One frame from the frame source into the panel, band by band.  Scene
-   files will come through here too: fxr_render(&scene, &target, &stats) with
-   target.band = *band (plus a depth band when the scene tests depth),
-   target.band_ready = push_band and target.user = x. */
-static int render_frame(lcd_ctx *x, int example, uint32_t frame, fxr_framebuffer *band)
+static void scene_close(scene_source *ss)
 {
-    if (lcd_example_render(example, frame, x->panel.width, x->panel.height, band, push_band, x) != FXR_OK)
+    if (ss->built) fxr_bridge_free(&ss->b);
+    if (ss->hs) { fxr_host_scene_free(ss->hs); free(ss->hs); }
+    free(ss->depth);
+    free(ss->scratch);
+    memset(ss, 0, sizeof *ss);
+}
+
+/* Loads and bridges the scene; its size must be the panel's (rotated) size.
+   Returns 0, 2 for a bad scene or size (message in err), 1 out of memory. */
+static int scene_open(scene_source *ss, const char *path, const lcd_panel *p, int band_rows,
+                      char *err, size_t errlen)
+{
+    int r;
+    memset(ss, 0, sizeof *ss);
+    if (!(ss->hs = calloc(1, sizeof *ss->hs))) { snprintf(err, errlen, "out of memory"); return 1; }
+    if ((r = fxr_host_scene_load(ss->hs, path, err, errlen))) {
+        free(ss->hs);
+        ss->hs = NULL;
+        return r == 2 ? 2 : 1;
+    }
+    if (ss->hs->width != p->width || ss->hs->height != p->height) {
+        snprintf(err, errlen, "wrong panel size: %s is %dx%d, the %s panel shows %dx%d at rotation %d "
+                 "(change the scene's size line, or --size/--rotate)", path, ss->hs->width, ss->hs->height,
+                 lcd_panel_type_name(p->type), p->width, p->height, p->rotation);
+        scene_close(ss);
+        return 2;
+    }
+    if ((r = fxr_bridge_build(&ss->b, ss->hs, path, err, errlen))) {
+        scene_close(ss);
+        return r == 2 ? 2 : 1;
+    }
+    ss->built = 1;
+    /* Vertex scratch for every vertex of the scene: each vertex is
+       transformed once per frame instead of once per band. */
+    ss->scratch_bytes = fxr_render_scratch_size(ss->b.sum_verts);
+    ss->scratch = malloc(ss->scratch_bytes ? ss->scratch_bytes : 1);
+    if (ss->b.scene.depth_test)
+        ss->depth = calloc((size_t)band_rows * (size_t)p->width, sizeof *ss->depth);
+    if (!ss->scratch || (ss->b.scene.depth_test && !ss->depth)) {
+        scene_close(ss);
+        snprintf(err, errlen, "out of memory for the scene's buffers");
+        return 1;
+    }
+    return 0;
+}
+
+/* One frame from the frame source into the panel, band by band: the
+   example, or fxr_render() of the scene, both calling push_band. */
+static int render_frame(lcd_ctx *x, scene_source *ss, int example, uint32_t frame, fxr_framebuffer *band)
+{
+    if (ss->built) {
+        fxr_target t;
+        fxr_stats st;
+        memset(&t, 0, sizeof t);
+        t.band.color = band->color;
+        t.band.depth = ss->depth;
+        t.band.width = band->width;
+        t.band.height = band->height;
+        t.band.stride = band->stride;
+        t.band.format = band->format;
+        t.band_ready = push_band;
+        t.user = x;
+        t.scratch = ss->scratch;
+        t.scratch_bytes = ss->scratch_bytes;
+        int r = fxr_render(&ss->b.scene, &t, &st);
+        if (r != FXR_OK) {
+            fprintf(stderr, "fxr-lcd: fxr_render failed (%d)\n", r);
+            return -EINVAL;
+        }
+        return x->err;
+    }
+    if (lcd_example_render(example, frame, x->panel.width, x->panel.height, band, push_band, x) != FXR_OK) {
+        fprintf(stderr, "fxr-lcd: frame source rejected the %dx%d band\n", band->width, band->height);
         return -EINVAL;
+    }
     return x->err;
 }
 
@@ -120,7 +205,7 @@ static void usage(FILE *f)
         "               [--panel st7789|ili9341] [--size 240x240] [--rotate 0..3] [--offset X,Y]\n"
         "               [--speed 32000000] [--mode 0..3] [--xfer 4096] [--band 16] [--frames N] [--crc] [--consumer fxr-lcd]\n"
         "               SCENE | --example pattern|cube\n"
-        "       fxr-lcd --dry-run [--size ...] [--frames N] --example NAME   (no devices: prints CRCs)\n"
+        "       fxr-lcd --dry-run [--panel ...] [--size ...] [--frames N] [--crc] SCENE | --example NAME   (no devices)\n"
         "  lines: an offset on the chip or a line name; --chip: name, path, label or number\n"
         "  --size: the panel's portrait size (st7789: 240x240, 240x320; ili9341: 240x320)\n"
         "  --offset: where the glass sits in the controller memory (default per rotation)\n"
@@ -249,6 +334,7 @@ static int parse_args(int argc, char **argv, options *o)
 
 static void cleanup(lcd_ctx *x)
 {
+    scene_close(&x->scene);
     for (int i = 0; i < 4; i++)
         lcd_gpio_release(x->line[i]);
     lcd_gpio_close(x->chip);
@@ -295,12 +381,11 @@ int main(int argc, char **argv)
         fprintf(stderr, "fxr-lcd: wrong panel size: %s\n", err);
         return 2;
     }
-    if (o.scene) {
-        /* Scene files go through fxr_render() with push_band as band_ready;
-           that renderer is not part of this build yet. */
-        fprintf(stderr, "fxr-lcd: %s: scene files need the core's fxr_render(), not in this build yet; "
-                "use --example pattern|cube\n", o.scene);
-        return 2;
+    /* The scene is loaded before any device is touched: a bad scene file
+       or size never resets the panel. */
+    if (o.scene && (r = scene_open(&x.scene, o.scene, &x.panel, o.band_rows, err, sizeof err))) {
+        fprintf(stderr, "fxr-lcd: %s\n", err);
+        return r;
     }
 
     if (!o.dry_run) {
@@ -361,8 +446,7 @@ int main(int argc, char **argv)
         x.crc = 0;
         if ((r = lcd_panel_frame_begin(&x.panel)))
             break;
-        if ((r = render_frame(&x, o.example, (uint32_t)done, &band)) == -EINVAL && !x.err) {
-            fprintf(stderr, "fxr-lcd: frame source rejected the %dx%d band\n", band.width, band.height);
+        if ((r = render_frame(&x, &x.scene, o.example, (uint32_t)done, &band)) == -EINVAL && !x.err) {
             lcd_panel_frame_end(&x.panel);
             free(pixels);
             cleanup(&x);
@@ -391,7 +475,7 @@ int main(int argc, char **argv)
         printf("fxr-lcd: %s %dx%d rot %d, %s: %ld frames in %.3f s = %.2f frames/s, "
                "%.0f SPI bytes/frame (%d pixel bytes), %.1f transfers/frame%s\n",
                lcd_panel_type_name(o.panel_type), x.panel.width, x.panel.height, o.rotation,
-               lcd_example_name(o.example), done, dt, dt > 0 ? (double)done / dt : 0.0, per,
+               o.scene ? o.scene : lcd_example_name(o.example), done, dt, dt > 0 ? (double)done / dt : 0.0, per,
                x.panel.width * x.panel.height * 2, (double)(x.spi.transfers - xfers0) / (double)done,
                o.dry_run ? " (dry run: no devices)" : "");
     }

@@ -30,7 +30,10 @@ check 2 "unknown panel 'st7735'" --panel st7735 $L
 check 2 "--dc, --reset and --bl are required" --example cube
 check 2 "nothing to show" --dc 1 --reset 2 --bl 3
 check 2 "unknown example 'teapot'" $L --example teapot
-check 2 "scene files need the core's fxr_render()" --dc 1 --reset 2 --bl 3 examples/x.scene
+check 2 "wrong panel size: examples/cube.scene is 320x240, the st7789 panel shows 240x240" --dc 1 --reset 2 --bl 3 examples/cube.scene
+check 2 "examples/no-such.scene:0: cannot open" --dc 1 --reset 2 --bl 3 examples/no-such.scene
+# a good scene is loaded before any device: then the missing chip is the error
+check 1 "no such chip (ENOENT)" --chip $nochip --dc 1 --reset 2 --bl 3 --panel ili9341 --size 240x320 --rotate 1 examples/cube.scene
 check 2 "--speed '5': 1000..125000000 Hz" --speed 5 $L
 check 2 "unknown option '--bogus'" --bogus $L
 check 0 "dry run: no devices" --dry-run --example cube --frames 2

@@ -76,11 +76,12 @@ echo 1 > $T/events/gpio/gpio_value/enable
 grep -v '^#' /etc/fxr/scenarios | while read name panel size rot ex frames band xfer mode offset; do
     [ -n "$name" ] || continue
     off=""; [ "$offset" = - ] || off="--offset $offset"
+    src="--example $ex"; case $ex in *.scene) src=/etc/fxr/$ex ;; esac
     echo clear > /sys/kernel/debug/fxr_spisim/log
     echo > $T/trace
     echo 1 > $T/tracing_on
     timeout 120 fxr-lcd --spi /dev/spidev0.0 --chip $LAB --dc DC --reset 1 --bl BL --probe PROBE \
-        --panel $panel --size $size --rotate $rot --example $ex --frames $frames --band $band \
+        --panel $panel --size $size --rotate $rot $src --frames $frames --band $band \
         --xfer $xfer --mode $mode $off --speed 32000000 --crc > /tmp/out 2>&1
     rc=$?
     echo 0 > $T/tracing_on

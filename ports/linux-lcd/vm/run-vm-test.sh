@@ -10,6 +10,7 @@ set -euo pipefail
 OUT=${1:?usage: run-vm-test.sh OUTDIR HOST_FXR_LCD}
 HOSTLCD=${2:?host fxr-lcd}
 HERE=$(cd "$(dirname "$0")" && pwd)
+ROOT=$(cd "$HERE/../../.." && pwd)
 VM_TIMEOUT=${FXR_VM_TIMEOUT:-300}
 die() { echo "test-gpio-vm: FAIL: $*" >&2; exit 1; }
 t_start=$(date +%s.%N)
@@ -51,7 +52,10 @@ done
 cp "$HERE/scenarios" "$R/etc/fxr/scenarios"
 grep -v '^#' "$HERE/scenarios" | while read -r name panel size rot ex frames band xfer mode offset; do
     [ -n "$name" ] || continue
-    "$HOSTLCD" --dry-run --panel "$panel" --size "$size" --rotate "$rot" --example "$ex" \
+    src=(--example "$ex")
+    case $ex in *.scene) cp "$ROOT/examples/$ex" "$R/etc/fxr/$ex"; src=("$ROOT/examples/$ex") ;; esac
+    off=(); [ "$offset" = - ] || off=(--offset "$offset")
+    "$HOSTLCD" --dry-run --panel "$panel" --size "$size" --rotate "$rot" "${src[@]}" "${off[@]}" \
         --frames "$frames" --crc | grep '^frame ' > "$R/etc/fxr/expect-$name.txt" \
         || die "host fxr-lcd --dry-run failed for $name"
 done
