@@ -9,15 +9,6 @@
 #define Q30_ONE (1u << 30)
 #define Q28_ONE ((int32_t)1 << 28)
 
-/* log2 of the table size, for the index shift below. */
-#if FXR_POW_TABLE_SIZE == 64
-#define POW_LOG2N 6
-#elif FXR_POW_TABLE_SIZE == 256
-#define POW_LOG2N 8
-#else
-#define POW_LOG2N 10
-#endif
-
 /* Q2.30 product, rounded.  a, b <= 1.0 (2^30): the product fits 61 bits. */
 static uint32_t mul30(uint32_t a, uint32_t b)
 {
@@ -93,22 +84,19 @@ bool fxr_pow_table_build(fxr_pow_table *t, fxr_q16 exponent)
 #endif
     t->x0 = x0;
 
-    /* Index mapping: pos (Q.16 index) = ((x - x0) >> tshift) * mul >> pshift.
-       w = 1 - x0 (Q2.28); tshift brings w under 2^16 so the product with mul
-       fits 32 bits: mul <= (N-1) 2^(16+pshift) / (w >> tshift), hence the
-       product is at most (N-1) 2^(16+pshift) = (N-1)/N * 2^32.  mul keeps
-       >= 16 significant bits (relative index error <= 2^-16). */
-    uint32_t w = (uint32_t)(Q28_ONE - x0);
-    int tsh = 0;
-    while ((w >> tsh) >= (1u << 16))
-        tsh++;
-    int psh = 16 - POW_LOG2N;
-    uint32_t wt = w >> tsh;                        /* >= 2^15 unless w is tiny */
-    if (wt == 0)
-        wt = 1;
-    t->tshift = (uint8_t)tsh;
+    /* Index mapping: pos (Q.16 index) = (x - x0) * mul >> pshift, with
+       mul = (N-1) 2^(16+pshift) / w, w = 1 - x0 (Q2.28).  pshift is chosen
+       so mul is in [2^17, 2^18): 17 significant bits (index error
+       <= (N-1) 2^-17 < 0.01), and the lookup can form the product from
+       14-bit halves of x - x0 with two 32-bit multiplies (each < 2^32).
+       Rounded up, so x = 1 reaches index N-1 exactly (the guard entry is
+       then read with a zero weight). */
+    uint32_t w = (uint32_t)(Q28_ONE - x0);        /* >= 2^24 for f <= 128 (x0(128) = 0.922) */
+    int psh = 14;
+    while ((((uint64_t)n1 << (16 + psh)) + w - 1) / w < (1u << 17))
+        psh++;
     t->pshift = (uint8_t)psh;
-    t->mul = (uint32_t)(((uint64_t)n1 << (16 + psh)) / wt);
+    t->mul = (uint32_t)((((uint64_t)n1 << (16 + psh)) + w - 1) / w);
 
     /* Entries at the x where the mapping puts index i: x_i = x0 + i w / (N-1),
        rounded to Q2.28 and widened to Q2.30 for pow30. */
@@ -129,14 +117,18 @@ fxr_q14 fxr_pow_lookup28(const fxr_pow_table *t, int32_t x28)
         x28 = 0;                                  /* clamp first: 0^0 = 1 */
     if (x28 < t->x0)
         return 0;
-    uint32_t pos = (((uint32_t)(x28 - t->x0) >> t->tshift) * t->mul) >> t->pshift;  /* Q.16 index */
+    /* (x - x0) * mul >> pshift from 14-bit halves: hi, lo < 2^14 and
+       mul < 2^18, so both products fit 32 bits; pshift >= 14.  The two
+       truncations cost < 2 units of the Q.16 index. */
+    uint32_t tx = (uint32_t)(x28 - t->x0);
+    uint32_t pos = (((tx >> 14) * t->mul) >> (t->pshift - 14)) + (((tx & 0x3FFFu) * t->mul) >> t->pshift);
 #if FXR_POW_TABLE_LERP
     uint32_t i = pos >> 16, fr = pos & 0xFFFFu;
     int32_t a = t->v[i], b = t->v[i + 1];         /* i <= N-1: guard entry */
     /* |b - a| <= 2^14, fr < 2^16: the product fits int32. */
     return a + (((b - a) * (int32_t)fr + (1 << 15)) >> 16);
 #else
-    return t->v[(pos + (1u << 15)) >> 16];        /* <= N-1 by the bound on pos */
+    return t->v[(pos + (1u << 15)) >> 16];        /* pos <= (N-1) 2^16 + 2^-1 index: <= N-1 */
 #endif
 }
 

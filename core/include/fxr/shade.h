@@ -107,14 +107,14 @@ typedef uint32_t fxr_index;
 /* x^f for x in [x0, 1] (x0 = 0 when FXR_POW_TABLE_RANGE is 0): with
    N = FXR_POW_TABLE_SIZE, entry i = round(x_i^f * 16384) (Q1.14) at
    x_i = x0 + i (1 - x0) / (N-1); x < x0 gives 0.  The lookup maps x to the
-   fractional index ((x - x0) >> tshift) * mul >> pshift (Q.16) with one
-   32-bit multiply; no division at lookup time. */
+   fractional index (x - x0) * mul >> pshift (Q.16, x in Q2.28) with two
+   32-bit multiplies (14-bit halves of x - x0); no division at lookup time. */
 typedef struct {
     uint16_t v[FXR_POW_TABLE_SIZE + 1];   /* +1: guard entry for interpolation */
     fxr_q16 exponent;
     int32_t x0;                           /* Q2.28 lower end of the sampled range */
-    uint32_t mul;                         /* index scale, see above */
-    uint8_t tshift, pshift;
+    uint32_t mul;                         /* index scale, in [2^17, 2^18) */
+    uint8_t pshift;                       /* >= 14 */
 } fxr_pow_table;
 
 /* Builds the table by integer exponentiation in Q2.30, no libm: x^n by
