@@ -25,7 +25,7 @@ $(SHADE_ERR_DIR)/%/fxr-shade-err: $(SHADE_ERR_SRC) $(CORE_SRC) $(CORE_HDR) host_
 	  host_tests/test_shade_errtab.c host_tests/test_shade_ref.c $(CORE_SRC) $(@D)/runner.o -lm -o $@
 
 shade-error-table: $(SHADE_ERR_BIN)
-	@echo "Power table and light equation error vs double (100000 seeded samples; full scale = 1):"
-	@echo "| size | lookup  | range   | table max | table mean | light eq. max (gain <= 1, |s+v| >= 0.1) | light eq. mean | max err/gain (gain > 1) | max, |s+v| < 0.1 |"
-	@echo "|-----:|---------|---------|----------:|-----------:|------------------------------:|---------------:|----------------:|-----------------:|"
+	@echo "Power-table and light-equation error vs double, full scale = 1 (100000 seeded samples; columns in docs/shading.md):"
+	@echo "| size | lookup  | range  | table max | table mean | eq. max (A) | eq. mean (A) | eq. max, s+v >= 0.5 | max err/att (B) | eq. max (C) |"
+	@echo "|-----:|---------|--------|----------:|-----------:|------------:|-------------:|--------------------:|----------------:|------------:|"
 	@set -e; for b in $(SHADE_ERR_BIN); do $$b; done

@@ -342,6 +342,7 @@ FXR_TEST(shade_attenuation_extremes)
     fxr_lighting L;
     fxr_material m;
     fxr_vec3q14 n;
+    double worst = 0;
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
         for (int type = FXR_LIGHT_POINT; type <= FXR_LIGHT_SPOT; type++) {
             setup(&L, &m, 0);
@@ -368,7 +369,9 @@ FXR_TEST(shade_attenuation_extremes)
             /* relative bound for gains up to 2^15 (then the output saturates) */
             FXR_CHECK_LE(cases[i].name, e, g * b->rel);
             FXR_CHECK_LE(cases[i].name, e, B255);
+            if (e > worst) worst = e;
         }
+    printf("shade_attenuation_extremes: max %.3e\n", worst);
 }
 
 FXR_TEST(shade_fuzz_no_overflow)

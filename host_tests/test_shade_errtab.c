@@ -13,9 +13,9 @@ int main(void)
     shade_stats st;
     pow_measure(&pmax, &pmean);
     shade_measure(12345, 100000, &st);
-    printf("| %4d | %-7s | %-7s | %.2e | %.2e | %.2e (%.2f/255) | %.2e | %.2e | %.2e |\n",
+    printf("| %4d | %-7s | %-6s | %.2e | %.2e | %.2e (%.2f/255) | %.2e | %.2e | %.2e | %.2e |\n",
            FXR_POW_TABLE_SIZE, FXR_POW_TABLE_LERP ? "linear" : "nearest", FXR_POW_TABLE_RANGE ? "[x0,1]" : "[0,1]",
-           pmax, pmean, st.max_err, st.max_err * 255, st.mean_err, st.max_rel, st.max_err_hv);
+           pmax, pmean, st.max_err, st.max_err * 255, st.mean_err, st.max_err_hv05, st.max_rel, st.max_err_hv);
     return 0;
 }
 #else

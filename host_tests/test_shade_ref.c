@@ -296,6 +296,7 @@ void shade_measure(uint64_t seed, long nsamples, shade_stats *st)
         }
         sum += e;
         st->samples++;
+        if (info.hv >= 0.5 && e > st->max_err_hv05) st->max_err_hv05 = e;
         if (e > st->max_err) { st->max_err = e; st->worst_index = i; st->worst_f = f; }
     }
     st->mean_err = st->samples ? sum / st->samples : 0;

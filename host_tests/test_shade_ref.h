@@ -39,6 +39,7 @@ typedef struct {
     double max_err_hv;             /* gain <= 1 but |s + v| < 0.1 (light opposite the viewer) */
     long hv_samples;
     long worst_rel_index;
+    double max_err_hv05;           /* gain <= 1 and |s + v| >= 0.5: the table-limited part */
     long samples, boundary;        /* samples within tol of a gate */
     long worst_index;              /* sample with the largest error */
     double worst_f;                /* its shininess */

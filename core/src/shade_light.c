@@ -236,12 +236,14 @@ void fxr_shade(const fxr_lighting *L, const fxr_material *m, const fxr_vec3 *p, 
                         x = 0;
                     } else {
                         /* hh << 4 as Q32.32 is |s + v|^2, so r = 1/|s + v| in
-                           Q16.16; h_i = hu_i r / 2^16 stays <= 2^30 * (1 + eps). */
+                           Q16.16 = 2^30 / sqrt(hh) raw (<= 2^30: no
+                           saturation), and |hu_i| r <= sqrt(hh) r = 2^30
+                           (+ rsqrt rounding): 32-bit products suffice. */
                         int32_t r = fxr_rsqrt64((uint64_t)hh << 4);
                         fxr_vec3q14 h;
-                        h.x = (fxr_q14)(((int64_t)hx * r + (1 << 15)) >> 16);
-                        h.y = (fxr_q14)(((int64_t)hy * r + (1 << 15)) >> 16);
-                        h.z = (fxr_q14)(((int64_t)hz * r + (1 << 15)) >> 16);
+                        h.x = (hx * r + (1 << 15)) >> 16;
+                        h.y = (hy * r + (1 << 15)) >> 16;
+                        h.z = (hz * r + (1 << 15)) >> 16;
                         x = unitfix(dot14(&nn, &h), len_err(&h));
                     }
                 }
