@@ -1,9 +1,9 @@
 /* `make shade-error-table`: built once per power-table configuration
    (FXR_POW_TABLE_SIZE x FXR_POW_TABLE_LERP x FXR_POW_TABLE_RANGE) with
-   -DFXR_SHADE_ERRTAB_MAIN by host_tests/shade.mk; prints one Markdown row of
+   -DSHADE_ERRTAB_MAIN by host_tests/shade.mk; prints one Markdown row of
    the measured errors (the table in docs/shading.md).  In the fxr-tests
-   build (no FXR_SHADE_ERRTAB_MAIN) this file is empty. */
-#ifdef FXR_SHADE_ERRTAB_MAIN
+   build (no SHADE_ERRTAB_MAIN) this file is empty. */
+#ifdef SHADE_ERRTAB_MAIN
 #include "test_shade_ref.h"
 #include <stdio.h>
 

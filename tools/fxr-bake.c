@@ -46,7 +46,9 @@ static void write_pow(FILE *f, const char *name, const fxr_pow_table *t)
     fprintf(f, "static const fxr_pow_table %s = {\n    {", name);
     for (int i = 0; i <= FXR_POW_TABLE_SIZE; i++)
         fprintf(f, "%s%u,", i % 16 == 0 ? "\n     " : " ", t->v[i]);
-    fprintf(f, "\n    },\n    %d\n};\n", t->exponent);
+    /* exponent, then the lookup mapping (x0, mul, pshift): without them
+       every lookup would read entry 0 */
+    fprintf(f, "\n    },\n    %d, %d, %uu, %u\n};\n", t->exponent, t->x0, t->mul, t->pshift);
 }
 
 static void write_mat4(FILE *f, const fxr_mat4 *m)
