@@ -154,10 +154,12 @@ void fxr_shade(const fxr_lighting *L, const fxr_material *m, const fxr_vec3 *p, 
         acc[c] = t > FXR_Q14_ONE ? FXR_Q14_ONE : t;
     }
 
-    /* View vector from the true eye at the origin (LOCAL_VIEWER). */
-    fxr_vec3q14 v;
-    unit_q14(&v, NULL, sat_neg(p->x), sat_neg(p->y), sat_neg(p->z));
 #if FXR_ENABLE_SPECULAR
+    /* View vector from the true eye at the origin (LOCAL_VIEWER); only the
+       specular term uses it, so diffuse-only materials skip the rsqrt. */
+    fxr_vec3q14 v = { 0, 0, 0 };
+    if (spec_on && L->nlights > 0)
+        unit_q14(&v, NULL, sat_neg(p->x), sat_neg(p->y), sat_neg(p->z));
     const int32_t ev = len_err(&v);
     const int32_t nv = dot14(&nn, &v);
 #endif
