@@ -38,8 +38,9 @@
 #ifndef FXR_MAX_LIGHTS
 #define FXR_MAX_LIGHTS 8
 #endif
-/** Entries of a power table (x^f sampled on x in [0, 1]).  Values 64, 256,
-    1024; default 256. */
+/** Entries of a power table (x^f sampled on [x0, 1], see
+    FXR_POW_TABLE_RANGE).  Values 64, 256, 1024; default 256 (532 bytes per
+    table). */
 #ifndef FXR_POW_TABLE_SIZE
 #define FXR_POW_TABLE_SIZE 256
 #endif
@@ -51,12 +52,14 @@
     [x0, 1], where x0 is the smallest x with x^f >= 2^-15 (half a Q1.14 LSB;
     below it the lookup returns 0).  For f = 128, x0 = 0.922, so the entries
     are 13x denser where the curve is steep: with 256 entries and linear
-    interpolation the table error drops from 0.031 to 2e-4 (docs/shading.md
-    has the measured table for every size and mode). */
+    interpolation the measured table error drops from 0.025 to 2.4e-4
+    (docs/shading.md has the table for every size and mode). */
 #ifndef FXR_POW_TABLE_RANGE
 #define FXR_POW_TABLE_RANGE 1
 #endif
-/** Light types compiled in (a per-scene config turns off the unused ones). */
+/** Light types compiled in (a per-scene config turns off the unused ones).
+    Values 0/1, default 1 each; fxr_shade skips lights of a type compiled
+    out and fxr_light_check reports them. */
 #ifndef FXR_ENABLE_DIRECTIONAL
 #define FXR_ENABLE_DIRECTIONAL 1
 #endif
@@ -184,8 +187,10 @@ void fxr_light_to_eye(fxr_light *eye, const fxr_light *world, const fxr_mat4 *vi
    exactly unit: it is used as given - callers renormalise).  Result clamped
    to [0, 1] per channel.  Cost per light: 32-bit multiplies for the dot
    products and colours; the normalisations (s for point/spot lights, v once
-   per call, h for Blinn) use fxr_rsqrt64 and a few 32x32->64 multiplies;
-   attenuation needs no division (fxr_recip on a normalised mantissa). */
+   per call when the material has a specular term, h for Blinn) use
+   fxr_rsqrt64 and a few 32x32->64 multiplies; attenuation needs no division
+   (fxr_recip on a normalised mantissa).  Cortex-M0 instruction counts per
+   case are in docs/shading.md. */
 void fxr_shade(const fxr_lighting *L, const fxr_material *m, const fxr_vec3 *p, const fxr_vec3q14 *n, fxr_rgb14 *out);
 
 /* Face normal by cross product of (p1 - p0) x (p2 - p0) (CCW convex), and by
@@ -193,7 +198,7 @@ void fxr_shade(const fxr_lighting *L, const fxr_material *m, const fxr_vec3 *p, 
    duplicate vertices).  Both unnormalised; false when degenerate (zero).
    Both are computed exactly in 64 bits (coordinates relative to the first
    vertex, pre-shifted only when the extent needs it) and returned scaled by
-   a power of two so the largest component is in [0.5, 1) (raw 2^15..2^16):
+   a power of two so the largest component is in [0.5, 1] (raw 2^15..2^16):
    the direction keeps 16 bits for tiny and huge polygons alike, the
    magnitude is NOT the area (as fxr_mat3_normal_from_mat4, only the
    direction matters; normalise with fxr_vec3_normalize_q14).  Newell's
