@@ -258,24 +258,54 @@ static double (*vertex_normals(const fxr_host_mesh *m))[3]
     return vn;
 }
 
-static void emit(const fxr_host_mesh *m, uint32_t v, const double *n, int boundary)
+/* One object's triangles as unshared vertex arrays (3 vertices each), built
+   once before the timed frames, drawn with glDrawArrays. */
+typedef struct {
+    GLfloat *pos, *nrm;          /* 3 per vertex */
+    GLubyte *col;                /* 3 per vertex, or NULL */
+    GLboolean *edge;             /* 1 per vertex: the edge from it is a polygon edge */
+    GLsizei n;                   /* vertices */
+} tri_arrays;
+
+static void put(tri_arrays *t, const fxr_host_mesh *m, uint32_t v, const double *n, int boundary)
 {
-    glEdgeFlag(boundary ? GL_TRUE : GL_FALSE);
-    glNormal3dv(n);
-    if (m->color)
-        glColor3ub(m->color[v][0], m->color[v][1], m->color[v][2]);
-    glVertex3dv(m->pos[v]);
+    GLsizei k = t->n++;
+    for (int c = 0; c < 3; c++) {
+        t->pos[3 * k + c] = (GLfloat)m->pos[v][c];
+        t->nrm[3 * k + c] = (GLfloat)n[c];
+        if (t->col)
+            t->col[3 * k + c] = m->color[v][c];
+    }
+    t->edge[k] = boundary ? GL_TRUE : GL_FALSE;
 }
 
 /* Triangulates exactly as the core does: triangles as they are, quads
    (a,b,c),(c,d,a), larger polygons as the fan (v0, vk, vk+1).  Edge flags
    mark the polygon's own edges so line/point modes draw the polygon outline
-   (as GL_POLYGON would), not the triangulation's inner diagonals. */
-static void draw_mesh(const fxr_host_object *o, double (*vn)[3])
+   (as GL_POLYGON would), not the triangulation's inner diagonals.
+   Normals: the face normal at every vertex of the polygon's triangles
+   (normals face/newell, and always for flat shading), else vn.
+   Returns 0 or -1 (out of memory / too many vertices). */
+static int build_arrays(tri_arrays *t, const fxr_host_object *o, double (*vn)[3])
 {
     const fxr_host_mesh *m = &o->mesh;
     int per_face = o->normals != HS_NORMALS_VERTEX;
-    glBegin(GL_TRIANGLES);
+    size_t ntri = 0;
+    memset(t, 0, sizeof *t);
+    for (uint32_t f = 0; f < m->nfaces; f++) {
+        uint32_t cnt = m->face_start[f + 1] - m->face_start[f];
+        if (cnt >= 3)
+            ntri += cnt - 2;
+    }
+    if (ntri * 3 > 0x7fffffff)
+        return -1;
+    size_t nv = ntri > 0 ? ntri * 3 : 1;
+    t->pos = malloc(nv * 3 * sizeof *t->pos);
+    t->nrm = malloc(nv * 3 * sizeof *t->nrm);
+    t->col = m->color ? malloc(nv * 3) : NULL;
+    t->edge = malloc(nv * sizeof *t->edge);
+    if (!t->pos || !t->nrm || (m->color && !t->col) || !t->edge)
+        return -1;
     for (uint32_t f = 0; f < m->nfaces; f++) {
         uint32_t s0 = m->face_start[f], cnt = m->face_start[f + 1] - s0;
         const uint32_t *ix = m->face_idx + s0;
@@ -287,19 +317,51 @@ static void draw_mesh(const fxr_host_object *o, double (*vn)[3])
 #define N_(v) (per_face ? fn : vn[v])
         if (cnt == 4) {
             uint32_t a = ix[0], b = ix[1], c = ix[2], d = ix[3];
-            emit(m, a, N_(a), 1); emit(m, b, N_(b), 1); emit(m, c, N_(c), 0);
-            emit(m, c, N_(c), 1); emit(m, d, N_(d), 1); emit(m, a, N_(a), 0);
+            put(t, m, a, N_(a), 1); put(t, m, b, N_(b), 1); put(t, m, c, N_(c), 0);
+            put(t, m, c, N_(c), 1); put(t, m, d, N_(d), 1); put(t, m, a, N_(a), 0);
         } else {
             for (uint32_t k = 1; k + 1 < cnt; k++) {
                 uint32_t a = ix[0], b = ix[k], c = ix[k + 1];
-                emit(m, a, N_(a), k == 1);
-                emit(m, b, N_(b), 1);
-                emit(m, c, N_(c), k + 1 == cnt - 1);
+                put(t, m, a, N_(a), k == 1);
+                put(t, m, b, N_(b), 1);
+                put(t, m, c, N_(c), k + 1 == cnt - 1);
             }
         }
 #undef N_
     }
-    glEnd();
+    return 0;
+}
+
+static void free_arrays(tri_arrays *t)
+{
+    free(t->pos);
+    free(t->nrm);
+    free(t->col);
+    free(t->edge);
+    memset(t, 0, sizeof *t);
+}
+
+static void draw_arrays(const tri_arrays *t, int edges)
+{
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, t->pos);
+    glNormalPointer(GL_FLOAT, 0, t->nrm);
+    if (t->col) {
+        glEnableClientState(GL_COLOR_ARRAY);
+        glColorPointer(3, GL_UNSIGNED_BYTE, 0, t->col);
+    } else {
+        glDisableClientState(GL_COLOR_ARRAY);
+    }
+    /* Edge flags only matter in line/point mode; in fill mode they would
+       only slow Mesa down. */
+    if (edges) {
+        glEnableClientState(GL_EDGE_FLAG_ARRAY);
+        glEdgeFlagPointer(0, t->edge);
+    } else {
+        glDisableClientState(GL_EDGE_FLAG_ARRAY);
+    }
+    glDrawArrays(GL_TRIANGLES, 0, t->n);
 }
 
 /* ---- the frame ------------------------------------------------------- */
@@ -308,7 +370,7 @@ static int force_glsl;
 
 typedef struct {
     GLuint prog_vertex, prog_pixel;
-    double (**vn)[3];            /* per object: vertex normals, or NULL */
+    tri_arrays *ta;              /* per object */
 } gl_state;
 
 static void set_lights(const fxr_host_scene *s)
@@ -430,7 +492,7 @@ static void draw_frame(const fxr_host_scene *s, const gl_state *g)
         for (int k = o->nrot - 1; k >= 0; k--)
             glRotated(o->rot[k][0], o->rot[k][1], o->rot[k][2], o->rot[k][3]);
         glScaled(o->scale[0], o->scale[1], o->scale[2]);
-        draw_mesh(o, g->vn[i]);
+        draw_arrays(&g->ta[i], o->mode != HS_MODE_FILL);
         glPopMatrix();
     }
     glUseProgram(0);
@@ -476,11 +538,11 @@ int fxr_ref_osmesa_render(const fxr_host_scene *s, int frames, fxr_ref_image *ou
     uint16_t *zrows = malloc(npx * sizeof *zrows);
     gl_state g;
     memset(&g, 0, sizeof g);
-    g.vn = calloc(s->nobjects ? (size_t)s->nobjects : 1, sizeof *g.vn);
+    g.ta = calloc(s->nobjects ? (size_t)s->nobjects : 1, sizeof *g.ta);
     OSMesaContext ctx = NULL;
     int rc = 1;
     double *times = calloc((size_t)frames, sizeof *times);
-    if (!buf || !rows || !zrows || !g.vn || !times) {
+    if (!buf || !rows || !zrows || !g.ta || !times) {
         snprintf(err, errlen, "out of memory for a %dx%d reference image", w, h);
         goto done;
     }
@@ -517,17 +579,17 @@ int fxr_ref_osmesa_render(const fxr_host_scene *s, int frames, fxr_ref_image *ou
         goto done;
     for (int i = 0; i < s->nobjects; i++) {
         const fxr_host_object *o = &s->objects[i];
-        if (o->normals != HS_NORMALS_VERTEX)
-            continue;
-        if (o->mesh.normal) {
-            g.vn[i] = malloc((size_t)o->mesh.nverts * sizeof *g.vn[i]);
-            if (g.vn[i])
-                memcpy(g.vn[i], o->mesh.normal, (size_t)o->mesh.nverts * sizeof *g.vn[i]);
-        } else {
-            g.vn[i] = vertex_normals(&o->mesh);
+        double (*vn)[3] = NULL;
+        int bad = 0;
+        if (o->normals == HS_NORMALS_VERTEX && !o->mesh.normal) {
+            vn = vertex_normals(&o->mesh);
+            bad = !vn;
         }
-        if (!g.vn[i]) {
-            snprintf(err, errlen, "out of memory for vertex normals");
+        if (!bad)
+            bad = build_arrays(&g.ta[i], o, vn ? vn : o->mesh.normal) != 0;
+        free(vn);
+        if (bad) {
+            snprintf(err, errlen, "out of memory for the vertex arrays of object %d", i + 1);
             goto done;
         }
     }
@@ -573,10 +635,10 @@ done:
             glDeleteProgram(g.prog_pixel);
         OSMesaDestroyContext(ctx);
     }
-    if (g.vn)
+    if (g.ta)
         for (int i = 0; i < s->nobjects; i++)
-            free(g.vn[i]);
-    free(g.vn);
+            free_arrays(&g.ta[i]);
+    free(g.ta);
     free(times);
     free(buf);
     free(rows);
