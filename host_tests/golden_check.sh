@@ -40,7 +40,7 @@ for sc in "$@"; do
   fi
   rm -f "$errf"
   psnr=$(num psnr_db); maxe=$(num max_abs); covpx=$(num coverage_mismatch_px); covpct=$(num coverage_mismatch_pct)
-  dmax=$(num depth_max_lsb); dmean=$(num depth_mean_lsb); cms=$(num render_ms); rms=$(num ref_ms)
+  dmax=$(num depth_max_lsb); dmean=$(num depth_mean_lsb); dp99=$(num depth_p99_lsb); cms=$(num render_ms); rms=$(num ref_ms)
   if [ "$mode" = demo ]; then
     printf '%-22s %9.2f %7.0f %10s %13s %9.3f %10.3f\n' "$name" "$psnr" "$maxe" "$covpx ($(printf %.3f "$covpct")%)" \
       "$(printf '%.0f/%.2f' "$dmax" "$dmean")" "$cms" "$rms"
@@ -48,18 +48,23 @@ for sc in "$@"; do
   fi
   line=$(grep -E "^$name[[:space:]]" "$bounds" | head -1)
   if [ -z "$line" ]; then
-    echo "golden: FAIL $name: no bounds line in $bounds (add: $name MIN_PSNR MAX_COV_PCT MAX_DEPTH_LSB MAX_DEPTH_MEAN_LSB)"
+    echo "golden: FAIL $name: no bounds line in $bounds (add: $name MIN_PSNR MAX_COV_PCT MAX_DEPTH_LSB MAX_DEPTH_MEAN_LSB MAX_DEPTH_P99_LSB)"
     fails=$((fails + 1)); continue
   fi
-  read -r _n bpsnr bcov bdmax bdmean _rest <<EOF
+  read -r _n bpsnr bcov bdmax bdmean bdp99 _rest <<EOF
 $line
 EOF
-  verdict=$(awk -v p="$psnr" -v c="$covpct" -v d="$dmax" -v m="$dmean" -v bp="$bpsnr" -v bc="$bcov" -v bd="$bdmax" -v bm="$bdmean" '
+  if [ -z "${bdp99:-}" ]; then
+    echo "golden: FAIL $name: bounds line has fewer than 5 numbers: $line"
+    fails=$((fails + 1)); continue
+  fi
+  verdict=$(awk -v p="$psnr" -v c="$covpct" -v d="$dmax" -v m="$dmean" -v q="$dp99" \
+                -v bp="$bpsnr" -v bc="$bcov" -v bd="$bdmax" -v bm="$bdmean" -v bq="$bdp99" '
     function v(ok) { return ok ? "ok" : "FAIL" }
     BEGIN {
-      f = (p >= bp) && (c <= bc) && (d <= bd) && (m <= bm)
-      printf "%s  PSNR %.2f >= %s %s | coverage %.4f%% <= %s%% %s | depth max %d <= %s %s | mean %.3f <= %s %s\n",
-        f ? "pass" : "FAIL", p, bp, v(p >= bp), c, bc, v(c <= bc), d, bd, v(d <= bd), m, bm, v(m <= bm)
+      f = (p >= bp) && (c <= bc) && (d <= bd) && (m <= bm) && (q <= bq)
+      printf "%s  PSNR %.2f >= %s %s | coverage %.4f%% <= %s%% %s | depth max %d <= %s %s | mean %.3f <= %s %s | p99 %d <= %s %s\n",
+        f ? "pass" : "FAIL", p, bp, v(p >= bp), c, bc, v(c <= bc), d, bd, v(d <= bd), m, bm, v(m <= bm), q, bq, v(q <= bq)
     }')
   echo "golden: $name: $verdict"
   case "$verdict" in FAIL*) fails=$((fails + 1)) ;; esac

@@ -3,7 +3,7 @@
  *
  *   fxr-render SCENE [-o OUT.png] [--depth-out DEPTH.png] [--format rgb565|rgb888]
  *              [--ref osmesa] [--ref-out REF.png] [--diff-out DIFF.png] [--json]
- *              [--frames N] [--tol LEVELS]
+ *              [--frames N] [--tol LEVELS] [--ref-depth-out REFDEPTH.png]
  *
  * Exit 0 ok; 2 bad input (one message naming the file and line); 1 any other
  * failure.  Files are written only after everything succeeded, each to a
@@ -32,7 +32,7 @@ static void usage(void)
     fprintf(stderr,
             "usage: fxr-render SCENE [-o OUT.png] [--depth-out DEPTH.png] [--format rgb565|rgb888]\n"
             "                  [--ref osmesa] [--ref-out REF.png] [--diff-out DIFF.png] [--json]\n"
-            "                  [--frames N] [--tol LEVELS]\n");
+            "                  [--frames N] [--tol LEVELS] [--ref-depth-out REFDEPTH.png]\n");
 }
 
 /* Prints s as a JSON string literal. */
@@ -82,7 +82,7 @@ static void discard(output *o, int n)
 int main(int argc, char **argv)
 {
     const char *scene_path = NULL, *out_path = NULL, *depth_path = NULL, *ref_name = NULL;
-    const char *ref_out = NULL, *diff_out = NULL;
+    const char *ref_out = NULL, *diff_out = NULL, *ref_depth_out = NULL;
     int format = 0, json = 0, frames = 1, tol = 2;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
@@ -93,6 +93,7 @@ int main(int argc, char **argv)
         else if (!strcmp(a, "--ref")) ref_name = v;
         else if (!strcmp(a, "--ref-out")) ref_out = v;
         else if (!strcmp(a, "--diff-out")) diff_out = v;
+        else if (!strcmp(a, "--ref-depth-out")) ref_depth_out = v;
         else if (!strcmp(a, "--format")) {
             if (v && !strcmp(v, "rgb888")) format = 0;
             else if (v && !strcmp(v, "rgb565")) format = 1;
@@ -143,8 +144,8 @@ int main(int argc, char **argv)
         fprintf(stderr, "fxr-render: unknown reference '%s' (available: osmesa)\n", ref_name);
         return 2;
     }
-    if ((ref_out || diff_out) && !ref_name) {
-        fprintf(stderr, "fxr-render: --ref-out and --diff-out need --ref osmesa\n");
+    if ((ref_out || diff_out || ref_depth_out) && !ref_name) {
+        fprintf(stderr, "fxr-render: --ref-out, --ref-depth-out and --diff-out need --ref osmesa\n");
         return 2;
     }
 
@@ -171,7 +172,7 @@ int main(int argc, char **argv)
     memset(&st, 0, sizeof st);
     fxr_cmp cmp;
     memset(&cmp, 0, sizeof cmp);
-    output outs[4];
+    output outs[5];
     int nout = 0;
     memset(outs, 0, sizeof outs);
     if (!rgb || !depth || !times) {
@@ -251,8 +252,9 @@ int main(int argc, char **argv)
     /* Everything rendered: write each file under a temporary name, then
        rename them all into place. */
     {
-        const char *paths[4] = {out_path, depth_path, ref_name ? ref_out : NULL, ref_name ? diff_out : NULL};
-        for (int k = 0; k < 4; k++) {
+        const char *paths[5] = {out_path, depth_path, ref_name ? ref_out : NULL, ref_name ? diff_out : NULL,
+                                ref_name ? ref_depth_out : NULL};
+        for (int k = 0; k < 5; k++) {
             if (!paths[k])
                 continue;
             output *o = &outs[nout++];
@@ -266,7 +268,8 @@ int main(int argc, char **argv)
             if (k == 0) wr = fxr_img_write_rgb(o->tmp, o->final, rgb, w, h, err, sizeof err);
             else if (k == 1) wr = fxr_img_write_gray16(o->tmp, o->final, depth, w, h, err, sizeof err);
             else if (k == 2) wr = fxr_img_write_rgb(o->tmp, o->final, ref_rgb, w, h, err, sizeof err);
-            else wr = fxr_img_write_rgb(o->tmp, o->final, diff, w, h, err, sizeof err);
+            else if (k == 3) wr = fxr_img_write_rgb(o->tmp, o->final, diff, w, h, err, sizeof err);
+            else wr = fxr_img_write_gray16(o->tmp, o->final, ref.depth, w, h, err, sizeof err);
             o->written = 1;   /* a failed writer may have created the file */
             if (wr) {
                 fprintf(stderr, "fxr-render: cannot write %s\n", err);
@@ -299,10 +302,12 @@ int main(int argc, char **argv)
                    "\"max_abs\": %.0f, \"max_abs_x\": %d, \"max_abs_y\": %d, \"tol\": %d, \"over_tol_pct\": %.4f, "
                    "\"covered_core\": %ld, \"covered_ref\": %ld, \"coverage_mismatch_px\": %ld, "
                    "\"coverage_mismatch_pct\": %.4f, \"core_only_px\": %ld, \"ref_only_px\": %ld, "
-                   "\"depth_compared\": %s, \"depth_max_lsb\": %.0f, \"depth_mean_lsb\": %.4f",
+                   "\"depth_compared\": %s, \"depth_max_lsb\": %.0f, \"depth_mean_lsb\": %.4f, "
+                   "\"depth_p99_lsb\": %.0f, \"depth_over2_pct\": %.4f",
                    ref.ms, cmp.psnr_db, cmp.rmse, cmp.max_abs, cmp.max_x, cmp.max_y, tol,
                    cmp.over_tol_pct, cmp.covered_a, cmp.covered_b, cmp.coverage_mismatch_px, cmp.coverage_mismatch_pct,
-                   cmp.a_only, cmp.b_only, s->depth_enabled ? "true" : "false", cmp.depth_max_lsb, cmp.depth_mean_lsb);
+                   cmp.a_only, cmp.b_only, s->depth_enabled ? "true" : "false", cmp.depth_max_lsb, cmp.depth_mean_lsb,
+                   cmp.depth_p99_lsb, cmp.depth_over2_pct);
         }
         printf("}\n");
     } else {

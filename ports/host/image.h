@@ -32,6 +32,8 @@ typedef struct {
     /* depth over pixels both cover, in 16-bit LSB */
     double depth_max_lsb, depth_mean_lsb;
     int depth_max_x, depth_max_y;
+    double depth_p99_lsb;            /* 99th percentile of |delta| */
+    double depth_over2_pct;          /* % of both-covered pixels with |delta| > 2 LSB */
 } fxr_cmp;
 
 /* Compares image a (the core) with b (the reference).  depth_cov: use the

@@ -140,6 +140,26 @@ extern "C" int fxr_img_compare(const uint8_t *a_rgb, const uint16_t *a_z, const 
         }
         o->depth_max_lsb = st.max[0];
         o->depth_mean_lsb = st.sum[0] / (double)o->covered_both;
+        // The max is set by a handful of pixels on occlusion boundaries
+        // (each renderer shows a different surface there); the percentile
+        // and the share over 2 LSB describe the bulk.
+        std::vector<int> hist(65536, 0);
+        long over2 = 0;
+        for (size_t i = 0; i < npx; i++)
+            if (cov[i] == 3) {
+                int d = std::abs((int)a_z[i] - (int)b_z[i]);
+                hist[d]++;
+                over2 += d > 2;
+            }
+        long rank = (long)std::ceil(0.99 * (double)o->covered_both), acc = 0;
+        for (int d = 0; d < 65536; d++) {
+            acc += hist[d];
+            if (acc >= rank) {
+                o->depth_p99_lsb = d;
+                break;
+            }
+        }
+        o->depth_over2_pct = 100.0 * (double)over2 / (double)o->covered_both;
         // locate the max (first in raster order) for the report
         for (int y = 0, done = 0; y < h && !done; y++)
             for (int x = 0; x < w; x++) {

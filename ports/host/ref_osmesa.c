@@ -238,20 +238,33 @@ static void face_normal(const fxr_host_mesh *m, uint32_t f, int newell, double n
     }
 }
 
-/* Vertex normals when the mesh has none: the average of the unit normals of
-   the adjacent faces, normalized. */
+/* Vertex normals when the mesh has none: the area-weighted average of the
+   adjacent faces, i.e. the sum of the unnormalized cross products of the
+   triangles (after the same triangulation as the core) at each vertex,
+   normalized.  Same definition as the core bridge. */
 static double (*vertex_normals(const fxr_host_mesh *m))[3]
 {
     double (*vn)[3] = calloc(m->nverts ? m->nverts : 1, sizeof *vn);
     if (!vn)
         return NULL;
     for (uint32_t f = 0; f < m->nfaces; f++) {
-        double n[3];
-        face_normal(m, f, 1, n);
-        normalize3(n);
-        for (uint32_t k = m->face_start[f]; k < m->face_start[f + 1]; k++)
+        uint32_t s0 = m->face_start[f], cnt = m->face_start[f + 1] - s0;
+        const uint32_t *ix = m->face_idx + s0;
+        for (uint32_t k = 1; k + 1 < cnt; k++) {
+            /* quads (a,b,c),(c,d,a); others the fan (v0,vk,vk+1) */
+            uint32_t t[3] = {ix[0], ix[k], ix[k + 1]};
+            if (cnt == 4 && k == 2) {
+                t[0] = ix[2]; t[1] = ix[3]; t[2] = ix[0];
+            }
+            const double *p0 = m->pos[t[0]], *p1 = m->pos[t[1]], *p2 = m->pos[t[2]];
+            double e1[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
+            double e2[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
+            double n[3];
+            cross3(e1, e2, n);
             for (int c = 0; c < 3; c++)
-                vn[m->face_idx[k]][c] += n[c];
+                for (int d = 0; d < 3; d++)
+                    vn[t[c]][d] += n[d];
+        }
     }
     for (uint32_t v = 0; v < m->nverts; v++)
         normalize3(vn[v]);
