@@ -39,6 +39,10 @@ expect "unknown keyword"  2 "unknown.scene:3: unknown keyword 'bogus'" "$d/unkno
 expect "unknown material" 2 "nomat.scene:4: unknown material 'nope'" "$d/nomat.scene" --ref osmesa $o
 # shellcheck disable=SC2086
 expect "malformed PLY"    2 "badply.scene:5: " "$d/badply.scene" --ref osmesa $o
+printf 'fxr-scene 1\nsize 8 8\ncamera eye 0 0 5 target 0 0 0 up 0 1 0 fovy 45 near 1 far 10\nmaterial m ambient 0 0 0 diffuse 1 1 1 specular 0 0 0 shininess 1\nobject cube material m scale 40000\n' >"$d/huge.scene"
+# the core cannot represent it (Q16.16): the bridge's exit 2, with file and line
+# shellcheck disable=SC2086
+expect "outside fixed point" 2 "huge.scene:5: " "$d/huge.scene" --ref osmesa $o
 # shellcheck disable=SC2086
 expect "missing scene"    2 "no-such.scene:0: cannot open" "$d/no-such.scene" --ref osmesa $o
 expect "unknown option"   2 "unknown option '--bogus'" "$data/nolight.scene" --bogus -o "$d/out/c.png"

@@ -191,7 +191,12 @@ int main(int argc, char **argv)
         err[0] = '\0';
         rc = fxr_bridge_render(s, format, rgb, depth, &st, err, sizeof err);
         if (rc) {
-            fprintf(stderr, "%s: %s\n", scene_path, err[0] ? err : "the core could not render the scene");
+            /* fxr_bridge_render does not know the file name: it names the
+               line as "scene:LINE: ..."; make it "FILE:LINE: ...". */
+            if (!strncmp(err, "scene:", 6))
+                fprintf(stderr, "%s:%s\n", scene_path, err + 6);
+            else
+                fprintf(stderr, "%s: %s\n", scene_path, err[0] ? err : "the core could not render the scene");
             rc = rc == 2 ? 2 : 1;
             goto done;
         }
