@@ -26,7 +26,7 @@ num() { printf '%s\n' "$json" | sed -n "s/.*\"$1\": \([-0-9.eE+]*\).*/\1/p"; }
 
 fails=0
 if [ "$mode" = demo ]; then
-  printf '%-22s %9s %7s %10s %13s %9s %10s\n' scene "PSNR dB" "max err" "cov px" "depth max/mean" "core ms" "OSMesa ms"
+  printf '%-22s %9s %7s %18s %15s %9s %10s\n' scene "PSNR dB" "max err" "cov px" "depth max/mean" "core ms" "OSMesa ms"
 fi
 for sc in "$@"; do
   name=$(basename "$sc" .scene)
@@ -42,7 +42,7 @@ for sc in "$@"; do
   psnr=$(num psnr_db); maxe=$(num max_abs); covpx=$(num coverage_mismatch_px); covpct=$(num coverage_mismatch_pct)
   dmax=$(num depth_max_lsb); dmean=$(num depth_mean_lsb); dp99=$(num depth_p99_lsb); cms=$(num render_ms); rms=$(num ref_ms)
   if [ "$mode" = demo ]; then
-    printf '%-22s %9.2f %7.0f %10s %13s %9.3f %10.3f\n' "$name" "$psnr" "$maxe" "$covpx ($(printf %.3f "$covpct")%)" \
+    printf '%-22s %9.2f %7.0f %18s %15s %9.3f %10.3f\n' "$name" "$psnr" "$maxe" "$covpx ($(printf %.3f "$covpct")%)" \
       "$(printf '%.0f/%.2f' "$dmax" "$dmean")" "$cms" "$rms"
     continue
   fi

@@ -162,8 +162,49 @@ static void analytic(void)
     }
 }
 
+/* The comparison itself on synthetic 8x6 images with known answers. */
+static void compare_known(void)
+{
+    enum { W = 8, H = 6, N = W * H };
+    uint8_t a[N * 3], b[N * 3], diff[N * 3];
+    uint16_t za[N], zb[N];
+    for (int i = 0; i < N * 3; i++)
+        a[i] = b[i] = 100;
+    b[(2 * W + 3) * 3 + 1] = 110;                  /* (3,2) G +10 */
+    for (int c = 0; c < 3; c++)
+        b[(5 * W + 5) * 3 + c] = 101;              /* (5,5) +1 on every channel */
+    for (int i = 0; i < N; i++)
+        za[i] = zb[i] = (i % W) < 6 ? 30000 : 65535; /* columns 0..5 covered */
+    zb[0 * W + 6] = 30000;                         /* only the reference covers (6,0) */
+    za[1 * W + 0] = 65535;                         /* only the reference covers (0,1) */
+    za[4 * W + 2] = 30005;                         /* depth |d| 5 at (2,4) */
+    za[3 * W + 1] = 29999;                         /* depth |d| 1 at (1,3) */
+    fxr_cmp c;
+    uint8_t clear[3] = {0, 0, 0};
+    char err[256];
+    if (fxr_img_compare(a, za, b, zb, W, H, 1, clear, 2, &c, diff, err, sizeof err)) {
+        printf("FAIL compare: %s\n", err);
+        failures++;
+        return;
+    }
+    double rmse = sqrt((100.0 + 3.0) / (N * 3));
+    report(fabs(c.rmse - rmse) < 1e-3, "compare: rmse of a known difference", "%.5f (bound %.5f +- 0.001)", c.rmse, rmse);
+    report(fabs(c.psnr_db - 20 * log10(255 / rmse)) < 1e-2, "compare: psnr = 20 log10(255 / rmse)", "%.3f dB (bound %.3f)", c.psnr_db, 20 * log10(255 / rmse));
+    report(c.max_abs == 10 && c.max_x == 3 && c.max_y == 2, "compare: max |d| 10 at (3,2)", "%.0f (bound %.0f, location checked)", c.max_abs, 10);
+    report(c.over_tol_px == 1, "compare: pixels over tol 2 (only the +10 one)", "%.0f (bound %.0f)", (double)c.over_tol_px, 1);
+    report(c.a_only == 0 && c.b_only == 2 && c.coverage_mismatch_px == 2, "compare: coverage mismatch, reference-only pixels", "%.0f px (bound %.0f)", (double)c.coverage_mismatch_px, 2);
+    report(c.covered_both == 6 * H - 1, "compare: pixels both cover", "%.0f (bound %.0f)", (double)c.covered_both, 6 * H - 1);
+    report(c.depth_max_lsb == 5 && c.depth_max_x == 2 && c.depth_max_y == 4, "compare: depth max 5 LSB at (2,4)", "%.0f (bound %.0f)", c.depth_max_lsb, 5);
+    report(fabs(c.depth_mean_lsb - 6.0 / (6 * H - 1)) < 1e-9, "compare: depth mean over both-covered pixels", "%.5f (bound %.5f)", c.depth_mean_lsb, 6.0 / (6 * H - 1));
+    report(c.depth_p99_lsb == 5 && fabs(c.depth_over2_pct - 100.0 / (6 * H - 1)) < 1e-9, "compare: depth p99 and share over 2 LSB", "p99 %.0f (bound %.0f)", c.depth_p99_lsb, 5);
+    const uint8_t *ro = diff + (1 * W + 0) * 3, *same = diff + (0 * W + 0) * 3;
+    report(ro[0] == 255 && ro[1] == 0 && ro[2] == 255 && same[0] < 8 && same[1] < 8 && same[2] < 8,
+           "compare: heat map magenta where only the reference covers, dark where equal", "%.0f %.0f", ro[0], same[0]);
+}
+
 int main(int argc, char **argv)
 {
+    compare_known();
     analytic();
     for (int i = 1; i < argc; i++)
         glsl_vs_fixed(argv[i]);
