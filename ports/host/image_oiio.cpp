@@ -31,25 +31,38 @@ std::string format_of(const char *path, const char *format_ext)
 int write_image(const char *path, const char *format_ext, const void *pixels, int w, int h, int nch,
                 TypeDesc type, char *err, size_t errlen)
 {
+    // Messages name the final file, not the temporary one being written.
+    const char *shown = format_ext ? format_ext : path;
     std::string fmt = format_of(path, format_ext);
     auto out = ImageOutput::create(fmt);
     if (!out) {
-        std::snprintf(err, errlen, "%s: no OpenImageIO writer for '.%s'", path, fmt.c_str());
+        std::snprintf(err, errlen, "%s: no OpenImageIO writer for '.%s'", shown, fmt.c_str());
         return 1;
     }
-    ImageSpec spec(w, h, nch, type);
     // PNG alpha is premultiplied in OIIO; we write RGB (no alpha) only.
+    ImageSpec spec(w, h, nch, type);
     if (!out->open(path, spec)) {
-        std::snprintf(err, errlen, "%s: %s", path, out->geterror().c_str());
+        std::snprintf(err, errlen, "%s: %s", shown, out->geterror().c_str());
         return 1;
+    }
+    // A writer without 16-bit integers may fall back to half float (OpenEXR
+    // does), which keeps only 11 bits: use 32-bit float instead (exact for
+    // every 16-bit value, normalized to [0,1]).
+    if (type == TypeDesc::UINT16 && out->spec().format == TypeDesc::HALF) {
+        out->close();
+        spec.set_format(TypeDesc::FLOAT);
+        if (!out->open(path, spec)) {
+            std::snprintf(err, errlen, "%s: %s", shown, out->geterror().c_str());
+            return 1;
+        }
     }
     if (!out->write_image(type, pixels)) {
-        std::snprintf(err, errlen, "%s: %s", path, out->geterror().c_str());
+        std::snprintf(err, errlen, "%s: %s", shown, out->geterror().c_str());
         out->close();
         return 1;
     }
     if (!out->close()) {
-        std::snprintf(err, errlen, "%s: %s", path, out->geterror().c_str());
+        std::snprintf(err, errlen, "%s: %s", shown, out->geterror().c_str());
         return 1;
     }
     return 0;
