@@ -238,10 +238,10 @@ static void face_normal(const fxr_host_mesh *m, uint32_t f, int newell, double n
     }
 }
 
-/* Vertex normals when the mesh has none: the area-weighted average of the
-   adjacent faces, i.e. the sum of the unnormalized cross products of the
-   triangles (after the same triangulation as the core) at each vertex,
-   normalized.  Same definition as the core bridge. */
+/* Vertex normals when the mesh has none: the sum of the unit normals of the
+   triangles at each vertex (after the same triangulation as the core; a
+   degenerate triangle adds nothing), normalized.  The core's definition
+   (fxr_normals_vertex, core/src/normals.c, used by the bridge). */
 static double (*vertex_normals(const fxr_host_mesh *m))[3]
 {
     double (*vn)[3] = calloc(m->nverts ? m->nverts : 1, sizeof *vn);
@@ -261,6 +261,9 @@ static double (*vertex_normals(const fxr_host_mesh *m))[3]
             double e2[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
             double n[3];
             cross3(e1, e2, n);
+            if (n[0] == 0 && n[1] == 0 && n[2] == 0)
+                continue;
+            normalize3(n);
             for (int c = 0; c < 3; c++)
                 for (int d = 0; d < 3; d++)
                     vn[t[c]][d] += n[d];
