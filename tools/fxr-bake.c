@@ -165,10 +165,18 @@ int main(int argc, char **argv)
             fprintf(f, "%s%u,", k % 24 == 0 ? "\n    " : " ", (unsigned)m->indices[k]);
         if (!m->ntris) fprintf(f, "0");
         fprintf(f, "\n};\n");
+        if (m->edge_flags) {
+            fprintf(f, "static const uint8_t o%u_edges[%u] = {", i, m->ntris ? m->ntris : 1);
+            for (uint32_t k = 0; k < m->ntris; k++)
+                fprintf(f, "%s%u,", k % 32 == 0 ? "\n    " : " ", m->edge_flags[k]);
+            if (!m->ntris) fprintf(f, "0");
+            fprintf(f, "\n};\n");
+        }
         fprintf(f, "static const fxr_mesh o%u_mesh = { o%u_pos, ", i, i);
         if (m->normals) fprintf(f, "o%u_nrm, ", i); else fprintf(f, "NULL, ");
         fprintf(f, "o%u_idx, ", i);
         if (m->face_normals) fprintf(f, "o%u_fnrm, ", i); else fprintf(f, "NULL, ");
+        if (m->edge_flags) fprintf(f, "o%u_edges, ", i); else fprintf(f, "NULL, ");
         fprintf(f, "%u, %u };\n", m->nverts, m->ntris);
         snprintf(nm, sizeof nm, "o%u_pow", i);
         write_pow(f, nm, b.materials[i].shininess);

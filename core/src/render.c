@@ -183,8 +183,9 @@ static void to_rvert(fxr_rvert *r, const fxr_window *w, int32_t cw, const int32_
         r->v[k] = vary[k];
 }
 
-/* Draws one projected triangle (already culled) in the object's mode. */
-static void draw_tri(draw_ctx *d, const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c)
+/* Draws one projected triangle (already culled) in the object's mode;
+   edges: GL edge flags (bit k = edge k -> k+1 and corner k drawn). */
+static void draw_tri(draw_ctx *d, const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, unsigned edges)
 {
     const fxr_scene *s = d->s;
     uint32_t n = 0;
@@ -196,13 +197,13 @@ static void draw_tri(draw_ctx *d, const fxr_rvert *a, const fxr_rvert *b, const 
         if (d->st.offset_on)
             off = fxr_polygon_offset_z14(a, b, c, d->o->offset_factor, d->o->offset_units);
         if (d->o->mode == FXR_MODE_LINE) {
-            n += fxr_raster_line(d->fb, s->width, s->height, &d->st, a, b, off);
-            n += fxr_raster_line(d->fb, s->width, s->height, &d->st, b, c, off);
-            n += fxr_raster_line(d->fb, s->width, s->height, &d->st, c, a, off);
+            if (edges & 1u) n += fxr_raster_line(d->fb, s->width, s->height, &d->st, a, b, off);
+            if (edges & 2u) n += fxr_raster_line(d->fb, s->width, s->height, &d->st, b, c, off);
+            if (edges & 4u) n += fxr_raster_line(d->fb, s->width, s->height, &d->st, c, a, off);
         } else {
-            n += fxr_raster_point(d->fb, s->width, s->height, &d->st, a, off);
-            n += fxr_raster_point(d->fb, s->width, s->height, &d->st, b, off);
-            n += fxr_raster_point(d->fb, s->width, s->height, &d->st, c, off);
+            if (edges & 1u) n += fxr_raster_point(d->fb, s->width, s->height, &d->st, a, off);
+            if (edges & 2u) n += fxr_raster_point(d->fb, s->width, s->height, &d->st, b, off);
+            if (edges & 4u) n += fxr_raster_point(d->fb, s->width, s->height, &d->st, c, off);
         }
     }
     d->stats->pixels_drawn += n;
@@ -251,6 +252,7 @@ static void draw_object_band(draw_ctx *d, vsource *src, const obj_xform *x, cons
     int nv = d->nvary;
     for (uint32_t t = 0; t < m->ntris; t++) {
         const fxr_index *idx = &m->indices[3 * t];
+        unsigned edges = m->edge_flags ? m->edge_flags[t] : 7u;
         const vcache *c0 = fetch(src, idx[0], NULL, NULL, 0);
         const vcache *c1 = fetch(src, idx[1], c0, NULL, 0);
         const vcache *c2 = fetch(src, idx[2], c0, c1, 1);
@@ -271,7 +273,7 @@ static void draw_object_band(draw_ctx *d, vsource *src, const obj_xform *x, cons
                 d->stats->triangles_culled++;
                 continue;
             }
-            draw_tri(d, &a, &b, &c);
+            draw_tri(d, &a, &b, &c, edges);
             continue;
         }
         /* needs clipping: Sutherland-Hodgman in clip space, then a fan */
@@ -303,8 +305,13 @@ static void draw_object_band(draw_ctx *d, vsource *src, const obj_xform *x, cons
             d->stats->triangles_culled++;
             continue;
         }
+        /* the clipped polygon's fan: its boundary is drawn (the edges made
+           by clipping too, as GL draws a clipped polygon's boundary), the
+           fan's inner diagonals are not; the source triangle's edge flags
+           are not tracked through clipping (all its surviving edges draw) */
         for (int k = 1; k + 1 < n; k++)
-            draw_tri(d, &rv[0], &rv[k], &rv[k + 1]);
+            draw_tri(d, &rv[0], &rv[k], &rv[k + 1],
+                     (k == 1 ? 1u : 0u) | 2u | (k + 2 == n ? 4u : 0u));
     }
 }
 

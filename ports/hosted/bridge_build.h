@@ -25,6 +25,7 @@ typedef struct {
     fxr_vec3 **pos;
     fxr_vec3q14 **nrm, **fnrm;
     fxr_index **idx;
+    uint8_t **edges;
     uint32_t max_verts, sum_verts;
 } fxr_bridge_scene;
 

@@ -60,11 +60,11 @@ void fxr_bridge_free(fxr_bridge_scene *b)
 {
     if (b->objects) {
         for (uint32_t i = 0; i < b->scene.nobjects; i++) {
-            free(b->pos[i]); free(b->nrm[i]); free(b->fnrm[i]); free(b->idx[i]);
+            free(b->pos[i]); free(b->nrm[i]); free(b->fnrm[i]); free(b->idx[i]); free(b->edges[i]);
         }
     }
     free(b->objects); free(b->meshes); free(b->materials); free(b->shininess);
-    free(b->pos); free(b->nrm); free(b->fnrm); free(b->idx);
+    free(b->pos); free(b->nrm); free(b->fnrm); free(b->idx); free(b->edges);
     memset(b, 0, sizeof *b);
 }
 
@@ -133,9 +133,10 @@ static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *h
     b->pos[oi] = calloc(nverts ? nverts : 1, sizeof(fxr_vec3));
     b->idx[oi] = calloc(ntris ? 3 * ntris : 1, sizeof(fxr_index));
     b->fnrm[oi] = calloc(ntris ? ntris : 1, sizeof(fxr_vec3q14));
+    b->edges[oi] = calloc(ntris ? ntris : 1, 1);
     if (smooth)
         b->nrm[oi] = calloc(nverts ? nverts : 1, sizeof(fxr_vec3q14));
-    if (!b->pos[oi] || !b->idx[oi] || !b->fnrm[oi] || (smooth && !b->nrm[oi]))
+    if (!b->pos[oi] || !b->idx[oi] || !b->fnrm[oi] || !b->edges[oi] || (smooth && !b->nrm[oi]))
         return fail(err, errlen, "%s:%d: out of memory", path, ho->line);
     if (!unshare) {
         for (uint32_t v = 0; v < hm->nverts; v++)
@@ -150,8 +151,12 @@ static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *h
             return fail(err, errlen, "%s:%d: face %u has more than 66 vertices", path, ho->line, f);
         double fn[3];
         face_normal(hm, f, ho->normals == HS_NORMALS_NEWELL, fn);
+        uint32_t nv = hm->face_start[f + 1] - hm->face_start[f];
         for (uint32_t k = 0; k < n; k++, t++) {
             unit14(&b->fnrm[oi][t], fn[0], fn[1], fn[2]);
+            /* GL edge flags: which triangle edges are on the polygon's outline */
+            b->edges[oi][t] = (uint8_t)(nv == 3 ? 7u : nv == 4 ? 3u
+                                        : (k == 0 ? 1u : 0u) | 2u | (k + 1 == n ? 4u : 0u));
             for (int c = 0; c < 3; c++) {
                 uint32_t src = tri[k][c];
                 if (unshare) {
@@ -180,6 +185,7 @@ static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *h
     m->normals = smooth ? b->nrm[oi] : NULL;
     m->indices = b->idx[oi];
     m->face_normals = b->fnrm[oi];
+    m->edge_flags = b->edges[oi];
     m->nverts = nverts;
     m->ntris = t;
     if (nverts > b->max_verts)
@@ -226,8 +232,9 @@ int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *p
     b->nrm = calloc(n ? n : 1, sizeof *b->nrm);
     b->fnrm = calloc(n ? n : 1, sizeof *b->fnrm);
     b->idx = calloc(n ? n : 1, sizeof *b->idx);
+    b->edges = calloc(n ? n : 1, sizeof *b->edges);
     fs->nobjects = n;
-    if (!b->objects || !b->meshes || !b->materials || !b->shininess || !b->pos || !b->nrm || !b->fnrm || !b->idx) {
+    if (!b->objects || !b->meshes || !b->materials || !b->shininess || !b->pos || !b->nrm || !b->fnrm || !b->idx || !b->edges) {
         fxr_bridge_free(b);
         return fail(err, errlen, "%s: out of memory", path);
     }

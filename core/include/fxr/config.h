@@ -19,11 +19,13 @@
 #define FXR_RSQRT_NEWTON 2
 #endif
 
-/** Sub-pixel bits of window x/y (vertex snapping).  Values 2..8.  Default 4:
-    1/16 pixel, as llvmpipe's... see docs/fixed-point.md for the largest
-    framebuffer each value supports without overflow. */
+/** Sub-pixel bits of window x/y (vertex snapping).  Values 2..8.  Default 8:
+    1/256 pixel, as llvmpipe snaps, so coverage and depth match the GL
+    reference (4 bits moves steep faces by up to 18 depth LSB).  The largest
+    framebuffer is FXR_MAX_FB_DIM (raster.h): 1638 px at 8 bits, 26214 at 4,
+    with the default guard band (docs/fixed-point.md). */
 #ifndef FXR_SUBPIXEL_BITS
-#define FXR_SUBPIXEL_BITS 4
+#define FXR_SUBPIXEL_BITS 8
 #endif
 
 /** Guard band for x/y clipping: triangles are clipped against |x|,|y| <=

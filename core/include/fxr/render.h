@@ -38,6 +38,10 @@ typedef struct {
     const fxr_vec3q14 *normals;     /* per-vertex unit normals, or NULL */
     const fxr_index *indices;       /* 3 per triangle, CCW = front */
     const fxr_vec3q14 *face_normals;/* per-triangle unit normals (flat shading), or NULL */
+    const uint8_t *edge_flags;      /* per triangle, bit k: the edge from corner k to k+1
+                                       is on the source polygon's outline (GL's edge flag):
+                                       line mode draws only those edges, point mode only
+                                       the corners whose bit is set; NULL = all */
     uint32_t nverts, ntris;
 } fxr_mesh;
 
