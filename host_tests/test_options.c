@@ -16,7 +16,9 @@
  * #ifndef / #ifdef / defined(...): that is what makes it settable (a name
  * that is only #define'd, such as FXR_Q16_ONE, cannot be set with -D).
  */
+#ifndef _DEFAULT_SOURCE
 #define _DEFAULT_SOURCE
+#endif
 #include "check.h"
 #include <ctype.h>
 #include <dirent.h>
