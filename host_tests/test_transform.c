@@ -494,7 +494,7 @@ FXR_TEST(transform_eye_to_window)
     static const double ratios[] = { 10, 1e2, 1e3, 1e4 };
     const fxr_viewport vp = { 0, 0, 1920, 1080 };
     uint64_t st = FXR_SEED ^ 0x26;
-    double worst_d16_by_n[5] = { 0 }, worst_xy_by_n[5] = { 0 };
+    double worst_d16_by_n[5] = { 0 }, worst_xy_by_n[5] = { 0 }, worst_cd_by_n[5] = { 0 };
     double worst_xy_ok = 0;
     int worst_d16_ok = 0;
     for (int ni = 0; ni < 5; ni++)
@@ -531,6 +531,7 @@ FXR_TEST(transform_eye_to_window)
                 if (ed > bd) FXR_CHECK_LE("eye -> window depth, derived bound", ed, bd);
                 if (exy > worst_xy_by_n[ni]) worst_xy_by_n[ni] = exy;
                 if (d16 > worst_d16_by_n[ni]) worst_d16_by_n[ni] = d16;
+                if (ed > worst_cd_by_n[ni]) worst_cd_by_n[ni] = ed;
                 /* the issue's bounds, in the domain where they are claimed:
                    w >= 0.5 (x/y at 1920 px) and w >= 0.26 (depth) */
                 if (w >= 0.5 && exy > worst_xy_ok) worst_xy_ok = exy;
@@ -546,6 +547,8 @@ FXR_TEST(transform_eye_to_window)
         snprintf(q, sizeof q, "|depth16 - round(double)|, eye-space input, near = %g", nears[ni]);
         snprintf(rg, sizeof rg, "w in [n, f], f/n 10..1e4");
         fxr_measure_print("eye-to-window", q, "uint16", rg, worst_d16_by_n[ni], NAN, "depth LSB");
+        snprintf(q, sizeof q, "depth before rounding (z14) vs double, eye-space input, near = %g", nears[ni]);
+        FXR_MEASURE_LE("eye-to-window", q, "z14", rg, worst_cd_by_n[ni], eye_depth_bound(nears[ni]), "depth LSB");
         snprintf(q, sizeof q, "window x/y, eye-space input, near = %g, 1920x1080", nears[ni]);
         fxr_measure_print("eye-to-window", q, "subpixels", rg, worst_xy_by_n[ni], NAN, "pixel");
     }
@@ -562,6 +565,7 @@ FXR_TEST(transform_world_to_window)
     const fxr_viewport vp = { 0, 0, 1920, 1080 };
     uint64_t st = FXR_SEED ^ 0x27;
     int worst[4][4] = { { 0 } };
+    double worst_cd[4] = { 0 };
     double worst_xy[4] = { 0 }, worst_ez = 0;
     for (int ni = 0; ni < 4; ni++) {
         double n = nears[ni], f = fmin(n * 1e4, 32000.0);
@@ -618,6 +622,8 @@ FXR_TEST(transform_world_to_window)
                 int band = 0;
                 while (band < 3 && rc[3] / n >= bands[band + 1]) band++;
                 if (d16 > worst[ni][band]) worst[ni][band] = d16;
+                double cd = fabs(o.z14 / 16384.0 - rw.depth);
+                if (cd > worst_cd[ni]) worst_cd[ni] = cd;
                 double exy = fmax(fabs(o.x - rw.x), fabs(o.y - rw.y)) / SUB;
                 if (exy > worst_xy[ni]) worst_xy[ni] = exy;
             }
@@ -634,12 +640,21 @@ FXR_TEST(transform_world_to_window)
             fxr_measure_print("world-to-window", q, "uint16", rg, worst[ni][b], NAN, "depth LSB");
         }
         char q[96];
+        snprintf(q, sizeof q, "depth before rounding (z14) vs double, world input, near = %g", nears[ni]);
+        fxr_measure_print("world-to-window", q, "z14", "w in [n, 60 n]", worst_cd[ni], NAN, "depth LSB");
         snprintf(q, sizeof q, "window x/y, world input, near = %g, 1920x1080", nears[ni]);
         fxr_measure_print("world-to-window", q, "subpixels", "same", worst_xy[ni], NAN, "pixel");
     }
 }
 
 /* ---- extremes ---- */
+
+static const char *b_cfg(void)
+{
+    static char b[64];
+    snprintf(b, sizeof b, "S = %d, G = %d", FXR_SUBPIXEL_BITS, FXR_GUARD_BAND);
+    return b;
+}
 
 FXR_TEST(transform_extremes)
 {
@@ -671,6 +686,7 @@ FXR_TEST(transform_extremes)
     corner.x = corner.w * FXR_GUARD_BAND;
     FXR_CHECK("largest viewport, guard band corner fits", fxr_project(&o, &corner, &huge));
     FXR_CHECK_GE("  x", o.x, 0);
+    fxr_measure_print("window", "largest viewport width/height fxr_project accepts (this build)", b_cfg(), "(2^31-1 >> (S-1)) / (G+1)", wmax, NAN, "pixels");
     huge.width = wmax + 1;
     FXR_CHECK("viewport one pixel wider rejected", !fxr_project(&o, &corner, &huge));
     huge.width = 0;
