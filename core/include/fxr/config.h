@@ -20,8 +20,9 @@
 #endif
 
 /** Sub-pixel bits of window x/y (vertex snapping).  Values 2..8.  Default 4:
-    1/16 pixel, as llvmpipe's... see docs/fixed-point.md for the largest
-    framebuffer each value supports without overflow. */
+    1/16 pixel (the window x/y bound of 1/16 pixel needs at least 4).  See
+    docs/fixed-point.md for the largest framebuffer each value supports
+    without overflow. */
 #ifndef FXR_SUBPIXEL_BITS
 #define FXR_SUBPIXEL_BITS 4
 #endif

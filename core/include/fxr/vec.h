@@ -50,9 +50,10 @@ void fxr_mat4_mul_dir(fxr_vec3 *out, const fxr_mat4 *m, const fxr_vec3 *d);
 
 /* The normal matrix: cofactor matrix of M's upper 3x3 times sign(det), i.e.
    det * inverse-transpose, which has the direction of the inverse-transpose
-   with no division (normals are renormalised after use).  Rows are scaled
-   by a common power of two so the largest entry is in [0.5, 1) or the matrix
-   keeps its magnitude: only directions matter. */
+   with no division (normals are renormalised after use).  All entries are
+   scaled by a common power of two so the largest is in [0.5, 1]: only
+   directions matter, and 16 significant bits give a direction error of
+   about 5 * 2^-16 rad times the condition number (docs/fixed-point.md). */
 void fxr_mat3_normal_from_mat4(fxr_mat3 *out, const fxr_mat4 *m);
 void fxr_mat3_mul_vec3(fxr_vec3 *out, const fxr_mat3 *m, const fxr_vec3 *v);
 
