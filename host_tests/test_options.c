@@ -15,6 +15,10 @@
  * An option exists when a header core/include/fxr/<name>.h tests it with
  * #ifndef / #ifdef / defined(...): that is what makes it settable (a name
  * that is only #define'd, such as FXR_Q16_ONE, cannot be set with -D).
+ * Excluded: test-harness switches - a name used in a host_tests/ file that a
+ * host_tests/ source itself tests (e.g. FXR_SHADE_ERRTAB_MAIN, which turns
+ * a test file into a table generator).  README.md and docs/ must name core
+ * options only.
  */
 #ifndef _DEFAULT_SOURCE
 #define _DEFAULT_SOURCE
@@ -35,8 +39,12 @@ static void add_name(names *s, const char *p, size_t len, const char *where)
 {
     if (len >= NAME_LEN)
         len = NAME_LEN - 1;
+    /* one entry per name, but kept apart for host_tests/ files (where
+       harness switches are allowed) and the documentation */
+    int ht = strncmp(where, "host_tests/", 11) == 0;
     for (int i = 0; i < s->n; i++)
-        if (strlen(s->name[i]) == len && memcmp(s->name[i], p, len) == 0)
+        if (strlen(s->name[i]) == len && memcmp(s->name[i], p, len) == 0
+            && (strncmp(s->where[i], "host_tests/", 11) == 0) == ht)
             return;
     if (s->n >= MAX_NAMES)
         return;
@@ -289,8 +297,13 @@ FXR_TEST(options_documented_exist)
     const char *tsuf[] = { ".c", ".h", ".mk" };
     nfiles += scan_dir(root, "host_tests", tsuf, 3, scan_uses, &uses);
     FXR_CHECK_GE("files scanned", nfiles, 2);
+    static names harness;
+    harness.n = 0;
+    const char *csuf[] = { ".c", ".h" };
+    scan_dir(root, "host_tests", csuf, 2, scan_options, &harness);
     for (int i = 0; i < uses.n; i++)
-        if (!has_name(&opts, uses.name[i])) {
+        if (!has_name(&opts, uses.name[i])
+            && !(strncmp(uses.where[i], "host_tests/", 11) == 0 && has_name(&harness, uses.name[i]))) {
             char c[300];
             snprintf(c, sizeof c, "%s names option %s, which no core/include/fxr header tests", uses.where[i], uses.name[i]);
             FXR_CHECK(c, 0);
