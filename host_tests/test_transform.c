@@ -674,7 +674,7 @@ FXR_TEST(transform_extremes)
     FXR_CHECK("w = 0 rejected", !fxr_project(&o, &c, &vp));
     c.w = FXR_Q16_MIN;
     FXR_CHECK("w = MIN rejected", !fxr_project(&o, &c, &vp));
-    fxr_vec4 big = { FXR_Q16_MAX, FXR_Q16_MIN, FXR_Q16_MAX, FXR_Q16_MAX };
+    fxr_vec4 big = { FXR_Q16_MAX, -FXR_Q16_MAX, FXR_Q16_MAX, FXR_Q16_MAX };
     FXR_CHECK("x, w = MAX", fxr_project(&o, &big, &vp));
     FXR_CHECK("x, w = MAX: right/bottom edge, far", o.x == 640 * FXR_SUBPIXEL_ONE && o.y == 480 * FXR_SUBPIXEL_ONE && fxr_depth16(o.z14) == 65535);
     fxr_vec4 zout = { 0, 0, FXR_Q16_MIN, FXR_Q16_ONE };
