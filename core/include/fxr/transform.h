@@ -28,7 +28,10 @@ void fxr_mat4_scale(fxr_mat4 *m, fxr_q16 x, fxr_q16 y, fxr_q16 z);
    as glRotate. */
 void fxr_mat4_rotate(fxr_mat4 *m, fxr_angle angle, const fxr_vec3 *axis);
 /* View matrix of gluLookAt(eye, target, up).  Returns false (identity) when
-   eye == target or up is parallel to the view direction. */
+   eye == target or up is parallel to the view direction.  target - eye must
+   fit Q16.16 (it saturates otherwise, bending the view direction): keep
+   both within +-16384.  The side vector's error grows as 1 / sin(angle
+   between up and the view direction) (docs/fixed-point.md). */
 bool fxr_mat4_look_at(fxr_mat4 *m, const fxr_vec3 *eye, const fxr_vec3 *target, const fxr_vec3 *up);
 /* Projection (glFrustum / glOrtho / gluPerspective).  The x, y and w rows
    live in a Q16.16 matrix; clip z is computed from the eye-space z by the
