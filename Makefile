@@ -34,7 +34,7 @@ ALL_TARGETS  := $(LIBFXR)
 .PHONY: all demo test deps unit-test firmware-check clean install help
 .DEFAULT_GOAL := all
 
--include $(sort $(wildcard ports/*/build.mk)) $(wildcard examples/build.mk examples/*/build.mk) $(wildcard host_tests/*.mk) $(wildcard tools/build.mk)
+-include $(sort $(wildcard ports/*/build.mk)) $(wildcard examples/build.mk examples/*/build.mk) $(wildcard host_tests/*.mk) $(wildcard tools/build.mk tools/bake.mk)
 
 TEST_OBJ   := $(TEST_SRCS:%.c=$(BUILD)/san/%.o)
 
@@ -72,12 +72,11 @@ $(BUILD)/fxr-tests: $(TEST_OBJ) $(CORE_SAN_OBJ)
 unit-test: $(BUILD)/fxr-tests
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 $(BUILD)/fxr-tests
 
-# `make test`: packages, then every test; the runner's line is the verdict.
+# `make test`: packages, then every suite (all run even after a failure);
+# the last line, "P passed, F failed", is the verdict (scripts/run-tests).
 test: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) all $(BUILD)/fxr-tests
-	@$(MAKE) --no-print-directory unit-test
-	@$(MAKE) --no-print-directory firmware-check
-	@set -e; for t in $(TEST_TARGETS); do $(MAKE) --no-print-directory $$t; done
+	@scripts/run-tests $(MAKE) $(TEST_TARGETS)
 
 demo: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) all

@@ -101,6 +101,8 @@ static int write_config(FILE *f, const char *name, const usage *u, const char *s
     fprintf(f, "#define FXR_ENABLE_FLAT %d\n#define FXR_ENABLE_GOURAUD %d\n#define FXR_ENABLE_PERPIXEL %d\n",
             u->flat, u->gouraud, u->phong);
     fprintf(f, "#define FXR_ENABLE_DEPTH %d\n", u->depth);
+    if (!u->gouraud && !u->phong)
+        fprintf(f, "#define FXR_PERSPECTIVE 0   /* flat colours are constant: nothing to correct */\n");
     fprintf(f, "#define FXR_FORMATS (1 << 0)   /* RGB565 only: the firmware band format */\n");
     return ferror(f);
 }
@@ -178,14 +180,19 @@ int main(int argc, char **argv)
         if (m->face_normals) fprintf(f, "o%u_fnrm, ", i); else fprintf(f, "NULL, ");
         if (m->edge_flags) fprintf(f, "o%u_edges, ", i); else fprintf(f, "NULL, ");
         fprintf(f, "%u, %u };\n", m->nverts, m->ntris);
-        snprintf(nm, sizeof nm, "o%u_pow", i);
-        write_pow(f, nm, b.materials[i].shininess);
         const fxr_material *mt = &b.materials[i];
+        /* no specular colour: no power table in flash (the bridge leaves
+           the pointer NULL too, so both render the same) */
+        if (mt->shininess) {
+            snprintf(nm, sizeof nm, "o%u_pow", i);
+            write_pow(f, nm, mt->shininess);
+        }
         fprintf(f, "static const fxr_material o%u_mat = { ", i);
         write_rgb14(f, &mt->ambient); fprintf(f, ", ");
         write_rgb14(f, &mt->diffuse); fprintf(f, ", ");
         write_rgb14(f, &mt->specular);
-        fprintf(f, ", &o%u_pow, %u };\n\n", i, mt->model);
+        if (mt->shininess) fprintf(f, ", &o%u_pow, %u };\n\n", i, mt->model);
+        else fprintf(f, ", NULL, %u };\n\n", mt->model);
     }
     const fxr_lighting *L = &b.lighting;
     for (int i = 0; i < L->nlights; i++)

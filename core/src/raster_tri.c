@@ -472,6 +472,11 @@ uint32_t fxr_raster_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t
        change across it (0: always correct) */
     int use_persp = FXR_PERSPECTIVE_AFFINE_SHIFT == 0 ? wlo != whi
                   : ((int64_t)whi - wlo) << FXR_PERSPECTIVE_AFFINE_SHIFT >= (int64_t)wlo;
+    /* constant varyings (flat shading) need no correction */
+    int varying = 0;
+    for (int k = 0; k < nv; k++)
+        varying |= a0[k] != a1[k] || a0[k] != a2[k];
+    use_persp = use_persp && varying;
     persp P;
     if (use_persp)
         persp_setup(&P, v0, v1, v2, area, lim, a0, a1, a2, nv);
