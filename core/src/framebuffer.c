@@ -69,23 +69,32 @@ void fxr_fb_clear(const fxr_framebuffer *fb, const uint8_t rgb[3], uint16_t dept
     int bpp = fxr_format_bpp(fb->format);
     if (bpp == 0 || fb->width <= 0)
         return;
-#if FXR_DITHER
-    int dither = fb->format == FXR_FMT_RGB565 || fb->format == FXR_FMT_RGB565_BE;
-#else
-    int dither = 0;
-#endif
+    /* the packed clear pixel, as bytes in memory order (dithered 565 differs
+       per pixel and takes the packing path) */
+    union { uint8_t b[4]; uint16_t h; uint32_t w; } px;   /* union: defined type punning */
+    px.w = 0;
+    fxr_pack_px(fb->format, px.b, 0, fb->y0, rgb[0], rgb[1], rgb[2]);
+    int dither = FXR_DITHER && (fb->format == FXR_FMT_RGB565 || fb->format == FXR_FMT_RGB565_BE);
     for (int32_t row = 0; row < fb->height; row++) {
         uint8_t *p = (uint8_t *)fb->color + (size_t)row * (size_t)fb->stride;
-        if (dither || row == 0) {
-            /* pack the pixel (once: a dithered 565 clear differs per row) */
+        if (dither) {
             for (int32_t x = 0; x < fb->width; x++)
                 fxr_pack_px(fb->format, p, x, row + fb->y0, rgb[0], rgb[1], rgb[2]);
+        } else if (bpp == 2) {
+            /* same type as the span stores: uint16 pixels */
+            uint16_t v = px.h;
+            uint16_t *q = (uint16_t *)(void *)p;
+            for (int32_t x = 0; x < fb->width; x++)
+                q[x] = v;
+        } else if (bpp == 4) {
+            uint32_t v = px.w;
+            uint32_t *q = (uint32_t *)(void *)p;
+            for (int32_t x = 0; x < fb->width; x++)
+                q[x] = v;
         } else {
-            /* copy row 0: byte-exact and no per-pixel packing */
-            const uint8_t *src = (const uint8_t *)fb->color;
-            size_t nbytes = (size_t)fb->width * (size_t)bpp;
-            for (size_t k = 0; k < nbytes; k++)
-                p[k] = src[k];
+            for (int32_t x = 0; x < fb->width; x++)
+                for (int k = 0; k < bpp; k++)
+                    p[bpp * x + k] = px.b[k];
         }
         if (fb->depth) {
             uint16_t *d = fb->depth + (size_t)row * (size_t)fb->width;

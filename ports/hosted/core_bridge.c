@@ -321,7 +321,7 @@ int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *p
             fxr_bridge_free(b);
             return fail(err, errlen, "%s:%d: shininess %g not supported", path, ho->line, hm->shininess);
         }
-        m->shininess = &b->shininess[i];
+        m->shininess = (m->specular.r | m->specular.g | m->specular.b) ? &b->shininess[i] : NULL;
         o->mesh = &b->meshes[i];
         o->material = m;
         o->shading = ho->shading == HS_SHADE_FLAT ? FXR_SHADING_FLAT : ho->shading == HS_SHADE_PHONG ? FXR_SHADING_PHONG : FXR_SHADING_GOURAUD;
