@@ -62,6 +62,16 @@ static double now_ms(void)
     return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
+/* CPU time of this thread, ms: it
+   leaves out the time the thread waits for a core, which on a loaded
+   shared machine is most of the noise of wall time. */
+static double thread_cpu_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
 static void die(const char *fmt, ...)
 {
     va_list ap;
@@ -144,7 +154,8 @@ static void unload(loaded *L)
 
 typedef struct {
     int w, h, rows, frames;
-    double med, q1, q3, min, max;           /* ms per frame */
+    double med, q1, q3, min, max;           /* CPU ms per frame (thread CPU time) */
+    double wall_med;                        /* wall-clock ms per frame, median */
     fxr_stats st;
     uint32_t covered;                       /* pixels whose depth is not the clear value */
     uint32_t crc;                           /* of the colour frame */
@@ -241,23 +252,27 @@ static void run_core(const loaded *L, int rows, double budget_ms, int min_frames
     for (int k = 0; k < 3 || now_ms() < t_end; k++)       /* warm-up: caches, branch predictors */
         if (k >= 50 || fxr_render(&L->b.scene, &tb.t, &st))
             break;
-    double *t = malloc((size_t)max_frames * sizeof *t);
-    if (!t)
+    double *t = malloc((size_t)max_frames * sizeof *t), *wt = malloc((size_t)max_frames * sizeof *wt);
+    if (!t || !wt)
         die("out of memory");
     int n = 0;
     t_end = now_ms() + budget_ms;
     while (n < max_frames && (n < min_frames || now_ms() < t_end)) {
-        double t0 = now_ms();
+        double w0 = now_ms(), c0 = thread_cpu_ms();
         fxr_render(&L->b.scene, &tb.t, &st);
-        t[n++] = now_ms() - t0;
+        t[n] = thread_cpu_ms() - c0;
+        wt[n++] = now_ms() - w0;
     }
     qsort(t, (size_t)n, sizeof *t, cmp_double);
+    qsort(wt, (size_t)n, sizeof *wt, cmp_double);
     r->frames = n;
     r->min = t[0];
     r->max = t[n - 1];
     r->q1 = t[n / 4];
     r->med = n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
     r->q3 = t[(3 * n) / 4 < n ? (3 * n) / 4 : n - 1];
+    r->wall_med = n % 2 ? wt[n / 2] : 0.5 * (wt[n / 2 - 1] + wt[n / 2]);
+    free(wt);
     free(t);
     target_free(&tb);
 }
@@ -267,7 +282,8 @@ static void run_core(const loaded *L, int rows, double budget_ms, int min_frames
 typedef struct {
     int rc;
     int frames;
-    double ms;
+    double ms;                  /* wall ms per frame: fxr_ref_render's median */
+    double cpu_ms;              /* process CPU ms per frame, median of the same frames */
     uint32_t covered;
     char renderer[128];
     char err[256];
@@ -295,8 +311,8 @@ static void run_ref(const fxr_host_scene *s, const char *driver, double budget_m
         fxr_ref_image img;
         /* a few frames to learn the frame time (llvmpipe compiles shader
            variants during the first frames: the median of 5 skips them),
-           then as many as the budget holds, at least 11 so that those
-           compile frames of the new context stay outside the median */
+           then as many as the budget holds, at least min_frames so that
+           the compile frames of the new context stay outside the median */
         r.rc = fxr_ref_render("osmesa", s, 5, &img, r.err, sizeof r.err);
         if (r.rc == 0) {
             int frames = img.ms > 0 ? (int)(budget_ms / img.ms) : max_frames;
@@ -307,6 +323,7 @@ static void run_ref(const fxr_host_scene *s, const char *driver, double budget_m
             if (r.rc == 0) {
                 r.frames = frames;
                 r.ms = img.ms;
+                r.cpu_ms = img.cpu_ms;
                 scpy(r.renderer, sizeof r.renderer, img.renderer);
                 for (size_t i = 0; i < (size_t)img.width * (size_t)img.height; i++)
                     r.covered += img.depth[i] != 65535;
@@ -817,12 +834,14 @@ static double loadavg1(void)
 
 static double load_start;
 
-static void ratio_cell(FILE *o, double a, const ref_result *r)
+static void ratio_cell(FILE *o, double fxr_cpu, double fxr_wall, const ref_result *r)
 {
     if (r->rc || r->ms <= 0)
         fprintf(o, " n/a |");
+    else if (r->cpu_ms <= 0)
+        fprintf(o, " n/a (wall %.2f) |", fxr_wall / r->ms);
     else
-        fprintf(o, " **%.2f** |", a / r->ms);
+        fprintf(o, " **%.2f** (wall %.2f) |", fxr_cpu / r->cpu_ms, fxr_wall / r->ms);
 }
 
 static void ms_cell(FILE *o, const ref_result *r)
@@ -832,7 +851,7 @@ static void ms_cell(FILE *o, const ref_result *r)
     else if (r->rc)
         fprintf(o, " failed |");
     else
-        fprintf(o, " %.3f (%d) |", r->ms, r->frames);
+        fprintf(o, " %.3f (%.3f, %d) |", r->cpu_ms, r->ms, r->frames);
 }
 
 static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], int quick, int have_valgrind, double secs)
@@ -867,10 +886,11 @@ static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], in
         const cg_result *c = &ref->cg_full;
         fprintf(o, "## The reference scene (spheres, %dx%d)\n\n", sizes[0][0], sizes[0][1]);
         fprintf(o, "| | fxr | target | OSMesa llvmpipe, 1 thread | OSMesa softpipe |\n|---|---|---|---|---|\n");
-        fprintf(o, "| ms/frame (median, this machine) | %.3f |  | %.3f | %.3f |\n", ref->full.med, ref->llvm.ms, ref->soft.ms);
-        fprintf(o, "| time ratio fxr/OSMesa | | < 1 |");
-        ratio_cell(o, ref->full.med, &ref->llvm);
-        ratio_cell(o, ref->full.med, &ref->soft);
+        fprintf(o, "| CPU ms/frame (this machine) | %.3f |  | %.3f | %.3f |\n", ref->full.med, ref->llvm.cpu_ms, ref->soft.cpu_ms);
+        fprintf(o, "| wall ms/frame, median | %.3f |  | %.3f | %.3f |\n", ref->full.wall_med, ref->llvm.ms, ref->soft.ms);
+        fprintf(o, "| ratio fxr/OSMesa, CPU time (wall) | | < 1 |");
+        ratio_cell(o, ref->full.med, ref->full.wall_med, &ref->llvm);
+        ratio_cell(o, ref->full.med, ref->full.wall_med, &ref->soft);
         fprintf(o, "\n");
         if (c->ok) {
             double spanpf = c->cat[CAT_SPAN] / ref->full.st.pixels_drawn;
@@ -893,22 +913,25 @@ static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], in
     }
 
     fprintf(o, "## Time per frame, fxr and OSMesa in the same run\n\n");
-    fprintf(o, "fxr: median of N frames of `fxr_render` alone (after warm-up), [first quartile - third quartile], "
-               "min-max. OSMesa: median of N frames (clear .. glFinish) after an untimed warm-up frame. Ratio = fxr "
-               "full-frame median / OSMesa median (**below 1: fxr is faster**). Mtri/s = submitted triangles per "
-               "second; Mpx/s = covered pixels (final depth not the clear value) per second; both for fxr, full frame.\n\n");
-    fprintf(o, "| scene | size | triangles | fragments written | covered px | fxr full frame ms (N) [IQR] min-max | fxr bands of %d ms [IQR] | "
-               "llvmpipe 1T ms (N) | softpipe ms (N) | fxr/llvmpipe | fxr/softpipe | Mtri/s | Mpx/s |\n", BAND_ROWS);
-    fprintf(o, "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    fprintf(o, "Times are **CPU time** per frame (on a loaded shared machine wall time mostly measures the wait for a "
+               "core; CPU time leaves that out), with the wall-clock median beside. fxr: thread CPU time of each of N "
+               "frames of `fxr_render` alone, after warm-up: median (N) [first-third quartile] min-max. OSMesa: median process "
+               "CPU time (all threads) of B frames (clear .. glFinish) after an untimed warm-up frame, in a fresh context "
+               "after a 5-frame run that sized B; in brackets the wall median of the same frames, and B. Ratio = fxr full-frame CPU median / OSMesa CPU per frame (**below 1: fxr is faster**), the wall "
+               "ratio beside. Mtri/s = submitted triangles per CPU second; Mpx/s = covered pixels (final depth not the "
+               "clear value) per CPU second; both fxr, full frame.\n\n");
+    fprintf(o, "| scene | size | triangles | fragments written | covered px | fxr full frame CPU ms (N) [IQR] min-max | fxr wall median | fxr bands of %d CPU ms [IQR] | "
+               "llvmpipe 1T CPU ms (wall, B) | softpipe CPU ms (wall, B) | fxr/llvmpipe | fxr/softpipe | Mtri/s | Mpx/s |\n", BAND_ROWS);
+    fprintf(o, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (int i = 0; i < nrows; i++) {
         const row *r = &rows[i];
-        fprintf(o, "| %s | %dx%d | %u | %u | %u | %.3f (%d) [%.3f-%.3f] %.3f-%.3f | %.3f [%.3f-%.3f] |", SCENES[r->scene].name,
+        fprintf(o, "| %s | %dx%d | %u | %u | %u | %.3f (%d) [%.3f-%.3f] %.3f-%.3f | %.3f | %.3f [%.3f-%.3f] |", SCENES[r->scene].name,
                 r->full.w, r->full.h, r->ntris, r->full.st.pixels_drawn, r->full.covered, r->full.med, r->full.frames,
-                r->full.q1, r->full.q3, r->full.min, r->full.max, r->band.med, r->band.q1, r->band.q3);
+                r->full.q1, r->full.q3, r->full.min, r->full.max, r->full.wall_med, r->band.med, r->band.q1, r->band.q3);
         ms_cell(o, &r->llvm);
         ms_cell(o, &r->soft);
-        ratio_cell(o, r->full.med, &r->llvm);
-        ratio_cell(o, r->full.med, &r->soft);
+        ratio_cell(o, r->full.med, r->full.wall_med, &r->llvm);
+        ratio_cell(o, r->full.med, r->full.wall_med, &r->soft);
         fprintf(o, " %.2f | %.1f |\n", r->ntris / r->full.med / 1e3, r->full.covered / r->full.med / 1e3);
     }
     fprintf(o, "\nScenes (examples/): ");
@@ -1057,6 +1080,12 @@ int main(int argc, char **argv)
     if (quick && strcmp(out_path, "docs/performance.md") == 0)
         out_path = "build/bench-quick.md";
     load_start = loadavg1();
+    /* callgrind's files go to a private directory, removed at the end */
+    const char *tmp = getenv("TMPDIR");
+    char tmpdir[512];
+    snprintf(tmpdir, sizeof tmpdir, "%s/fxr-bench.XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    if (!mkdtemp(tmpdir))
+        die("mkdtemp %s: %s", tmpdir, strerror(errno));
     int have_valgrind = run_cmd("valgrind --version >/dev/null 2>&1") == 0;
     map_dir("core/src");
     map_dir("core/include/fxr");
@@ -1096,7 +1125,7 @@ int main(int argc, char **argv)
     int steps = nrows * 2 + (quick ? 1 : nrows) + nfull * (have_valgrind ? 2 : 0), step = 0;
     double t0 = now_ms();
     double budget = quick ? 20 : 400, ref_budget = quick ? 1 : 600;
-    int min_frames = quick ? 2 : 15, max_frames = quick ? 3 : 2000, ref_min = quick ? 5 : 11, ref_max = quick ? 5 : 200;
+    int min_frames = quick ? 2 : 15, max_frames = quick ? 3 : 2000, ref_min = quick ? 6 : 12, ref_max = quick ? 6 : 200;
     char what[256], err[512];
     for (int si = 0; si < nsel; si++) {
         const bench_scene *bs = &SCENES[sel[si]];
@@ -1120,7 +1149,8 @@ int main(int argc, char **argv)
             check(r->full.st.pixels_drawn > 0 && r->full.covered > 0, "%s %dx%d: nothing drawn", bs->name, w, h);
             check(r->full.st.pixels_drawn == r->band.st.pixels_drawn, "%s %dx%d: fragment counts differ full/band (%u vs %u)",
                   bs->name, w, h, r->full.st.pixels_drawn, r->band.st.pixels_drawn);
-            check(r->full.med > 0 && isfinite(r->full.med) && r->band.med > 0, "%s %dx%d: no time measured", bs->name, w, h);
+            check(r->full.med > 0 && isfinite(r->full.med) && r->band.med > 0 && r->full.wall_med > 0, "%s %dx%d: no time measured",
+                  bs->name, w, h);
             check(r->full.st.triangles_in == L.ntris, "%s: %u triangles submitted, the scene has %u", bs->name,
                   r->full.st.triangles_in, L.ntris);
             snprintf(what, sizeof what, "%s %dx%d: OSMesa llvmpipe, 1 thread", bs->name, w, h);
@@ -1151,13 +1181,13 @@ int main(int argc, char **argv)
                 int cgf = quick ? 1 : 3;
                 snprintf(what, sizeof what, "%s %dx%d: callgrind, %d frame(s), full frame", bs->name, w, h, cgf);
                 progress(++step, steps, what, t0);
-                run_callgrind(bs->path, w, h, h, cgf, "build", &r->cg_full);
+                run_callgrind(bs->path, w, h, h, cgf, tmpdir, &r->cg_full);
                 snprintf(what, sizeof what, "%s %dx%d: callgrind, bands of %d; process RSS", bs->name, w, h, BAND_ROWS);
                 progress(++step, steps, what, t0);
                 if (quick)
                     scpy(r->cg_band.err, sizeof r->cg_band.err, "not run in --quick mode");
                 else
-                    run_callgrind(bs->path, w, h, BAND_ROWS, cgf, "build", &r->cg_band);
+                    run_callgrind(bs->path, w, h, BAND_ROWS, cgf, tmpdir, &r->cg_band);
                 r->cg_done = 1;
                 check(r->cg_full.ok, "%s: callgrind: %s", bs->name, r->cg_full.err);
                 check(quick || r->cg_band.ok, "%s: callgrind (bands): %s", bs->name, r->cg_band.err);
@@ -1172,6 +1202,8 @@ int main(int argc, char **argv)
             }
         }
     }
+    if (rmdir(tmpdir) && failures == 0)
+        fprintf(stderr, "fxr-bench: %s left behind (%s)\n", tmpdir, strerror(errno));
     fprintf(stderr, "%sfxr-bench: %d measurements in %.0f s\n", isatty(2) ? "\r\033[K" : "", steps, (now_ms() - t0) / 1e3);
     FILE *out = fopen(out_path, "w");
     if (!out)

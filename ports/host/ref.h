@@ -17,6 +17,7 @@ typedef struct {
     uint8_t *rgba;          /* width*height*4, top-down rows, alpha 255 */
     uint16_t *depth;        /* width*height, top-down, 0..65535; 65535 = cleared */
     double ms;              /* median time of one frame (clear .. glFinish), after one untimed warm-up frame */
+    double cpu_ms;          /* median process CPU time of one frame, same frames (fxr-bench: a loaded machine's wall time is mostly waiting) */
     int depth_bits;         /* what the context really has (GL_DEPTH_BITS) */
     char renderer[128];     /* GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)" */
     char version[128];      /* GL_VERSION */

@@ -441,6 +441,13 @@ static void draw_frame(const fxr_host_scene *s, const gl_state *g)
    program too, to check it against fixed-function GL. */
 void fxr_ref_osmesa_force_glsl(int on) { force_glsl = on; }
 
+static double cpu_now_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
 static int cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
@@ -479,8 +486,8 @@ int fxr_ref_osmesa_render(const fxr_host_scene *s, int frames, fxr_ref_image *ou
     g.vn = calloc(s->nobjects ? (size_t)s->nobjects : 1, sizeof *g.vn);
     OSMesaContext ctx = NULL;
     int rc = 1;
-    double *times = calloc((size_t)frames, sizeof *times);
-    if (!buf || !rows || !zrows || !g.vn || !times) {
+    double *times = calloc((size_t)frames, sizeof *times), *cpu = calloc((size_t)frames, sizeof *cpu);
+    if (!buf || !rows || !zrows || !g.vn || !times || !cpu) {
         snprintf(err, errlen, "out of memory for a %dx%d reference image", w, h);
         goto done;
     }
@@ -535,9 +542,10 @@ int fxr_ref_osmesa_render(const fxr_host_scene *s, int frames, fxr_ref_image *ou
        state on the first draw (about 0.7 s here), which is not drawing. */
     draw_frame(s, &g);
     for (int f = 0; f < frames; f++) {
-        double t0 = now_ms();
+        double t0 = now_ms(), c0 = cpu_now_ms();
         draw_frame(s, &g);
         times[f] = now_ms() - t0;
+        cpu[f] = cpu_now_ms() - c0;
     }
     GLenum e = glGetError();
     if (e != GL_NO_ERROR) {
@@ -546,6 +554,8 @@ int fxr_ref_osmesa_render(const fxr_host_scene *s, int frames, fxr_ref_image *ou
     }
     qsort(times, (size_t)frames, sizeof *times, cmp_double);
     out->ms = times[frames / 2];
+    qsort(cpu, (size_t)frames, sizeof *cpu, cmp_double);
+    out->cpu_ms = cpu[frames / 2];
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows);
     glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, zrows);
@@ -578,6 +588,7 @@ done:
             free(g.vn[i]);
     free(g.vn);
     free(times);
+    free(cpu);
     free(buf);
     free(rows);
     free(zrows);
