@@ -1001,6 +1001,32 @@ static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], in
         fprintf(o, "## Instructions\n\nvalgrind was not found: no instruction counts in this run (scripts/deps test installs it).\n\n");
     }
 
+    if (have_valgrind) {
+        fprintf(o, "## Where fxr stands (computed from the tables above)\n\n");
+        for (int i = 0; i < nrows; i++) {
+            const row *r = &rows[i];
+            const cg_result *c = &r->cg_full;
+            if (!r->cg_done || !c->ok)
+                continue;
+            int big = 0;
+            for (int k = 1; k < NCAT; k++)
+                if (c->cat[k] > c->cat[big])
+                    big = k;
+            fprintf(o, "- **%s** %dx%d: ", SCENES[r->scene].name, r->full.w, r->full.h);
+            if (r->llvm.rc == 0 && r->llvm.cpu_ms > 0) {
+                double q = r->full.med / r->llvm.cpu_ms;
+                fprintf(o, "fxr takes %.2fx the CPU time of llvmpipe on one thread (%s), %.2fx softpipe's; ", q,
+                        q > 1.05 ? "**slower**" : q < 0.95 ? "faster" : "about even", r->soft.cpu_ms > 0 ? r->full.med / r->soft.cpu_ms : 0.0);
+            }
+            fprintf(o, "%s instructions per frame, %.0f%% in %s (vertex %.0f per vertex, set-up %.0f per drawn triangle, "
+                       "spans %.1f per fragment written).\n", fmt_count(b1, sizeof b1, c->total), 100.0 * c->cat[big] / c->total,
+                    CAT_NAME[big], c->cat[CAT_VERTEX] / r->nverts,
+                    c->cat[CAT_SETUP] / (r->full.st.triangles_drawn ? r->full.st.triangles_drawn : 1),
+                    c->cat[CAT_SPAN] / r->full.st.pixels_drawn);
+        }
+        fprintf(o, "\n");
+    }
+
     fprintf(o, "## Memory\n\n");
     fprintf(o, "Core RAM computed from the sizes handed to `fxr_render` (colour RGB565 + 16-bit depth for the band, vertex "
                "scratch `fxr_render_scratch_size(all vertices)`); the scene's const data (Q16.16 positions, Q1.14 normals, "
