@@ -6,8 +6,10 @@
  * Conventions:
  *   - 2D points are fxr_pt2 in Q16.16.  Every 2D clipper accepts coordinates
  *     with |x|, |y| <= FXR_CLIP2D_LIMIT (8192.0) and returns FXR_CLIP_EBADINPUT
- *     otherwise: with that limit every edge vector fits 31 bits, every cross
- *     product fits 63 bits, and no intermediate can overflow.
+ *     otherwise: with that limit (2^29 raw) every edge vector fits 30 bits,
+ *     every cross product 61 bits, the doubled coordinates of the
+ *     Weiler-Atherton midpoint test 31 bits: no intermediate can overflow
+ *     (host_tests/test_clip_limits.c runs the limits under UBSan).
  *   - Regions are closed: a point on an edge is inside.  A segment that only
  *     touches a region is accepted as a zero-length segment (both ends equal).
  *   - Every output array comes with its capacity; nothing is allocated.
@@ -81,7 +83,8 @@ unsigned fxr_clip_outcode_guard(const fxr_vec4 *c);
     remain (zero area); FXR_CLIP_EBADINPUT when nattr is outside
     0..FXR_CLIP_MAX_ATTR.  Postcondition: every output vertex has w >=
     FXR_CLIP_W_MIN, |x|,|y| <= FXR_GUARD_BAND*w and |z| <= w (so
-    fxr_project() accepts it); the winding of the input is preserved. */
+    fxr_project() accepts it); the winding of the input is preserved.
+    out must not overlap v0, v1, v2; attributes beyond nattr are not written. */
 int fxr_clip_triangle(fxr_clip_vert *out, const fxr_clip_vert *v0, const fxr_clip_vert *v1,
                       const fxr_clip_vert *v2, int nattr, unsigned planes);
 
@@ -266,6 +269,13 @@ enum { FXR_REGION_OUTSIDE = 0, FXR_REGION_INSIDE = 1, FXR_REGION_CROSSING = 2 };
     FXR_REGION_CROSSING (clip it with fxr_region_clip_poly, or scissor).
     Conservative: OUTSIDE is only returned for truly invisible geometry. */
 int fxr_region_classify(const fxr_region *r, const fxr_pt2 *pts, int n);
+
+/** The same for projected vertices as fxr_project() writes them (window
+    subpixels, converted exactly: x << (16 - FXR_SUBPIXEL_BITS)), for the
+    render pipeline's per-triangle test.  A vertex beyond FXR_CLIP2D_LIMIT
+    pixels (possible inside a wide guard band) gives FXR_REGION_CROSSING
+    unless the bounding box already rejects: never a wrong OUTSIDE. */
+int fxr_region_classify_window(const fxr_region *r, const fxr_window *v, int n);
 
 /** Sutherland-Hodgman of a screen-space polygon against the region. */
 int fxr_region_clip_poly(const fxr_region *r, fxr_pt2 *out, fxr_pt2 *scratch, int cap, const fxr_pt2 *subj, int n);
