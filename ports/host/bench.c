@@ -427,6 +427,8 @@ static void map_file(const char *rel)
         char name[96];
         memcpy(name, b, (size_t)(e - b));
         name[e - b] = 0;
+        if (strcmp(name, "__attribute__") == 0)
+            continue;                             /* the definition follows on the next line */
         /* find the body: a `{` before any `;` ends a prototype */
         int j = i, body = -1;
         for (; j < n && j < i + 12; j++) {
@@ -491,8 +493,9 @@ static const src_map *find_src(const char *path)
    of the code that calls it, so fxr_shade per vertex is "vertex" and per
    pixel (from phong_frag) is "span". */
 enum { CAT_NONE = -1, CAT_VERTEX, CAT_SETUP, CAT_SPAN, CAT_CLEAR, CAT_FRAME, NCAT };
-static const char *CAT_NAME[NCAT] = { "vertex processing + lighting", "triangle set-up + edge walk",
-                                      "spans (depth, colour, pack; per-pixel shading)", "band clear",
+static const char *CAT_NAME[NCAT] = { "vertex processing + lighting",
+                                      "triangle set-up + edge walk (per row, per perspective segment)",
+                                      "spans (the per-pixel loops: depth, colour, pack; per-pixel shading)", "band clear",
                                       "per-frame/per-object" };
 static const struct { const char *fn; int cat; } CATS[] = {
     { "process_vertex", CAT_VERTEX }, { "process_vertices", CAT_VERTEX }, { "eye_normal", CAT_VERTEX },
@@ -504,7 +507,9 @@ static const struct { const char *fn; int cat; } CATS[] = {
     { "plane_at", CAT_SETUP }, { "edge_init", CAT_SETUP }, { "edge_step", CAT_SETUP },
     { "fxr_polygon_offset_z14", CAT_SETUP }, { "object_in_band", CAT_SETUP }, { "fxr_raster_line", CAT_SETUP },
     { "fxr_raster_point", CAT_SETUP },
-    { "span", CAT_SPAN }, { "depth_pass", CAT_SPAN }, { "fxr_pack_px", CAT_SPAN }, { "fxr_pack565", CAT_SPAN },
+    { "to_channels", CAT_SETUP }, { "persp_setup", CAT_SETUP }, { "persp_eval", CAT_SETUP },
+    { "span", CAT_SPAN }, { "span_general", CAT_SPAN }, { "span_fast", CAT_SPAN }, { "chan_to_rgb8", CAT_SPAN },
+    { "depth_pass", CAT_SPAN }, { "fxr_pack_px", CAT_SPAN }, { "fxr_pack565", CAT_SPAN },
     { "fxr_to5", CAT_SPAN }, { "fxr_to6", CAT_SPAN }, { "phong_frag", CAT_SPAN }, { "fxr_dither", CAT_SPAN },
     { "fxr_fb_clear", CAT_CLEAR },
     { "fxr_render", CAT_FRAME }, { "check_scene", CAT_FRAME }, { "object_xform", CAT_FRAME },
