@@ -284,6 +284,8 @@ typedef struct {
     int frames;
     double ms;                  /* wall ms per frame: fxr_ref_render's median */
     double cpu_ms;              /* process CPU ms per frame, median of the same frames */
+    double ratio_cpu, ratio_wall; /* fxr/OSMesa, fxr timed in the same child around each OSMesa run */
+    int rounds;
     uint32_t covered;
     char renderer[128];
     char err[256];
@@ -291,9 +293,21 @@ typedef struct {
 
 /* driver: "llvmpipe" or "softpipe"; LP_NUM_THREADS=0: llvmpipe rasterizes
    on the calling thread, as the core does. */
-static void run_ref(const fxr_host_scene *s, const char *driver, double budget_ms, int min_frames, int max_frames,
-                    ref_result *out)
+static double median_of(double *v, int n)
 {
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* The load on a shared machine changes from second to second, so the
+   ratio is not taken between runs seconds apart: the child times fxr
+   (full frame, CPU and wall medians) right before and right after each of
+   `rounds` OSMesa runs and divides the mean of the two by that run; the
+   ratio reported is the median over the rounds. */
+static void run_ref(const loaded *L, const char *driver, double budget_ms, int min_frames, int max_frames, int rounds,
+                    double fxr_budget_ms, ref_result *out)
+{
+    const fxr_host_scene *s = L->host;
     memset(out, 0, sizeof *out);
     int fd[2];
     if (pipe(fd))
@@ -319,11 +333,31 @@ static void run_ref(const fxr_host_scene *s, const char *driver, double budget_m
             if (frames < min_frames) frames = min_frames;
             if (frames > max_frames) frames = max_frames;
             fxr_ref_image_free(&img);
-            r.rc = fxr_ref_render("osmesa", s, frames, &img, r.err, sizeof r.err);
+            double rc_cpu[8], rc_wall[8], rq_cpu[8], rq_wall[8];
+            core_result before, after;
+            if (rounds > 8) rounds = 8;
+            run_core(L, L->host->height, fxr_budget_ms, 5, 100000, &before);
+            for (int k = 0; k < rounds && r.rc == 0; k++) {
+                r.rc = fxr_ref_render("osmesa", s, frames, &img, r.err, sizeof r.err);
+                if (r.rc)
+                    break;
+                run_core(L, L->host->height, fxr_budget_ms, 5, 100000, &after);
+                rc_cpu[k] = img.cpu_ms;
+                rc_wall[k] = img.ms;
+                rq_cpu[k] = img.cpu_ms > 0 ? 0.5 * (before.med + after.med) / img.cpu_ms : 0;
+                rq_wall[k] = img.ms > 0 ? 0.5 * (before.wall_med + after.wall_med) / img.ms : 0;
+                before.med = after.med;
+                before.wall_med = after.wall_med;
+                r.rounds = k + 1;
+                if (k + 1 < rounds)
+                    fxr_ref_image_free(&img);
+            }
             if (r.rc == 0) {
                 r.frames = frames;
-                r.ms = img.ms;
-                r.cpu_ms = img.cpu_ms;
+                r.ms = median_of(rc_wall, r.rounds);
+                r.cpu_ms = median_of(rc_cpu, r.rounds);
+                r.ratio_cpu = median_of(rq_cpu, r.rounds);
+                r.ratio_wall = median_of(rq_wall, r.rounds);
                 scpy(r.renderer, sizeof r.renderer, img.renderer);
                 for (size_t i = 0; i < (size_t)img.width * (size_t)img.height; i++)
                     r.covered += img.depth[i] != 65535;
@@ -839,14 +873,12 @@ static double loadavg1(void)
 
 static double load_start;
 
-static void ratio_cell(FILE *o, double fxr_cpu, double fxr_wall, const ref_result *r)
+static void ratio_cell(FILE *o, const ref_result *r)
 {
-    if (r->rc || r->ms <= 0)
+    if (r->rc || r->ratio_cpu <= 0)
         fprintf(o, " n/a |");
-    else if (r->cpu_ms <= 0)
-        fprintf(o, " n/a (wall %.2f) |", fxr_wall / r->ms);
     else
-        fprintf(o, " **%.2f** (wall %.2f) |", fxr_cpu / r->cpu_ms, fxr_wall / r->ms);
+        fprintf(o, " **%.2f** (wall %.2f) |", r->ratio_cpu, r->ratio_wall);
 }
 
 static void ms_cell(FILE *o, const ref_result *r)
@@ -856,7 +888,7 @@ static void ms_cell(FILE *o, const ref_result *r)
     else if (r->rc)
         fprintf(o, " failed |");
     else
-        fprintf(o, " %.3f (%.3f, %d) |", r->cpu_ms, r->ms, r->frames);
+        fprintf(o, " %.3f (%.3f, %d x%d) |", r->cpu_ms, r->ms, r->frames, r->rounds);
 }
 
 static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], int quick, int have_valgrind, double secs)
@@ -894,8 +926,8 @@ static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], in
         fprintf(o, "| CPU ms/frame (this machine) | %.3f |  | %.3f | %.3f |\n", ref->full.med, ref->llvm.cpu_ms, ref->soft.cpu_ms);
         fprintf(o, "| wall ms/frame, median | %.3f |  | %.3f | %.3f |\n", ref->full.wall_med, ref->llvm.ms, ref->soft.ms);
         fprintf(o, "| ratio fxr/OSMesa, CPU time (wall) | | < 1 |");
-        ratio_cell(o, ref->full.med, ref->full.wall_med, &ref->llvm);
-        ratio_cell(o, ref->full.med, ref->full.wall_med, &ref->soft);
+        ratio_cell(o, &ref->llvm);
+        ratio_cell(o, &ref->soft);
         fprintf(o, "\n");
         if (c->ok) {
             double spanpf = c->cat[CAT_SPAN] / ref->full.st.pixels_drawn;
@@ -922,11 +954,14 @@ static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], in
                "core; CPU time leaves that out), with the wall-clock median beside. fxr: thread CPU time of each of N "
                "frames of `fxr_render` alone, after warm-up: median (N) [first-third quartile] min-max. OSMesa: median process "
                "CPU time (all threads) of B frames (clear .. glFinish) after an untimed warm-up frame, in a fresh context "
-               "after a 5-frame run that sized B; in brackets the wall median of the same frames, and B. Ratio = fxr full-frame CPU median / OSMesa CPU per frame (**below 1: fxr is faster**), the wall "
-               "ratio beside. Mtri/s = submitted triangles per CPU second; Mpx/s = covered pixels (final depth not the "
+               "after a 5-frame run that sized B; in brackets the wall median of the same frames, B and the number of rounds R "
+               "(median over them). **Ratio** = fxr CPU time / OSMesa CPU time per frame (**below 1: fxr is faster**), "
+               "wall ratio beside: because the load changes from second to second, fxr is timed again for the ratio "
+               "in the same child process right before and right after each OSMesa run (mean of the two, full frame), "
+               "and the ratio is the median over the R rounds. Mtri/s = submitted triangles per CPU second; Mpx/s = covered pixels (final depth not the "
                "clear value) per CPU second; both fxr, full frame.\n\n");
     fprintf(o, "| scene | size | triangles | fragments written | covered px | fxr full frame CPU ms (N) [IQR] min-max | fxr wall median | fxr bands of %d CPU ms [IQR] | "
-               "llvmpipe 1T CPU ms (wall, B) | softpipe CPU ms (wall, B) | fxr/llvmpipe | fxr/softpipe | Mtri/s | Mpx/s |\n", BAND_ROWS);
+               "llvmpipe 1T CPU ms (wall, B xR) | softpipe CPU ms (wall, B xR) | fxr/llvmpipe | fxr/softpipe | Mtri/s | Mpx/s |\n", BAND_ROWS);
     fprintf(o, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (int i = 0; i < nrows; i++) {
         const row *r = &rows[i];
@@ -935,8 +970,8 @@ static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], in
                 r->full.q1, r->full.q3, r->full.min, r->full.max, r->full.wall_med, r->band.med, r->band.q1, r->band.q3);
         ms_cell(o, &r->llvm);
         ms_cell(o, &r->soft);
-        ratio_cell(o, r->full.med, r->full.wall_med, &r->llvm);
-        ratio_cell(o, r->full.med, r->full.wall_med, &r->soft);
+        ratio_cell(o, &r->llvm);
+        ratio_cell(o, &r->soft);
         fprintf(o, " %.2f | %.1f |\n", r->ntris / r->full.med / 1e3, r->full.covered / r->full.med / 1e3);
     }
     fprintf(o, "\nScenes (examples/): ");
@@ -1018,10 +1053,10 @@ static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], in
                 if (c->cat[k] > c->cat[big])
                     big = k;
             fprintf(o, "- **%s** %dx%d: ", SCENES[r->scene].name, r->full.w, r->full.h);
-            if (r->llvm.rc == 0 && r->llvm.cpu_ms > 0) {
-                double q = r->full.med / r->llvm.cpu_ms;
+            if (r->llvm.rc == 0 && r->llvm.ratio_cpu > 0) {
+                double q = r->llvm.ratio_cpu;
                 fprintf(o, "fxr takes %.2fx the CPU time of llvmpipe on one thread (%s), %.2fx softpipe's; ", q,
-                        q > 1.05 ? "**slower**" : q < 0.95 ? "faster" : "about even", r->soft.cpu_ms > 0 ? r->full.med / r->soft.cpu_ms : 0.0);
+                        q > 1.05 ? "**slower**" : q < 0.95 ? "faster" : "about even", r->soft.ratio_cpu);
             }
             fprintf(o, "%s instructions per frame, %.0f%% in %s (vertex %.0f per vertex, set-up %.0f per drawn triangle, "
                        "spans %.1f per fragment written).\n", fmt_count(b1, sizeof b1, c->total), 100.0 * c->cat[big] / c->total,
@@ -1184,16 +1219,20 @@ int main(int argc, char **argv)
                   bs->name, w, h);
             check(r->full.st.triangles_in == L.ntris, "%s: %u triangles submitted, the scene has %u", bs->name,
                   r->full.st.triangles_in, L.ntris);
-            snprintf(what, sizeof what, "%s %dx%d: OSMesa llvmpipe, 1 thread", bs->name, w, h);
+            /* three OSMesa rounds at the first size (the one the summary
+               quotes), one at the others: the time limit of `make bench` */
+            int rounds = (!quick && zi == 0) ? 3 : 1;
+            double fxr_budget = quick ? 10 : 150;
+            snprintf(what, sizeof what, "%s %dx%d: OSMesa llvmpipe, 1 thread (x%d, fxr around each)", bs->name, w, h, rounds);
             progress(++step, steps, what, t0);
-            run_ref(L.host, "llvmpipe", ref_budget, ref_min, ref_max, &r->llvm);
+            run_ref(&L, "llvmpipe", ref_budget, ref_min, ref_max, rounds, fxr_budget, &r->llvm);
             /* --quick: softpipe, callgrind and RSS only on the reference scene */
             int full_set = !quick || strcmp(bs->name, "spheres") == 0;
-            snprintf(what, sizeof what, "%s %dx%d: OSMesa softpipe", bs->name, w, h);
+            snprintf(what, sizeof what, "%s %dx%d: OSMesa softpipe (x%d, fxr around each)", bs->name, w, h, rounds);
             if (full_set)
                 progress(++step, steps, what, t0);
             if (full_set)
-                run_ref(L.host, "softpipe", ref_budget, ref_min, ref_max, &r->soft);
+                run_ref(&L, "softpipe", ref_budget, ref_min, ref_max, rounds, fxr_budget, &r->soft);
             else {
                 r->soft.rc = -1;
                 scpy(r->soft.err, sizeof r->soft.err, "not run in --quick mode");
