@@ -138,7 +138,8 @@ static int load(loaded *L, const char *path, int w, int h, char *err, size_t n)
         L->ntris += m->ntris;
         L->scene_bytes += (size_t)m->nverts * sizeof(fxr_vec3) + (m->normals ? (size_t)m->nverts * sizeof(fxr_vec3q14) : 0) +
                           (size_t)m->ntris * 3 * sizeof(fxr_index) +
-                          (m->face_normals ? (size_t)m->ntris * sizeof(fxr_vec3q14) : 0);
+                          (m->face_normals ? (size_t)m->ntris * sizeof(fxr_vec3q14) : 0) +
+                          (m->edge_flags ? (size_t)m->ntris : 0);
     }
     return 0;
 }
@@ -1070,7 +1071,7 @@ static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], in
     fprintf(o, "## Memory\n\n");
     fprintf(o, "Core RAM computed from the sizes handed to `fxr_render` (colour RGB565 + 16-bit depth for the band, vertex "
                "scratch `fxr_render_scratch_size(all vertices)`); the scene's const data (Q16.16 positions, Q1.14 normals, "
-               "indices) can live in flash. Process max RSS of `fxr-bench --rss` (load, convert, render one frame): it is "
+               "indices, face normals and edge flags where the mesh has them) can live in flash. Process max RSS of `fxr-bench --rss` (load, convert, render one frame): it is "
                "dominated by the host's float scene loader, not by the core.\n\n");
     fprintf(o, "| scene | size | buffers full frame | buffers bands of %d | vertex scratch | core RAM full / bands | scene data (const) | max RSS after loading | max RSS full / bands |\n", BAND_ROWS);
     fprintf(o, "|---|---|---|---|---|---|---|---|---|\n");
