@@ -250,6 +250,8 @@ static void draw_object_band(draw_ctx *d, vsource *src, const obj_xform *x, cons
     const fxr_scene *s = d->s;
     int flat = FXR_ENABLE_FLAT && o->shading == FXR_SHADING_FLAT;
     int nv = d->nvary;
+    /* the band's rows in subpixels (a row is drawn when its centre is in) */
+    int32_t band_top = d->fb->y0 * FXR_SUBPIXEL_ONE, band_bot = (d->fb->y0 + d->fb->height) * FXR_SUBPIXEL_ONE;
     for (uint32_t t = 0; t < m->ntris; t++) {
         const fxr_index *idx = &m->indices[3 * t];
         unsigned edges = m->edge_flags ? m->edge_flags[t] : 7u;
@@ -258,6 +260,17 @@ static void draw_object_band(draw_ctx *d, vsource *src, const obj_xform *x, cons
         const vcache *c2 = fetch(src, idx[2], c0, c1, 1);
         if (c0->exact & c1->exact & c2->exact)
             continue;                                  /* trivially outside */
+        if ((c0->guard | c1->guard | c2->guard) == 0) {
+            /* projectable: skip a triangle entirely above or below the band
+               before any set-up (each band walks the whole triangle list) */
+            int32_t ylo = c0->win.y, yhi = c0->win.y;
+            if (c1->win.y < ylo) ylo = c1->win.y;
+            if (c1->win.y > yhi) yhi = c1->win.y;
+            if (c2->win.y < ylo) ylo = c2->win.y;
+            if (c2->win.y > yhi) yhi = c2->win.y;
+            if (yhi < band_top || ylo > band_bot)
+                continue;
+        }
         int32_t fv[FXR_MAX_VARYINGS];
         const int32_t *v0 = c0->vary, *v1 = c1->vary, *v2 = c2->vary;
         if (flat) {
