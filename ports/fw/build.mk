@@ -1,0 +1,63 @@
+# fxr firmware: host build of the firmware main, `make test-firmware`,
+# `make firmware-report`.  Targets come from ports/cortex-m/build.mk and
+# ports/riscv/build.mk (FW_TARGETS); QEMU command lines from scripts/fw-run.
+include ports/fw/rules.mk
+
+.PHONY: firmware test-firmware firmware-report fw-host fw-plugin
+
+FW_HOST_BINS = $(foreach e,$(FW_EXAMPLES),$(FW_OUT)/host/$(e) $(FW_OUT)/host/$(e)-b1)
+FW_PLUGIN := $(FW_OUT)/fxr-insn-count.so
+
+# Host reference: same sources, sanitizers on (an out-of-bounds write in an
+# example fails here first).  The -b1 build uses 1-row bands: its line must
+# equal the 16-row one, which proves the CRC is independent of band height.
+$(FW_OUT)/host/%.o: %.c $(FW_HDRS)
+	@mkdir -p $(@D)
+	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g $(SAN) -Icore/include -Iports/fw $(FW_DEFS) $(FW_EXDEFS) -c $< -o $@
+$(FW_OUT)/host/gen/%.o: $(FW_OUT)/gen/%.c $(FW_HDRS)
+	@mkdir -p $(@D)
+	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g $(SAN) -Icore/include -Iports/fw -c $< -o $@
+$(FW_OUT)/host-b1/%.o: %.c $(FW_HDRS)
+	@mkdir -p $(@D)
+	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g $(SAN) -Icore/include -Iports/fw $(FW_DEFS) -UFXR_FW_BAND_ROWS -DFXR_FW_BAND_ROWS=1 $(FW_EXDEFS) -c $< -o $@
+
+define fw_host_image
+$(FW_OUT)/host/$(1) $(FW_OUT)/host/$(1)-b1: FW_EXDEFS = $(FW_EXAMPLE_DEFS_$(1))
+$(FW_OUT)/host/$(1): $(FW_OUT)/host/gen/tab-$(1).o $(patsubst %.c,$(FW_OUT)/host/%.o,$(call fw_example_srcs,$(1)) $(FW_COMMON_SRCS) ports/fw/host_main.c) $(CORE_SAN_OBJ)
+	$(CC) $(SAN) -o $$@ $$^
+$(FW_OUT)/host/$(1)-b1: $(FW_OUT)/host/gen/tab-$(1).o $(patsubst %.c,$(FW_OUT)/host-b1/%.o,$(call fw_example_srcs,$(1)) $(FW_COMMON_SRCS) ports/fw/host_main.c) $(CORE_SAN_OBJ)
+	$(CC) $(SAN) -o $$@ $$^
+endef
+$(foreach e,$(FW_EXAMPLES),$(eval $(call fw_host_image,$(e))))
+
+fw-host: $(FW_HOST_BINS)
+
+# The instruction-count plugin (host shared object, QEMU's plugin ABI).
+$(FW_PLUGIN): tools/qemu-plugin/insn_count.c tools/qemu-plugin/qemu_plugin_api.h
+	@mkdir -p $(@D)
+	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -shared -fPIC -fvisibility=hidden -o $@ $<
+fw-plugin: $(FW_PLUGIN)
+
+# Every (target, example) image.  FW_ELFS is complete only after all
+# build.mk files are read, hence the recursive call.
+firmware: fw-host
+	@$(MAKE) --no-print-directory fw-elfs
+
+.PHONY: fw-elfs
+fw-elfs:
+	@$(MAKE) --no-print-directory $(FW_ELFS)
+
+test-firmware: fw-host
+	@$(MAKE) --no-print-directory $(FW_ELFS)
+	@scripts/fw-test $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)"
+
+firmware-report: fw-host $(FW_PLUGIN)
+	@$(MAKE) --no-print-directory $(FW_ELFS)
+	@MAKE="$(MAKE)" JOBS=$(JOBS) scripts/fw-report $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)" $(FW_PLUGIN) > docs/firmware.md.tmp
+	@mv docs/firmware.md.tmp docs/firmware.md
+	@echo "firmware-report: wrote docs/firmware.md"
+
+# Only test when the cross compilers and QEMU are installed (scripts/deps firmware).
+ifneq ($(and $(shell command -v arm-none-eabi-gcc),$(shell command -v riscv64-unknown-elf-gcc),$(shell command -v qemu-system-arm),$(shell command -v qemu-system-riscv32)),)
+TEST_TARGETS += test-firmware
+endif
