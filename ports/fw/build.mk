@@ -38,21 +38,16 @@ $(FW_PLUGIN): tools/qemu-plugin/insn_count.c tools/qemu-plugin/qemu_plugin_api.h
 	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -shared -fPIC -fvisibility=hidden -o $@ $<
 fw-plugin: $(FW_PLUGIN)
 
-# Every (target, example) image.  FW_ELFS is complete only after all
-# build.mk files are read, hence the recursive call.
-firmware: fw-host
-	@$(MAKE) --no-print-directory fw-elfs
-
+# Every (target, example) image: fw_image (rules.mk) adds each ELF as a
+# prerequisite of fw-elfs, test-firmware and firmware-report.
 .PHONY: fw-elfs
+firmware: fw-host fw-elfs
 fw-elfs:
-	@$(MAKE) --no-print-directory $(FW_ELFS)
 
 test-firmware: fw-host
-	@$(MAKE) --no-print-directory $(FW_ELFS)
 	@scripts/fw-test $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)"
 
 firmware-report: fw-host $(FW_PLUGIN)
-	@$(MAKE) --no-print-directory $(FW_ELFS)
 	@MAKE="$(MAKE)" JOBS=$(JOBS) scripts/fw-report $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)" $(FW_PLUGIN) > docs/firmware.md.tmp
 	@mv docs/firmware.md.tmp docs/firmware.md
 	@echo "firmware-report: wrote docs/firmware.md"

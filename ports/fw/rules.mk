@@ -72,6 +72,7 @@ endef
 # fw_image TARGET, EXAMPLE: the ELF, its map (libgcc members) and size.
 define fw_image
 FW_ELFS += $(FW_OUT)/$(1)/$(2).elf
+fw-elfs test-firmware firmware-report: $(FW_OUT)/$(1)/$(2).elf
 $(FW_OUT)/$(1)/$(2).elf: FW_EXDEFS = $(FW_EXAMPLE_DEFS_$(2))
 $(FW_OUT)/$(1)/$(2).elf: $(FW_OUT)/$(1)/gen/tab-$(2).o $(patsubst %.c,$(FW_OUT)/$(1)/%.o,$(call fw_example_srcs,$(2))) \
         $$(FW_COMMON_OBJ_$(1)) $$(FW_PORT_OBJ_$(1)) $(FW_OUT)/$(1)/core.a $$(FW_LDDIR_$(1))/$$(FW_LDS_$(1))
