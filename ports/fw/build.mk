@@ -11,24 +11,26 @@ FW_PLUGIN := $(FW_OUT)/fxr-insn-count.so
 # Host reference: same sources, sanitizers on (an out-of-bounds write in an
 # example fails here first).  The -b1 build uses 1-row bands: its line must
 # equal the 16-row one, which proves the CRC is independent of band height.
-$(FW_OUT)/host/%.o: %.c $(FW_HDRS)
+FW_HOST_CFLAGS = -std=c99 -Wall -Wextra -Werror -O1 -g $(SAN) -Icore/include -Iports/fw
+$(FW_OUT)/host/common/%.o: %.c $(FW_HDRS)
 	@mkdir -p $(@D)
-	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g $(SAN) -Icore/include -Iports/fw $(FW_DEFS) $(FW_EXDEFS) -c $< -o $@
-$(FW_OUT)/host/gen/%.o: $(FW_OUT)/gen/%.c $(FW_HDRS)
-	@mkdir -p $(@D)
-	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g $(SAN) -Icore/include -Iports/fw -c $< -o $@
-$(FW_OUT)/host-b1/%.o: %.c $(FW_HDRS)
-	@mkdir -p $(@D)
-	$(CC) -std=c99 -Wall -Wextra -Werror -O1 -g $(SAN) -Icore/include -Iports/fw $(FW_DEFS) -UFXR_FW_BAND_ROWS -DFXR_FW_BAND_ROWS=1 $(FW_EXDEFS) -c $< -o $@
+	$(CC) $(FW_HOST_CFLAGS) -c $< -o $@
 
+# fw_host_image EXAMPLE, DIR-SUFFIX, EXTRA-DEFS
 define fw_host_image
-$(FW_OUT)/host/$(1) $(FW_OUT)/host/$(1)-b1: FW_EXDEFS = $(FW_EXAMPLE_DEFS_$(1))
-$(FW_OUT)/host/$(1): $(FW_OUT)/host/gen/tab-$(1).o $(patsubst %.c,$(FW_OUT)/host/%.o,$(call fw_example_srcs,$(1)) $(FW_COMMON_SRCS) ports/fw/host_main.c) $(CORE_SAN_OBJ)
-	$(CC) $(SAN) -o $$@ $$^
-$(FW_OUT)/host/$(1)-b1: $(FW_OUT)/host/gen/tab-$(1).o $(patsubst %.c,$(FW_OUT)/host-b1/%.o,$(call fw_example_srcs,$(1)) $(FW_COMMON_SRCS) ports/fw/host_main.c) $(CORE_SAN_OBJ)
+FW_HOST_FLAGS_$(1)$(2) = $$(FW_DEFS) $$(FW_EXAMPLE_CORE_DEFS_$(1)) $$(FW_EXAMPLE_DEFS_$(1)) $(3)
+$(FW_OUT)/host/obj-$(1)$(2)/%.o: %.c $(FW_HDRS)
+	@mkdir -p $$(@D)
+	$(CC) $$(FW_HOST_CFLAGS) $$(FW_HOST_FLAGS_$(1)$(2)) -c $$< -o $$@
+$(FW_OUT)/host/obj-$(1)$(2)/tab.o: $(FW_OUT)/gen/tab-$(1).c $(FW_HDRS)
+	@mkdir -p $$(@D)
+	$(CC) $$(FW_HOST_CFLAGS) $$(FW_HOST_FLAGS_$(1)$(2)) -c $$< -o $$@
+$(FW_OUT)/host/$(1)$(2): $(FW_OUT)/host/obj-$(1)$(2)/tab.o $(patsubst %.c,$(FW_OUT)/host/obj-$(1)$(2)/%.o,$(call fw_image_srcs,$(1))) \
+        $(patsubst %.c,$(FW_OUT)/host/common/%.o,$(FW_COMMON_SRCS) ports/fw/host_main.c) \
+        $(if $(FW_EXAMPLE_CORE_DEFS_$(1)),$(patsubst %.c,$(FW_OUT)/host/obj-$(1)$(2)/%.o,$(CORE_SRC)),$(CORE_SAN_OBJ))
 	$(CC) $(SAN) -o $$@ $$^
 endef
-$(foreach e,$(FW_EXAMPLES),$(eval $(call fw_host_image,$(e))))
+$(foreach e,$(FW_EXAMPLES),$(eval $(call fw_host_image,$(e),,))$(eval $(call fw_host_image,$(e),-b1,-UFXR_FW_BAND_ROWS -DFXR_FW_BAND_ROWS=1)))
 
 fw-host: $(FW_HOST_BINS)
 

@@ -12,16 +12,23 @@ FW_FRAMES    ?= 4
 FW_BAND_ROWS ?= 16
 FW_OPT       ?= -O2
 # Examples: each NAME has ports/fw/examples/NAME.c defining
-# `const fxr_example fxr_example_NAME` (ports/fw/README.md).  Extra sources
-# or -D options of an example: FW_EXAMPLE_SRCS_NAME, FW_EXAMPLE_DEFS_NAME.
-FW_EXAMPLES  ?= points
+# `const fxr_example fxr_example_NAME` (ports/fw/README.md).  Per example:
+#   FW_EXAMPLE_SRCS_NAME       its sources (default ports/fw/examples/NAME.c)
+#   FW_EXAMPLE_DEFS_NAME       -D options for main.c and its sources, e.g.
+#                              -DFXR_FW_MAX_WIDTH=160 -DFXR_FW_SCRATCH_BYTES=4096
+#   FW_EXAMPLE_CORE_DEFS_NAME  a core configuration (e.g. a pruned per-scene
+#                              config): the core is then compiled for this
+#                              example alone, and its sources see the same options.
+FW_EXAMPLES  ?= points hud
+FW_EXAMPLE_DEFS_hud ?= -DFXR_FW_MAX_WIDTH=160 -DFXR_FW_MAX_BPP=1 -DFXR_FW_DEPTH=0
 FW_TARGETS   :=
 FW_ELFS      :=
 
-fw_cname = $(subst -,_,$(1))
 fw_example_srcs = $(or $(FW_EXAMPLE_SRCS_$(1)),ports/fw/examples/$(1).c)
+# Objects of one image that depend on the example's options.
+fw_image_srcs = ports/fw/main.c $(call fw_example_srcs,$(1))
 
-FW_COMMON_SRCS := ports/fw/main.c ports/fw/crc32.c ports/fw/stack.c
+FW_COMMON_SRCS := ports/fw/crc32.c ports/fw/stack.c
 FW_HDRS := $(wildcard ports/fw/*.h) $(CORE_HDR)
 FW_DEFS  = -DFXR_FW_FRAMES=$(FW_FRAMES) -DFXR_FW_BAND_ROWS=$(FW_BAND_ROWS) $(CORE_DEFS)
 # Freestanding: no libc headers beyond the compiler's own, no builtin
@@ -44,39 +51,47 @@ $(FW_OUT)/gen/tab-%.c:
 define fw_target
 FW_TARGETS += $(1)
 FW_CC_$(1) := $(2)
+FW_AR_$(1) := $(patsubst %gcc,%ar,$(2))
 FW_CPU_$(1) := $(3)
 FW_LDDIR_$(1) := $(4)
 FW_LDS_$(1) := $(5)
 FW_PORT_OBJ_$(1) := $(patsubst %.c,$(FW_OUT)/$(1)/%.o,$(patsubst %.S,$(FW_OUT)/$(1)/%.o,$(6) ports/fw/fw_report.c))
-FW_CORE_OBJ_$(1) := $(CORE_SRC:%.c=$(FW_OUT)/$(1)/%.o)
 FW_COMMON_OBJ_$(1) := $(FW_COMMON_SRCS:%.c=$(FW_OUT)/$(1)/%.o)
 
 $(FW_OUT)/$(1)/%.o: %.c $(FW_HDRS)
 	@mkdir -p $$(@D)
-	$(2) $(3) $$(FW_CFLAGS) $$(FW_DEFS) -DFXR_FW_TARGET='"$(1)"' $$(FW_EXDEFS) -c $$< -o $$@
+	$(2) $(3) $$(FW_CFLAGS) $$(FW_DEFS) -DFXR_FW_TARGET='"$(1)"' -c $$< -o $$@
 
 $(FW_OUT)/$(1)/%.o: %.S
 	@mkdir -p $$(@D)
 	$(2) $(3) -c $$< -o $$@
 
-$(FW_OUT)/$(1)/gen/%.o: $(FW_OUT)/gen/%.c $(FW_HDRS)
-	@mkdir -p $$(@D)
-	$(2) $(3) $$(FW_CFLAGS) -c $$< -o $$@
-
-$(FW_OUT)/$(1)/core.a: $$(FW_CORE_OBJ_$(1))
-	rm -f $$@ && $(patsubst %gcc,%ar,$(2)) rcs $$@ $$^
+$(FW_OUT)/$(1)/core.a: $(CORE_SRC:%.c=$(FW_OUT)/$(1)/%.o)
+	rm -f $$@ && $$(FW_AR_$(1)) rcs $$@ $$^
 
 $(foreach e,$(FW_EXAMPLES),$(call fw_image,$(1),$(e)))
 endef
 
-# fw_image TARGET, EXAMPLE: the ELF, its map (libgcc members) and size.
+# fw_image TARGET, EXAMPLE: the ELF with its map file (libgcc members) and
+# call graphs; objects that see the example's options live in TARGET/EXAMPLE/.
 define fw_image
 FW_ELFS += $(FW_OUT)/$(1)/$(2).elf
 fw-elfs test-firmware firmware-report: $(FW_OUT)/$(1)/$(2).elf
-$(FW_OUT)/$(1)/$(2).elf: FW_EXDEFS = $(FW_EXAMPLE_DEFS_$(2))
-$(FW_OUT)/$(1)/$(2).elf: $(FW_OUT)/$(1)/gen/tab-$(2).o $(patsubst %.c,$(FW_OUT)/$(1)/%.o,$(call fw_example_srcs,$(2))) \
-        $$(FW_COMMON_OBJ_$(1)) $$(FW_PORT_OBJ_$(1)) $(FW_OUT)/$(1)/core.a $$(FW_LDDIR_$(1))/$$(FW_LDS_$(1))
-	$$(FW_CC_$(1)) $$(FW_CPU_$(1)) -nostdlib -Wl,--gc-sections -Wl,-Map=$$(@:.elf=.map) \
+FW_IMG_FLAGS_$(1)_$(2) = $$(FW_DEFS) $$(FW_EXAMPLE_CORE_DEFS_$(2)) $$(FW_EXAMPLE_DEFS_$(2))
+FW_IMG_CORE_$(1)_$(2) := $(if $(FW_EXAMPLE_CORE_DEFS_$(2)),$(FW_OUT)/$(1)/$(2)/core.a,$(FW_OUT)/$(1)/core.a)
+
+$(FW_OUT)/$(1)/$(2)/%.o: %.c $(FW_HDRS)
+	@mkdir -p $$(@D)
+	$$(FW_CC_$(1)) $$(FW_CPU_$(1)) $$(FW_CFLAGS) $$(FW_IMG_FLAGS_$(1)_$(2)) -DFXR_FW_TARGET='"$(1)"' -c $$< -o $$@
+$(FW_OUT)/$(1)/$(2)/tab.o: $(FW_OUT)/gen/tab-$(2).c $(FW_HDRS)
+	@mkdir -p $$(@D)
+	$$(FW_CC_$(1)) $$(FW_CPU_$(1)) $$(FW_CFLAGS) $$(FW_IMG_FLAGS_$(1)_$(2)) -c $$< -o $$@
+$(FW_OUT)/$(1)/$(2)/core.a: $(CORE_SRC:%.c=$(FW_OUT)/$(1)/$(2)/%.o)
+	rm -f $$@ && $$(FW_AR_$(1)) rcs $$@ $$^
+
+$(FW_OUT)/$(1)/$(2).elf: $(FW_OUT)/$(1)/$(2)/tab.o $(patsubst %.c,$(FW_OUT)/$(1)/$(2)/%.o,$(call fw_image_srcs,$(2))) \
+        $$(FW_COMMON_OBJ_$(1)) $$(FW_PORT_OBJ_$(1)) $$(FW_IMG_CORE_$(1)_$(2)) $$(FW_LDDIR_$(1))/$$(FW_LDS_$(1))
+	$$(FW_CC_$(1)) $$(FW_CPU_$(1)) -nostdlib -Wl,--gc-sections -Wl,--no-warn-rwx-segments -Wl,-Map=$$(@:.elf=.map) \
 	    -L$$(FW_LDDIR_$(1)) -T$$(FW_LDS_$(1)) -o $$@ $$(filter %.o %.a,$$^) -lgcc
 endef
 
