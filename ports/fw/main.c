@@ -206,6 +206,13 @@ int fxr_fw_main(void)
 {
     int status = 0;
     int n = 0;
+    /* Known answer of the CRC-32 used for every frame (zlib's crc32 of
+       "123456789"): a miscompiled CRC would make every target disagree. */
+    static const uint8_t crc_check[9] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
+    if (fxr_fw_crc32(0, crc_check, 9) != 0xCBF43926u) {
+        fxr_fw_puts("fxr error=crc32-self-test\n");
+        return 2;
+    }
     for (const fxr_example *const *ex = fxr_fw_examples; *ex; ex++, n++) {
         int rc = fw_run(*ex);
         if (rc) status = rc;

@@ -69,7 +69,8 @@ $(FW_OUT)/$(1)/%.o: %.S
 $(FW_OUT)/$(1)/core.a: $(CORE_SRC:%.c=$(FW_OUT)/$(1)/%.o)
 	rm -f $$@ && $$(FW_AR_$(1)) rcs $$@ $$^
 
-$(foreach e,$(FW_EXAMPLES),$(call fw_image,$(1),$(e)))
+# One eval per image: a plain $$(foreach) would join the images' rules on one line.
+$$(foreach e,$$(FW_EXAMPLES),$$(eval $$(call fw_image,$(1),$$(e))))
 endef
 
 # fw_image TARGET, EXAMPLE: the ELF with its map file (libgcc members) and
