@@ -3,7 +3,7 @@
 # ports/riscv/build.mk (FW_TARGETS); QEMU command lines from scripts/fw-run.
 include ports/fw/rules.mk
 
-.PHONY: firmware test-firmware firmware-report fw-host fw-plugin
+.PHONY: firmware test-firmware firmware-report fw-host fw-plugin fw-demo
 
 FW_HOST_BINS = $(foreach e,$(FW_EXAMPLES),$(FW_OUT)/host/$(e) $(FW_OUT)/host/$(e)-b1)
 FW_PLUGIN := $(FW_OUT)/fxr-insn-count.so
@@ -54,7 +54,14 @@ firmware-report: fw-host $(FW_PLUGIN)
 	@mv docs/firmware.md.tmp docs/firmware.md
 	@echo "firmware-report: wrote docs/firmware.md"
 
+# `make demo` step: the first example on the M0 and the M4F, as QEMU prints it.
+.PHONY: fw-demo
+fw-demo: fw-elfs
+	@set -o pipefail; for t in m0 m4f; do echo "fw-demo: $$t ($(firstword $(FW_EXAMPLES))) under QEMU:"; \
+	    scripts/fw-run $$t $(FW_OUT)/$$t/$(firstword $(FW_EXAMPLES)).elf | sed 's/^/  /' || exit 1; done
+
 # Only test when the cross compilers and QEMU are installed (scripts/deps firmware).
 ifneq ($(and $(shell command -v arm-none-eabi-gcc),$(shell command -v riscv64-unknown-elf-gcc),$(shell command -v qemu-system-arm),$(shell command -v qemu-system-riscv32)),)
 TEST_TARGETS += test-firmware
+DEMO_TARGETS += fw-demo
 endif
