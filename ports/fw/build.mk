@@ -7,6 +7,9 @@ include ports/fw/rules.mk
 
 FW_HOST_BINS = $(foreach e,$(FW_EXAMPLES),$(FW_OUT)/host/$(e) $(FW_OUT)/host/$(e)-b1)
 FW_PLUGIN := $(FW_OUT)/fxr-insn-count.so
+comma := ,
+fw_empty :=
+fw_space := $(fw_empty) $(fw_empty)
 
 # Host reference: same sources, sanitizers on (an out-of-bounds write in an
 # example fails here first).  The -b1 build uses 1-row bands: its line must
@@ -50,7 +53,7 @@ test-firmware: fw-host
 	@scripts/fw-test $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)"
 
 firmware-report: fw-host $(FW_PLUGIN)
-	@MAKE="$(MAKE)" JOBS=$(JOBS) scripts/fw-report $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)" $(FW_PLUGIN) > docs/firmware.md.tmp
+	@MAKE="$(MAKE)" JOBS=$(JOBS) FW_EXAMPLE_SRCS="$(foreach e,$(FW_EXAMPLES),$(e)=$(subst $(fw_space),$(comma),$(strip $(call fw_example_srcs,$(e)))))" scripts/fw-report $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)" $(FW_PLUGIN) > docs/firmware.md.tmp
 	@mv docs/firmware.md.tmp docs/firmware.md
 	@echo "firmware-report: wrote docs/firmware.md"
 
