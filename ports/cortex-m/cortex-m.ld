@@ -33,5 +33,5 @@ SECTIONS
     __stack_limit = __bss_end;
     __stack_top = ORIGIN(RAM) + LENGTH(RAM);
     ASSERT(__stack_top - __stack_limit >= FXR_MIN_STACK, "fxr: RAM too small: less than FXR_MIN_STACK bytes left for the stack")
-    /DISCARD/ : { *(.comment) *(.ARM.attributes.discard) }
+    /DISCARD/ : { *(.comment) }
 }

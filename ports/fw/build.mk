@@ -53,7 +53,8 @@ test-firmware: fw-host
 	@scripts/fw-test $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)"
 
 firmware-report: fw-host $(FW_PLUGIN)
-	@MAKE="$(MAKE)" JOBS=$(JOBS) FW_EXAMPLE_SRCS="$(foreach e,$(FW_EXAMPLES),$(e)=$(subst $(fw_space),$(comma),$(strip $(call fw_example_srcs,$(e)))))" scripts/fw-report $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)" $(FW_PLUGIN) > docs/firmware.md.tmp
+	@MAKE="$(MAKE)" JOBS=$(JOBS) FW_EXAMPLE_SRCS="$(foreach e,$(FW_EXAMPLES),$(e)=$(subst $(fw_space),$(comma),$(strip $(call fw_example_srcs,$(e)))))" scripts/fw-report $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)" $(FW_PLUGIN) > docs/firmware.md.tmp \
+	    || { rm -f docs/firmware.md.tmp; exit 1; }
 	@mv docs/firmware.md.tmp docs/firmware.md
 	@echo "firmware-report: wrote docs/firmware.md"
 

@@ -153,7 +153,10 @@ static int fw_run(const fxr_example *ex)
     st.error = 0;
     uint32_t pixels = 0;
     for (uint32_t f = 0; f < FXR_FW_FRAMES; f++) {
-        fxr_band_sink sink;
+        /* Static, so any field a later fxr_framebuffer/fxr_band_sink gains
+           starts at zero (.bss) instead of stack garbage; zeroing a local
+           would risk a compiler-generated memset call. */
+        static fxr_band_sink sink;
         sink.band.color = fw_color;
 #if FXR_FW_DEPTH
         sink.band.depth = ex->depth ? fw_depth : 0;

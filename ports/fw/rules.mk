@@ -91,7 +91,7 @@ $(FW_OUT)/$(1)/$(2)/core.a: $(CORE_SRC:%.c=$(FW_OUT)/$(1)/$(2)/%.o)
 	rm -f $$@ && $$(FW_AR_$(1)) rcs $$@ $$^
 
 $(FW_OUT)/$(1)/$(2).elf: $(FW_OUT)/$(1)/$(2)/tab.o $(patsubst %.c,$(FW_OUT)/$(1)/$(2)/%.o,$(call fw_image_srcs,$(2))) \
-        $$(FW_COMMON_OBJ_$(1)) $$(FW_PORT_OBJ_$(1)) $$(FW_IMG_CORE_$(1)_$(2)) $$(FW_LDDIR_$(1))/$$(FW_LDS_$(1))
+        $$(FW_COMMON_OBJ_$(1)) $$(FW_PORT_OBJ_$(1)) $$(FW_IMG_CORE_$(1)_$(2)) $$(wildcard $$(FW_LDDIR_$(1))/*.ld)
 	$$(FW_CC_$(1)) $$(FW_CPU_$(1)) -nostdlib -Wl,--gc-sections -Wl,--no-warn-rwx-segments -Wl,-Map=$$(@:.elf=.map) \
 	    -L$$(FW_LDDIR_$(1)) -T$$(FW_LDS_$(1)) -o $$@ $$(filter %.o %.a,$$^) -lgcc
 endef
