@@ -14,16 +14,22 @@
 #include "fxr/shade.h"
 #include "fxr/raster.h"
 
-/** Index type of meshes: 16 (default, <= 65535 vertices per mesh) or 32. */
-#ifndef FXR_INDEX_BITS
-#define FXR_INDEX_BITS 16
+/* fxr_index (FXR_INDEX_BITS) is declared in fxr/shade.h. */
+
+/** Shading modes compiled in (1) or out (0); a scene object using a mode
+    that is compiled out makes fxr_render return FXR_ERR_FORMAT.  Default:
+    all three. */
+#ifndef FXR_ENABLE_FLAT
+#define FXR_ENABLE_FLAT 1
 #endif
-#if FXR_INDEX_BITS == 16
-typedef uint16_t fxr_index;
-#elif FXR_INDEX_BITS == 32
-typedef uint32_t fxr_index;
-#else
-#error "FXR_INDEX_BITS must be 16 or 32"
+#ifndef FXR_ENABLE_GOURAUD
+#define FXR_ENABLE_GOURAUD 1
+#endif
+#ifndef FXR_ENABLE_PERPIXEL
+#define FXR_ENABLE_PERPIXEL 1
+#endif
+#if !FXR_ENABLE_FLAT && !FXR_ENABLE_GOURAUD && !FXR_ENABLE_PERPIXEL
+#error "enable at least one of FXR_ENABLE_FLAT, FXR_ENABLE_GOURAUD, FXR_ENABLE_PERPIXEL"
 #endif
 
 /* An indexed triangle mesh (polygons are triangulated before: fxr/mesh.h). */
@@ -81,11 +87,17 @@ typedef struct {
     uint32_t scratch_bytes;
 } fxr_target;
 
-/* Bytes of vertex scratch needed for meshes of up to max_verts vertices. */
+/* Bytes of vertex scratch that hold max_verts processed vertices.  Any
+   scratch size works (even none): with room for every vertex of every
+   object, vertices are transformed and lit once per frame; with room for
+   the largest object, once per band; with less, the scratch is a
+   direct-mapped vertex cache (fewer bytes, more repeated vertex work).  The
+   pixels are the same in every case. */
 uint32_t fxr_render_scratch_size(uint32_t max_verts);
 
 /* Renders the scene.  Returns 0, or a negative FXR_ERR_* when the target is
-   unusable (no buffers, scratch too small, band wider than the frame). */
+   unusable (no buffers, band not as wide as the frame, scratch_bytes without
+   scratch) or the scene needs a feature compiled out (FXR_ERR_FORMAT). */
 int fxr_render(const fxr_scene *s, fxr_target *t, fxr_stats *stats);
 
 enum { FXR_OK = 0, FXR_ERR_ARG = -1, FXR_ERR_SCRATCH = -2, FXR_ERR_FORMAT = -3 };
