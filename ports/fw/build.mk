@@ -22,10 +22,12 @@ $(FW_OUT)/host/common/%.o: %.c $(FW_HDRS)
 # fw_host_image EXAMPLE, DIR-SUFFIX, EXTRA-DEFS
 define fw_host_image
 FW_HOST_FLAGS_$(1)$(2) = $$(FW_DEFS) $$(FW_EXAMPLE_CORE_DEFS_$(1)) $$(FW_EXAMPLE_DEFS_$(1)) $(3)
-$(FW_OUT)/host/obj-$(1)$(2)/%.o: %.c $(FW_HDRS)
+$(FW_OUT)/host/obj-$(1)$(2)/%.o: %.c $(FW_HDRS) $(FW_EXAMPLE_DEPS_$(1))
 	@mkdir -p $$(@D)
-	$(CC) $$(FW_HOST_CFLAGS) $$(FW_HOST_FLAGS_$(1)$(2)) -c $$< -o $$@
-$(FW_OUT)/host/obj-$(1)$(2)/tab.o: $(FW_OUT)/gen/tab-$(1).c $(FW_HDRS)
+	$(CC) $$(FW_HOST_CFLAGS) $$(FW_HOST_FLAGS_$(1)$(2)) $$(FW_GEN_WARN) -c $$< -o $$@
+$(FW_OUT)/host/obj-$(1)$(2)/$(FW_OUT)/scenes/%.o: FW_GEN_WARN = $(FW_BAKED_WARN)
+$(FW_OUT)/host/obj-$(1)$(2)/core/%.o: FW_GEN_WARN = $(FW_PRUNED_WARN)
+$(FW_OUT)/host/obj-$(1)$(2)/tab.o: $(FW_OUT)/gen/tab-$(1).c $(FW_HDRS) $(FW_EXAMPLE_DEPS_$(1))
 	@mkdir -p $$(@D)
 	$(CC) $$(FW_HOST_CFLAGS) $$(FW_HOST_FLAGS_$(1)$(2)) -c $$< -o $$@
 $(FW_OUT)/host/$(1)$(2): $(FW_OUT)/host/obj-$(1)$(2)/tab.o $(patsubst %.c,$(FW_OUT)/host/obj-$(1)$(2)/%.o,$(call fw_image_srcs,$(1))) \

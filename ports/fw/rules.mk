@@ -19,8 +19,42 @@ FW_OPT       ?= -O2
 #   FW_EXAMPLE_CORE_DEFS_NAME  a core configuration (e.g. a pruned per-scene
 #                              config): the core is then compiled for this
 #                              example alone, and its sources see the same options.
-FW_EXAMPLES  ?= points hud
+#   FW_EXAMPLE_DEPS_NAME       generated files its objects need first (headers).
+FW_EXAMPLES  ?= points hud $(FW_SCENES)
 FW_EXAMPLE_DEFS_hud ?= -DFXR_FW_MAX_WIDTH=160 -DFXR_FW_MAX_BPP=1 -DFXR_FW_DEPTH=0
+
+# Baked scenes: ports/fw/scenes/NAME.scene -> fxr-bake -> NAME_scene.c +
+# NAME_config.h (the pruned core configuration), rendered by fxr_render()
+# through ports/fw/examples/scene.c.  Vertex scratch: FW_SCENE_SCRATCH bytes
+# on every target (fxr_render works with any size; less means more repeated
+# vertex work), so the targets' instruction counts compare like with like.
+FW_SCENES        ?= cube spheres
+FW_SCENE_SCRATCH ?= 1024
+FW_SCENE_DIR      = $(FW_OUT)/scenes
+fw_scene_size = $(shell awk '$$1=="size"{print $$2, $$3; exit}' ports/fw/scenes/$(1).scene)
+define fw_scene
+FW_EXAMPLE_SRCS_$(1) := ports/fw/examples/scene.c $$(FW_SCENE_DIR)/$(1)_scene.c
+FW_EXAMPLE_DEFS_$(1) := -DFW_SCENE=$(1) -DFW_SCENE_W=$(word 1,$(call fw_scene_size,$(1))) \
+    -DFW_SCENE_H=$(word 2,$(call fw_scene_size,$(1))) -DFXR_FW_MAX_WIDTH=$(word 1,$(call fw_scene_size,$(1))) \
+    -DFXR_FW_SCRATCH_BYTES=$$(FW_SCENE_SCRATCH)
+FW_EXAMPLE_CORE_DEFS_$(1) := -I$$(FW_SCENE_DIR) -DFXR_CONFIG_FILE='"$(1)_config.h"'
+FW_EXAMPLE_DEPS_$(1) := $$(FW_SCENE_DIR)/$(1)_config.h
+endef
+$(foreach s,$(FW_SCENES),$(eval $(call fw_scene,$(s))))
+
+# fxr-bake (main, d28a3c0) leaves fxr_pow_table's x0/mul/tshift/pshift out of
+# its initializers; they are zero, which is harmless only for scenes without
+# specular light (the pow table is then unused).  Until the baker writes
+# them, its C compiles with this warning off.
+FW_BAKED_WARN := -Wno-missing-field-initializers
+# A pruned core (FXR_ENABLE_LINES 0, ...) leaves static helpers such as
+# raster_line.c's plot() unused, which -Wall -Werror rejects; the core
+# compiled for one scene's configuration takes this one warning off.
+FW_PRUNED_WARN := -Wno-unused-function
+
+$(FW_OUT)/scenes/%_scene.c $(FW_OUT)/scenes/%_config.h: ports/fw/scenes/%.scene $(BUILD)/fxr-bake
+	@mkdir -p $(@D)
+	$(BUILD)/fxr-bake $< $* $(@D)
 FW_TARGETS   :=
 FW_ELFS      :=
 
@@ -81,10 +115,12 @@ fw-elfs test-firmware firmware-report: $(FW_OUT)/$(1)/$(2).elf
 FW_IMG_FLAGS_$(1)_$(2) = $$(FW_DEFS) $$(FW_EXAMPLE_CORE_DEFS_$(2)) $$(FW_EXAMPLE_DEFS_$(2))
 FW_IMG_CORE_$(1)_$(2) := $(if $(FW_EXAMPLE_CORE_DEFS_$(2)),$(FW_OUT)/$(1)/$(2)/core.a,$(FW_OUT)/$(1)/core.a)
 
-$(FW_OUT)/$(1)/$(2)/%.o: %.c $(FW_HDRS)
+$(FW_OUT)/$(1)/$(2)/%.o: %.c $(FW_HDRS) $(FW_EXAMPLE_DEPS_$(2))
 	@mkdir -p $$(@D)
-	$$(FW_CC_$(1)) $$(FW_CPU_$(1)) $$(FW_CFLAGS) $$(FW_IMG_FLAGS_$(1)_$(2)) -DFXR_FW_TARGET='"$(1)"' -c $$< -o $$@
-$(FW_OUT)/$(1)/$(2)/tab.o: $(FW_OUT)/gen/tab-$(2).c $(FW_HDRS)
+	$$(FW_CC_$(1)) $$(FW_CPU_$(1)) $$(FW_CFLAGS) $$(FW_IMG_FLAGS_$(1)_$(2)) $$(FW_GEN_WARN) -DFXR_FW_TARGET='"$(1)"' -c $$< -o $$@
+$(FW_OUT)/$(1)/$(2)/$(FW_OUT)/scenes/%.o: FW_GEN_WARN = $(FW_BAKED_WARN)
+$(FW_OUT)/$(1)/$(2)/core/%.o: FW_GEN_WARN = $(FW_PRUNED_WARN)
+$(FW_OUT)/$(1)/$(2)/tab.o: $(FW_OUT)/gen/tab-$(2).c $(FW_HDRS) $(FW_EXAMPLE_DEPS_$(2))
 	@mkdir -p $$(@D)
 	$$(FW_CC_$(1)) $$(FW_CPU_$(1)) $$(FW_CFLAGS) $$(FW_IMG_FLAGS_$(1)_$(2)) -c $$< -o $$@
 $(FW_OUT)/$(1)/$(2)/core.a: $(CORE_SRC:%.c=$(FW_OUT)/$(1)/$(2)/%.o)
