@@ -7,6 +7,8 @@ include ports/fw/rules.mk
 
 FW_HOST_BINS = $(foreach e,$(FW_EXAMPLES),$(FW_OUT)/host/$(e) $(FW_OUT)/host/$(e)-b1)
 FW_PLUGIN := $(FW_OUT)/fxr-insn-count.so
+# The example whose figures the report quotes as the reference.
+FW_REFERENCE ?= $(firstword $(FW_SCENES) $(FW_EXAMPLES))
 comma := ,
 fw_empty :=
 fw_space := $(fw_empty) $(fw_empty)
@@ -19,7 +21,8 @@ $(FW_OUT)/host/common/%.o: %.c $(FW_HDRS)
 	@mkdir -p $(@D)
 	$(CC) $(FW_HOST_CFLAGS) -c $< -o $@
 
-# fw_host_image EXAMPLE, DIR-SUFFIX, EXTRA-DEFS
+# fw_host_image EXAMPLE, DIR-SUFFIX, EXTRA-DEFS (a per-scene core is shared by
+# both variants: band rows do not enter the core)
 define fw_host_image
 FW_HOST_FLAGS_$(1)$(2) = $$(FW_DEFS) $$(FW_EXAMPLE_CORE_DEFS_$(1)) $$(FW_EXAMPLE_DEFS_$(1)) $(3)
 $(FW_OUT)/host/obj-$(1)$(2)/%.o: %.c $(FW_HDRS) $(FW_EXAMPLE_DEPS_$(1))
@@ -32,7 +35,7 @@ $(FW_OUT)/host/obj-$(1)$(2)/tab.o: $(FW_OUT)/gen/tab-$(1).c $(FW_HDRS) $(FW_EXAM
 	$(CC) $$(FW_HOST_CFLAGS) $$(FW_HOST_FLAGS_$(1)$(2)) -c $$< -o $$@
 $(FW_OUT)/host/$(1)$(2): $(FW_OUT)/host/obj-$(1)$(2)/tab.o $(patsubst %.c,$(FW_OUT)/host/obj-$(1)$(2)/%.o,$(call fw_image_srcs,$(1))) \
         $(patsubst %.c,$(FW_OUT)/host/common/%.o,$(FW_COMMON_SRCS) ports/fw/host_main.c) \
-        $(if $(FW_EXAMPLE_CORE_DEFS_$(1)),$(patsubst %.c,$(FW_OUT)/host/obj-$(1)$(2)/%.o,$(CORE_SRC)),$(CORE_SAN_OBJ))
+        $(if $(FW_EXAMPLE_CORE_DEFS_$(1)),$(patsubst %.c,$(FW_OUT)/host/obj-$(1)/%.o,$(CORE_SRC)),$(CORE_SAN_OBJ))
 	$(CC) $(SAN) -o $$@ $$^
 endef
 $(foreach e,$(FW_EXAMPLES),$(eval $(call fw_host_image,$(e),,))$(eval $(call fw_host_image,$(e),-b1,-UFXR_FW_BAND_ROWS -DFXR_FW_BAND_ROWS=1)))
@@ -55,7 +58,7 @@ test-firmware: fw-host
 	@scripts/fw-test $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)"
 
 firmware-report: fw-host $(FW_PLUGIN)
-	@MAKE="$(MAKE)" JOBS=$(JOBS) FW_EXAMPLE_SRCS="$(foreach e,$(FW_EXAMPLES),$(e)=$(subst $(fw_space),$(comma),$(strip $(call fw_example_srcs,$(e)))))" scripts/fw-report $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)" $(FW_PLUGIN) > docs/firmware.md.tmp \
+	@MAKE="$(MAKE)" JOBS=$(JOBS) FW_SCENES="$(FW_SCENES)" FW_SCENE_SCRATCH=$(FW_SCENE_SCRATCH) FW_REFERENCE=$(FW_REFERENCE) FW_EXAMPLE_SRCS="$(foreach e,$(FW_EXAMPLES),$(e)=$(subst $(fw_space),$(comma),$(strip $(call fw_example_srcs,$(e)))))" scripts/fw-report $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)" $(FW_PLUGIN) > docs/firmware.md.tmp \
 	    || { rm -f docs/firmware.md.tmp; exit 1; }
 	@mv docs/firmware.md.tmp docs/firmware.md
 	@echo "firmware-report: wrote docs/firmware.md"
