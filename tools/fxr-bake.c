@@ -46,7 +46,9 @@ static void write_pow(FILE *f, const char *name, const fxr_pow_table *t)
     fprintf(f, "static const fxr_pow_table %s = {\n    {", name);
     for (int i = 0; i <= FXR_POW_TABLE_SIZE; i++)
         fprintf(f, "%s%u,", i % 16 == 0 ? "\n     " : " ", t->v[i]);
-    fprintf(f, "\n    },\n    %d\n};\n", t->exponent);
+    /* exponent, then the lookup mapping (x0, mul, pshift): without them
+       every lookup would read entry 0 */
+    fprintf(f, "\n    },\n    %d, %d, %uu, %u\n};\n", t->exponent, t->x0, t->mul, t->pshift);
 }
 
 static void write_mat4(FILE *f, const fxr_mat4 *m)
@@ -99,6 +101,8 @@ static int write_config(FILE *f, const char *name, const usage *u, const char *s
     fprintf(f, "#define FXR_ENABLE_FLAT %d\n#define FXR_ENABLE_GOURAUD %d\n#define FXR_ENABLE_PERPIXEL %d\n",
             u->flat, u->gouraud, u->phong);
     fprintf(f, "#define FXR_ENABLE_DEPTH %d\n", u->depth);
+    if (!u->gouraud && !u->phong)
+        fprintf(f, "#define FXR_PERSPECTIVE 0   /* flat colours are constant: nothing to correct */\n");
     fprintf(f, "#define FXR_FORMATS (1 << 0)   /* RGB565 only: the firmware band format */\n");
     return ferror(f);
 }
@@ -163,19 +167,32 @@ int main(int argc, char **argv)
             fprintf(f, "%s%u,", k % 24 == 0 ? "\n    " : " ", (unsigned)m->indices[k]);
         if (!m->ntris) fprintf(f, "0");
         fprintf(f, "\n};\n");
+        if (m->edge_flags) {
+            fprintf(f, "static const uint8_t o%u_edges[%u] = {", i, m->ntris ? m->ntris : 1);
+            for (uint32_t k = 0; k < m->ntris; k++)
+                fprintf(f, "%s%u,", k % 32 == 0 ? "\n    " : " ", m->edge_flags[k]);
+            if (!m->ntris) fprintf(f, "0");
+            fprintf(f, "\n};\n");
+        }
         fprintf(f, "static const fxr_mesh o%u_mesh = { o%u_pos, ", i, i);
         if (m->normals) fprintf(f, "o%u_nrm, ", i); else fprintf(f, "NULL, ");
         fprintf(f, "o%u_idx, ", i);
         if (m->face_normals) fprintf(f, "o%u_fnrm, ", i); else fprintf(f, "NULL, ");
+        if (m->edge_flags) fprintf(f, "o%u_edges, ", i); else fprintf(f, "NULL, ");
         fprintf(f, "%u, %u };\n", m->nverts, m->ntris);
-        snprintf(nm, sizeof nm, "o%u_pow", i);
-        write_pow(f, nm, b.materials[i].shininess);
         const fxr_material *mt = &b.materials[i];
+        /* no specular colour: no power table in flash (the bridge leaves
+           the pointer NULL too, so both render the same) */
+        if (mt->shininess) {
+            snprintf(nm, sizeof nm, "o%u_pow", i);
+            write_pow(f, nm, mt->shininess);
+        }
         fprintf(f, "static const fxr_material o%u_mat = { ", i);
         write_rgb14(f, &mt->ambient); fprintf(f, ", ");
         write_rgb14(f, &mt->diffuse); fprintf(f, ", ");
         write_rgb14(f, &mt->specular);
-        fprintf(f, ", &o%u_pow, %u };\n\n", i, mt->model);
+        if (mt->shininess) fprintf(f, ", &o%u_pow, %u };\n\n", i, mt->model);
+        else fprintf(f, ", NULL, %u };\n\n", mt->model);
     }
     const fxr_lighting *L = &b.lighting;
     for (int i = 0; i < L->nlights; i++)
