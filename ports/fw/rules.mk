@@ -47,10 +47,11 @@ $(foreach s,$(FW_SCENES),$(eval $(call fw_scene,$(s))))
 # specular light (the pow table is then unused).  Until the baker writes
 # them, its C compiles with this warning off.
 FW_BAKED_WARN := -Wno-missing-field-initializers
-# A pruned core (FXR_ENABLE_LINES 0, ...) leaves static helpers such as
-# raster_line.c's plot() unused, which -Wall -Werror rejects; the core
-# compiled for one scene's configuration takes this one warning off.
-FW_PRUNED_WARN := -Wno-unused-function
+# A pruned core (FXR_ENABLE_LINES 0, no point lights, ...) leaves static
+# helpers (raster_line.c's plot()) and parameters (fxr_shade's p) unused,
+# which -Wall -Wextra -Werror rejects; the core compiled for one scene's
+# configuration takes the -Wunused family off, nothing else.
+FW_PRUNED_WARN := -Wno-unused
 
 $(FW_OUT)/scenes/%_scene.c $(FW_OUT)/scenes/%_config.h: ports/fw/scenes/%.scene $(BUILD)/fxr-bake
 	@mkdir -p $(@D)
