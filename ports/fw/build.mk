@@ -1,0 +1,76 @@
+# fxr firmware: host build of the firmware main, `make test-firmware`,
+# `make firmware-report`.  Targets come from ports/cortex-m/build.mk and
+# ports/riscv/build.mk (FW_TARGETS); QEMU command lines from scripts/fw-run.
+include ports/fw/rules.mk
+
+.PHONY: firmware test-firmware firmware-report fw-host fw-plugin fw-demo
+
+FW_HOST_BINS = $(foreach e,$(FW_EXAMPLES),$(FW_OUT)/host/$(e) $(FW_OUT)/host/$(e)-b1)
+FW_PLUGIN := $(FW_OUT)/fxr-insn-count.so
+# The example whose figures the report quotes as the reference.
+FW_REFERENCE ?= $(firstword $(FW_SCENES) $(FW_EXAMPLES))
+comma := ,
+fw_empty :=
+fw_space := $(fw_empty) $(fw_empty)
+
+# Host reference: same sources, sanitizers on (an out-of-bounds write in an
+# example fails here first).  The -b1 build uses 1-row bands: its line must
+# equal the 16-row one, which proves the CRC is independent of band height.
+FW_HOST_CFLAGS = -std=c99 -Wall -Wextra -Werror -O1 -g $(SAN) -Icore/include -Iports/fw
+$(FW_OUT)/host/common/%.o: %.c $(FW_HDRS)
+	@mkdir -p $(@D)
+	$(CC) $(FW_HOST_CFLAGS) -c $< -o $@
+
+# fw_host_image EXAMPLE, DIR-SUFFIX, EXTRA-DEFS (a per-scene core is shared by
+# both variants: band rows do not enter the core)
+define fw_host_image
+FW_HOST_FLAGS_$(1)$(2) = $$(FW_DEFS) $$(FW_EXAMPLE_CORE_DEFS_$(1)) $$(FW_EXAMPLE_DEFS_$(1)) $(3)
+$(FW_OUT)/host/obj-$(1)$(2)/%.o: %.c $(FW_HDRS) $(FW_EXAMPLE_DEPS_$(1))
+	@mkdir -p $$(@D)
+	$(CC) $$(FW_HOST_CFLAGS) $$(FW_HOST_FLAGS_$(1)$(2)) $$(FW_GEN_WARN) -c $$< -o $$@
+$(FW_OUT)/host/obj-$(1)$(2)/$(FW_OUT)/scenes/%.o: FW_GEN_WARN = $(FW_BAKED_WARN)
+$(FW_OUT)/host/obj-$(1)$(2)/core/%.o: FW_GEN_WARN = $(FW_PRUNED_WARN)
+$(FW_OUT)/host/obj-$(1)$(2)/tab.o: $(FW_OUT)/gen/tab-$(1).c $(FW_HDRS) $(FW_EXAMPLE_DEPS_$(1))
+	@mkdir -p $$(@D)
+	$(CC) $$(FW_HOST_CFLAGS) $$(FW_HOST_FLAGS_$(1)$(2)) -c $$< -o $$@
+$(FW_OUT)/host/$(1)$(2): $(FW_OUT)/host/obj-$(1)$(2)/tab.o $(patsubst %.c,$(FW_OUT)/host/obj-$(1)$(2)/%.o,$(call fw_image_srcs,$(1))) \
+        $(patsubst %.c,$(FW_OUT)/host/common/%.o,$(FW_COMMON_SRCS) ports/fw/host_main.c) \
+        $(if $(FW_EXAMPLE_CORE_DEFS_$(1)),$(patsubst %.c,$(FW_OUT)/host/obj-$(1)/%.o,$(CORE_SRC)),$(CORE_SAN_OBJ))
+	$(CC) $(SAN) -o $$@ $$^
+endef
+$(foreach e,$(FW_EXAMPLES),$(eval $(call fw_host_image,$(e),,))$(eval $(call fw_host_image,$(e),-b1,-UFXR_FW_BAND_ROWS -DFXR_FW_BAND_ROWS=1)))
+
+fw-host: $(FW_HOST_BINS)
+
+# The instruction-count plugin (host shared object, QEMU's plugin ABI).
+$(FW_PLUGIN): tools/qemu-plugin/insn_count.c tools/qemu-plugin/qemu_plugin_api.h
+	@mkdir -p $(@D)
+	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -shared -fPIC -fvisibility=hidden -o $@ $<
+fw-plugin: $(FW_PLUGIN)
+
+# Every (target, example) image: fw_image (rules.mk) adds each ELF as a
+# prerequisite of fw-elfs, test-firmware and firmware-report.
+.PHONY: fw-elfs
+firmware: fw-host fw-elfs
+fw-elfs:
+
+test-firmware: fw-host
+	@scripts/fw-test $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)"
+
+firmware-report: fw-host $(FW_PLUGIN)
+	@MAKE="$(MAKE)" JOBS=$(JOBS) FW_SCENES="$(FW_SCENES)" FW_SCENE_SCRATCH=$(FW_SCENE_SCRATCH) FW_REFERENCE=$(FW_REFERENCE) FW_EXAMPLE_SRCS="$(foreach e,$(FW_EXAMPLES),$(e)=$(subst $(fw_space),$(comma),$(strip $(call fw_example_srcs,$(e)))))" scripts/fw-report $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)" $(FW_PLUGIN) > docs/firmware.md.tmp \
+	    || { rm -f docs/firmware.md.tmp; exit 1; }
+	@mv docs/firmware.md.tmp docs/firmware.md
+	@echo "firmware-report: wrote docs/firmware.md"
+
+# `make demo` step: the first example on the M0 and the M4F, as QEMU prints it.
+.PHONY: fw-demo
+fw-demo: fw-elfs
+	@set -o pipefail; for t in m0 m4f; do echo "fw-demo: $$t ($(firstword $(FW_EXAMPLES))) under QEMU:"; \
+	    scripts/fw-run $$t $(FW_OUT)/$$t/$(firstword $(FW_EXAMPLES)).elf | sed 's/^/  /' || exit 1; done
+
+# Only test when the cross compilers and QEMU are installed (scripts/deps firmware).
+ifneq ($(and $(shell command -v arm-none-eabi-gcc),$(shell command -v riscv64-unknown-elf-gcc),$(shell command -v qemu-system-arm),$(shell command -v qemu-system-riscv32)),)
+TEST_TARGETS += test-firmware
+DEMO_TARGETS += fw-demo
+endif
