@@ -37,7 +37,11 @@ static int64_t cs_cut(fxr_q16 s0, fxr_q16 s1, fxr_q16 u0, fxr_q16 u1, fxr_q16 at
 
 int fxr_clip_cohen_sutherland(const fxr_rect *r, fxr_pt2 *p, fxr_pt2 *q, fxr_cs_trace *trace)
 {
-    if (!fxr_clip_pt_ok(p) || !fxr_clip_pt_ok(q) || r->left > r->right || r->bottom > r->top)
+    /* the rectangle's corners obey the same limit as the ends (clip.h):
+       beyond it the cut arithmetic below is not proven not to overflow */
+    fxr_pt2 lb = {r->left, r->bottom}, rt = {r->right, r->top};
+    if (!fxr_clip_pt_ok(p) || !fxr_clip_pt_ok(q) || !fxr_clip_pt_ok(&lb) || !fxr_clip_pt_ok(&rt) ||
+        r->left > r->right || r->bottom > r->top)
         return FXR_CLIP_EBADINPUT;
     /* Every cut is computed from the ORIGINAL ends so errors do not
        accumulate over the steps (each coordinate is rounded once). */

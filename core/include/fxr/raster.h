@@ -64,7 +64,7 @@ typedef struct {
     void *color;           /* height rows of `stride` bytes */
     uint16_t *depth;       /* height * width values, or NULL for no depth buffer */
     int32_t width, height; /* band size in pixels */
-    int32_t stride;        /* bytes per colour row */
+    int32_t stride;        /* bytes per colour row; a multiple of 2 (RGB565) or 4 (XRGB8888): rows are stored through aligned pointers */
     int32_t y0;            /* first frame row of the band */
     uint8_t format;        /* FXR_FMT_* */
 } fxr_framebuffer;
