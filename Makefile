@@ -34,7 +34,7 @@ ALL_TARGETS  := $(LIBFXR)
 .PHONY: all demo test deps unit-test firmware-check clean install help
 .DEFAULT_GOAL := all
 
--include $(sort $(wildcard ports/*/build.mk)) $(wildcard examples/build.mk examples/*/build.mk) $(wildcard host_tests/*.mk) $(wildcard tools/build.mk)
+-include $(sort $(wildcard ports/*/build.mk)) $(wildcard examples/build.mk examples/*/build.mk) $(wildcard host_tests/*.mk) $(wildcard tools/build.mk tools/report.mk)
 
 TEST_OBJ   := $(TEST_SRCS:%.c=$(BUILD)/san/%.o)
 
