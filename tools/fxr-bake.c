@@ -46,7 +46,9 @@ static void write_pow(FILE *f, const char *name, const fxr_pow_table *t)
     fprintf(f, "static const fxr_pow_table %s = {\n    {", name);
     for (int i = 0; i <= FXR_POW_TABLE_SIZE; i++)
         fprintf(f, "%s%u,", i % 16 == 0 ? "\n     " : " ", t->v[i]);
-    fprintf(f, "\n    },\n    %d\n};\n", t->exponent);
+    /* exponent, then the lookup mapping (x0, mul, pshift): without them
+       every lookup would read entry 0 */
+    fprintf(f, "\n    },\n    %d, %d, %uu, %u\n};\n", t->exponent, t->x0, t->mul, t->pshift);
 }
 
 static void write_mat4(FILE *f, const fxr_mat4 *m)
@@ -163,10 +165,18 @@ int main(int argc, char **argv)
             fprintf(f, "%s%u,", k % 24 == 0 ? "\n    " : " ", (unsigned)m->indices[k]);
         if (!m->ntris) fprintf(f, "0");
         fprintf(f, "\n};\n");
+        if (m->edge_flags) {
+            fprintf(f, "static const uint8_t o%u_edges[%u] = {", i, m->ntris ? m->ntris : 1);
+            for (uint32_t k = 0; k < m->ntris; k++)
+                fprintf(f, "%s%u,", k % 32 == 0 ? "\n    " : " ", m->edge_flags[k]);
+            if (!m->ntris) fprintf(f, "0");
+            fprintf(f, "\n};\n");
+        }
         fprintf(f, "static const fxr_mesh o%u_mesh = { o%u_pos, ", i, i);
         if (m->normals) fprintf(f, "o%u_nrm, ", i); else fprintf(f, "NULL, ");
         fprintf(f, "o%u_idx, ", i);
         if (m->face_normals) fprintf(f, "o%u_fnrm, ", i); else fprintf(f, "NULL, ");
+        if (m->edge_flags) fprintf(f, "o%u_edges, ", i); else fprintf(f, "NULL, ");
         fprintf(f, "%u, %u };\n", m->nverts, m->ntris);
         snprintf(nm, sizeof nm, "o%u_pow", i);
         write_pow(f, nm, b.materials[i].shininess);

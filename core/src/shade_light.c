@@ -154,10 +154,12 @@ void fxr_shade(const fxr_lighting *L, const fxr_material *m, const fxr_vec3 *p, 
         acc[c] = t > FXR_Q14_ONE ? FXR_Q14_ONE : t;
     }
 
-    /* View vector from the true eye at the origin (LOCAL_VIEWER). */
-    fxr_vec3q14 v;
-    unit_q14(&v, NULL, sat_neg(p->x), sat_neg(p->y), sat_neg(p->z));
 #if FXR_ENABLE_SPECULAR
+    /* View vector from the true eye at the origin (LOCAL_VIEWER); only the
+       specular term uses it, so diffuse-only materials skip the rsqrt. */
+    fxr_vec3q14 v = { 0, 0, 0 };
+    if (spec_on && L->nlights > 0)
+        unit_q14(&v, NULL, sat_neg(p->x), sat_neg(p->y), sat_neg(p->z));
     const int32_t ev = len_err(&v);
     const int32_t nv = dot14(&nn, &v);
 #endif
@@ -236,12 +238,14 @@ void fxr_shade(const fxr_lighting *L, const fxr_material *m, const fxr_vec3 *p, 
                         x = 0;
                     } else {
                         /* hh << 4 as Q32.32 is |s + v|^2, so r = 1/|s + v| in
-                           Q16.16; h_i = hu_i r / 2^16 stays <= 2^30 * (1 + eps). */
+                           Q16.16 = 2^30 / sqrt(hh) raw (<= 2^30: no
+                           saturation), and |hu_i| r <= sqrt(hh) r = 2^30
+                           (+ rsqrt rounding): 32-bit products suffice. */
                         int32_t r = fxr_rsqrt64((uint64_t)hh << 4);
                         fxr_vec3q14 h;
-                        h.x = (fxr_q14)(((int64_t)hx * r + (1 << 15)) >> 16);
-                        h.y = (fxr_q14)(((int64_t)hy * r + (1 << 15)) >> 16);
-                        h.z = (fxr_q14)(((int64_t)hz * r + (1 << 15)) >> 16);
+                        h.x = (hx * r + (1 << 15)) >> 16;
+                        h.y = (hy * r + (1 << 15)) >> 16;
+                        h.z = (hz * r + (1 << 15)) >> 16;
                         x = unitfix(dot14(&nn, &h), len_err(&h));
                     }
                 }

@@ -31,25 +31,38 @@ std::string format_of(const char *path, const char *format_ext)
 int write_image(const char *path, const char *format_ext, const void *pixels, int w, int h, int nch,
                 TypeDesc type, char *err, size_t errlen)
 {
+    // Messages name the final file, not the temporary one being written.
+    const char *shown = format_ext ? format_ext : path;
     std::string fmt = format_of(path, format_ext);
     auto out = ImageOutput::create(fmt);
     if (!out) {
-        std::snprintf(err, errlen, "%s: no OpenImageIO writer for '.%s'", path, fmt.c_str());
+        std::snprintf(err, errlen, "%s: no OpenImageIO writer for '.%s'", shown, fmt.c_str());
         return 1;
     }
-    ImageSpec spec(w, h, nch, type);
     // PNG alpha is premultiplied in OIIO; we write RGB (no alpha) only.
+    ImageSpec spec(w, h, nch, type);
     if (!out->open(path, spec)) {
-        std::snprintf(err, errlen, "%s: %s", path, out->geterror().c_str());
+        std::snprintf(err, errlen, "%s: %s", shown, out->geterror().c_str());
         return 1;
+    }
+    // A writer without 16-bit integers may fall back to half float (OpenEXR
+    // does), which keeps only 11 bits: use 32-bit float instead (exact for
+    // every 16-bit value, normalized to [0,1]).
+    if (type == TypeDesc::UINT16 && out->spec().format == TypeDesc::HALF) {
+        out->close();
+        spec.set_format(TypeDesc::FLOAT);
+        if (!out->open(path, spec)) {
+            std::snprintf(err, errlen, "%s: %s", shown, out->geterror().c_str());
+            return 1;
+        }
     }
     if (!out->write_image(type, pixels)) {
-        std::snprintf(err, errlen, "%s: %s", path, out->geterror().c_str());
+        std::snprintf(err, errlen, "%s: %s", shown, out->geterror().c_str());
         out->close();
         return 1;
     }
     if (!out->close()) {
-        std::snprintf(err, errlen, "%s: %s", path, out->geterror().c_str());
+        std::snprintf(err, errlen, "%s: %s", shown, out->geterror().c_str());
         return 1;
     }
     return 0;
@@ -140,6 +153,26 @@ extern "C" int fxr_img_compare(const uint8_t *a_rgb, const uint16_t *a_z, const 
         }
         o->depth_max_lsb = st.max[0];
         o->depth_mean_lsb = st.sum[0] / (double)o->covered_both;
+        // The max is set by a handful of pixels on occlusion boundaries
+        // (each renderer shows a different surface there); the percentile
+        // and the share over 2 LSB describe the bulk.
+        std::vector<int> hist(65536, 0);
+        long over2 = 0;
+        for (size_t i = 0; i < npx; i++)
+            if (cov[i] == 3) {
+                int d = std::abs((int)a_z[i] - (int)b_z[i]);
+                hist[d]++;
+                over2 += d > 2;
+            }
+        long rank = (long)std::ceil(0.99 * (double)o->covered_both), acc = 0;
+        for (int d = 0; d < 65536; d++) {
+            acc += hist[d];
+            if (acc >= rank) {
+                o->depth_p99_lsb = d;
+                break;
+            }
+        }
+        o->depth_over2_pct = 100.0 * (double)over2 / (double)o->covered_both;
         // locate the max (first in raster order) for the report
         for (int y = 0, done = 0; y < h && !done; y++)
             for (int x = 0; x < w; x++) {
