@@ -305,6 +305,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             if (!fxr_project(&w, p, &vp))
                 abort();
             rv[k].x = w.x; rv[k].y = w.y; rv[k].z14 = w.z14;
+            rv[k].w = p->w;   /* clip w for perspective correction, >= FXR_CLIP_W_MIN */
             if (w.z14 < 0 || w.z14 > FXR_Z14_FAR)
                 abort();
             for (int m = 0; m < st.nvary; m++)
@@ -321,6 +322,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             v[k].z14 = (int32_t)take(&s, 4);
             if (take(&s, 1) & 1)
                 v[k].z14 = (int32_t)((uint32_t)v[k].z14 % (uint32_t)FXR_Z14_FAR);
+            /* clip w > 0 (raster.h): the whole range, 1 LSB to INT32_MAX */
+            v[k].w = 1 + (int32_t)(take(&s, 4) % (uint32_t)INT32_MAX);
             for (int m = 0; m < st.nvary; m++)
                 v[k].v[m] = (int32_t)(take(&s, 4) % (uint32_t)vmax);
         }

@@ -37,19 +37,19 @@ S = 16
 verts = [(coord(1, 3 * S), coord(1, 1 * S)), (coord(1, 40 * S), coord(1, 2 * S)), (coord(1, 3 * S + 1), coord(1, 1 * S + 3))]
 b = raster_header(48, 8, 3, 2, 1, 4, 5, 0, 0, 0, 0) + bytes([1])
 for x, y in verts:
-    b += x + y + be('i', 1 << 20) + bytes([1]) + b''.join(be('I', 255 << 16) for _ in range(3))
+    b += x + y + be('i', 1 << 20) + bytes([1]) + be('I', 65535) + b''.join(be('I', 255 << 16) for _ in range(3))
 seeds['window_sliver_band1'] = b
 # window-space coordinates at the rasterizer limit
 verts = [(coord(3, 0), coord(4, 0)), (coord(4, 0), coord(3, 1)), (coord(0, 5), coord(0, 9))]
 b = raster_header(1, 1, 4, 1, 1, 0, 0, 1, 0b00101, 0, 0) + bytes([1])
 for x, y in verts:
-    b += x + y + be('i', 5) + bytes([0]) + b''.join(be('I', 9 << 16) for _ in range(3))
+    b += x + y + be('i', 5) + bytes([0]) + be('I', 65535) + b''.join(be('I', 9 << 16) for _ in range(3))
 seeds['window_limits_1x1'] = b
 # line and point, one of them on the frame border
 verts = [(coord(1, 0), coord(1, 0)), (coord(1, 31 * S), coord(1, 31 * S)), (coord(1, 31 * S), coord(1, 0))]
 b = raster_header(32, 32, 1, 1, 32, 0, 1, 1, 0b0011, 0, 0) + bytes([2])
 for x, y in verts:
-    b += x + y + be('i', 1 << 22) + bytes([1]) + b''.join(be('I', 3 << 16) for _ in range(3))
+    b += x + y + be('i', 1 << 22) + bytes([1]) + be('I', 65535) + b''.join(be('I', 3 << 16) for _ in range(3))
 seeds['line_point_diag'] = b + be('i', 3)
 for name, data in seeds.items():
     with open(os.path.join(here, 'raster', name + '.bin'), 'wb') as f:

@@ -194,7 +194,7 @@ static void cover_compare(cover_cmp *c, int W, int H, const fxr_vec4 *tri)
     for (int k = 0; k < n; k++) {
         fxr_window w;
         if (!fxr_project(&w, &out[k].pos, &vp)) { c->ok_post = 0; continue; }
-        rv[k].x = w.x; rv[k].y = w.y; rv[k].z14 = w.z14;
+        rv[k].x = w.x; rv[k].y = w.y; rv[k].z14 = w.z14; rv[k].w = out[k].pos.w;
         rv[k].v[0] = rv[k].v[1] = rv[k].v[2] = 255 << 16;
         int d = fxr_depth16(w.z14);
         if (d < c->zmin) c->zmin = d;
@@ -325,6 +325,7 @@ FXR_TEST(stab_degenerate_triangles)
         for (int m = 0; m < 3; m++) {
             rv[m].x = (int32_t)lrint(cs[k].v[m][0] * one);
             rv[m].y = (int32_t)lrint(cs[k].v[m][1] * one);
+            rv[m].w = FXR_Q16_ONE;
             rv[m].v[0] = rv[m].v[1] = rv[m].v[2] = 255 << 16;
             wx[m] = rv[m].x / (double)one;
             wy[m] = rv[m].y / (double)one;
@@ -409,7 +410,7 @@ FXR_TEST(stab_range_overflow)
         memset(v, 0, sizeof v);
         int32_t L = FXR_RASTER_COORD_MAX;
         v[0].x = -L; v[0].y = -L; v[1].x = L; v[1].y = 0; v[2].x = 0; v[2].y = L;
-        for (int k = 0; k < 3; k++) v[k].v[0] = v[k].v[1] = v[k].v[2] = 255 << 16;
+        for (int k = 0; k < 3; k++) { v[k].w = FXR_Q16_ONE; v[k].v[0] = v[k].v[1] = v[k].v[2] = 255 << 16; }
         memset(px, 0, sizeof px);
         uint32_t n = fxr_raster_triangle(&fb, 4, 4, &st, &v[0], &v[1], &v[2]);
         stab_row(G, "triangle (-M,-M) (M,0) (0,M), M = FXR_RASTER_COORD_MAX, over a 4x4 frame", "all 16 pixels",
@@ -582,7 +583,7 @@ FXR_TEST(stab_framebuffers_bands)
         for (int k = 0; k < 3; k++) {
             fxr_window wv;
             ok &= fxr_project(&wv, &c[k], &vp);
-            rv[k].x = wv.x; rv[k].y = wv.y; rv[k].z14 = wv.z14;
+            rv[k].x = wv.x; rv[k].y = wv.y; rv[k].z14 = wv.z14; rv[k].w = c[k].w;
             rv[k].v[0] = rv[k].v[1] = rv[k].v[2] = 255 << 16;
         }
         uint32_t n = fxr_raster_triangle(&fb, W, 1, &rs, &rv[0], &rv[1], &rv[2]);

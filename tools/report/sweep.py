@@ -22,7 +22,7 @@ import argparse, json, os, re, shutil, statistics, subprocess, sys, time
 from concurrent.futures import ThreadPoolExecutor
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-DEFAULTS = {'FXR_SUBPIXEL_BITS': 4, 'FXR_PERSPECTIVE': 0, 'FXR_POW_TABLE_SIZE': 256,
+DEFAULTS = {'FXR_SUBPIXEL_BITS': 8, 'FXR_PERSPECTIVE': 16, 'FXR_POW_TABLE_SIZE': 256,
             'FXR_POW_TABLE_LERP': 1, 'FXR_RSQRT_NEWTON': 2}
 SHORT = {'FXR_SUBPIXEL_BITS': 'sub', 'FXR_PERSPECTIVE': 'persp', 'FXR_POW_TABLE_SIZE': 'pow',
          'FXR_POW_TABLE_LERP': 'lerp', 'FXR_RSQRT_NEWTON': 'newton'}
@@ -31,9 +31,9 @@ SHORT = {'FXR_SUBPIXEL_BITS': 'sub', 'FXR_PERSPECTIVE': 'persp', 'FXR_POW_TABLE_
 def configs():
     """(name, {option: value}, shading or None)."""
     out = [('default', {}, None)]
-    for v in (2, 8):
+    for v in (2, 4):
         out.append(('sub%d' % v, {'FXR_SUBPIXEL_BITS': v}, None))
-    for v in (16, 8, 1):
+    for v in (0, 8, 1):
         out.append(('persp%d' % v, {'FXR_PERSPECTIVE': v}, None))
     for size in (64, 256, 1024):
         for lerp in (0, 1):
@@ -357,8 +357,10 @@ def report_md(a, results, rows, front, scenes, seconds):
                     r['name'], 100 * (1 - r['agg']['ir'] / g['ir']), r['agg']['rmse_mean'],
                     r['agg']['rmse_mean'] - g['rmse_mean'], r['agg']['psnr_mean'], r['agg']['psnr_mean'] - g['psnr_mean']))
         w('')
-        w('Why these defaults: 4 subpixel bits match the snapping of llvmpipe-class rasterizers (fewer')
-        w('bits move edges visibly, more buy nothing at 8-bit colour while shrinking FXR_MAX_FB_DIM);')
+        w('Why these defaults: 8 subpixel bits snap vertices as finely as llvmpipe does (fewer bits move')
+        w('edges and coverage away from GL; the price is a smaller FXR_MAX_FB_DIM), perspective')
+        w('correction every 16 pixels removes the affine texture/colour skew at a fraction of the')
+        w('per-pixel divide;')
         w('a 256-entry interpolated power table keeps the specular error near one Q1.14 LSB at 1 KiB per')
         w('exponent; 2 Newton steps make rsqrt exact to the last Q16.16 bit (fixed.h), and the rows above')
         w('show what dropping each of them buys.  Compare the rows, not single numbers: every row differs')
