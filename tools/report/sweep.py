@@ -136,7 +136,7 @@ def shade_error(shade_bin):
         cols = [c.strip() for c in line.strip().strip('|').split('|')]
         if len(cols) >= 6:
             try:
-                return {'table_max': float(cols[3]), 'light_max': float(cols[5])}
+                return {'table_max': float(cols[3].split()[0]), 'light_max': float(cols[5].split()[0])}
             except ValueError:
                 continue
     return None
@@ -157,7 +157,12 @@ def main():
     ap.add_argument('--frames', type=int, default=31)
     ap.add_argument('--md', default='docs/error-vs-runtime.md')
     ap.add_argument('--png', default='docs/img/error-vs-runtime.png')
+    ap.add_argument('--from-json', help='rewrite the page and plot from a saved results.json (no measuring)')
     a = ap.parse_args()
+    if a.from_json:
+        d = json.load(open(a.from_json))
+        write(a, d['results'], d['scenes'], d['seconds'], d['load'])
+        return
     for tool in ('valgrind', 'gnuplot'):
         if not shutil.which(tool):
             sys.exit('report: %s is not installed (scripts/deps)' % tool)
@@ -218,7 +223,10 @@ def main():
         row['scenes'] = per
         row['shade'] = shade_error(b.get('shade_bin'))
     progress('report: measured in %.0f s\n' % (time.time() - t_start))
-    write(a, results, scenes, time.time() - t_start)
+    load = os.getloadavg()[0]
+    with open(os.path.join(build_root, 'results.json'), 'w') as f:
+        json.dump({'results': results, 'scenes': scenes, 'seconds': time.time() - t_start, 'load': load}, f)
+    write(a, results, scenes, time.time() - t_start, load)
 
 
 def agg(row):
@@ -243,19 +251,23 @@ def agg(row):
     }
 
 
-def write(a, results, scenes, seconds):
+def write(a, results, scenes, seconds, load):
     rows = [r for r in results if r['ok']]
     for r in rows:
         r['agg'] = agg(r)
     meas = [r for r in rows if r['agg'] and r['agg']['ir']]
-    pts = [(r['agg']['ir'], r['agg']['rmse_mean']) for r in meas]
-    front = set(meas[i]['name'] for i in pareto(pts))
+    # the Pareto front compares builds on the same frames: the compile-option
+    # rows; the shading rows render other frames (every object re-shaded) and
+    # are plotted beside them
+    opt_rows = [r for r in meas if not r['shading']]
+    pts = [(r['agg']['ir'], r['agg']['rmse_mean']) for r in opt_rows]
+    front = set(opt_rows[i]['name'] for i in pareto(pts))
     os.makedirs(os.path.dirname(os.path.join(ROOT, a.png)), exist_ok=True)
     dat = os.path.join(ROOT, a.build, 'points.dat')
     with open(dat, 'w') as f:
         for r in meas:
-            f.write('%s %.6g %.6g %.6g %d\n' % (r['name'], r['agg']['ir'] / 1e6, r['agg']['rmse_mean'],
-                                                 r['agg']['ms'], 1 if r['name'] in front else 0))
+            f.write('%s %.6g %.6g %.6g %d %d\n' % (r['name'], r['agg']['ir'] / 1e6, r['agg']['rmse_mean'],
+                                                    r['agg']['ms'], 1 if r['name'] in front else 0, 1 if r['shading'] else 0))
     fr = sorted((r for r in meas if r['name'] in front), key=lambda r: r['agg']['ir'])
     fdat = os.path.join(ROOT, a.build, 'front.dat')
     with open(fdat, 'w') as f:
@@ -267,19 +279,24 @@ def write(a, results, scenes, seconds):
 set output "%s"
 set title "fxr: error vs OSMesa against cost per frame (sum over %d example scenes)"
 set xlabel "host instructions per frame set (millions, callgrind)"
-set ylabel "RMSE vs OSMesa (8-bit levels, mean over scenes)"
+set ylabel "RMSE vs OSMesa (8-bit levels, mean over scenes, log scale)"
 set grid
+set logscale y
+set yrange [0.5:5]
+set ytics ("0.5" 0.5, "0.6" 0.6, "0.7" 0.7, "0.8" 0.8, "1" 1, "1.5" 1.5, "2" 2, "3" 3, "4" 4, "5" 5)
+set xrange [40:240]
 set key top right
-plot "%s" using 2:3 with points pt 7 ps 1.2 lc rgb "#4060a0" title "configuration", \\
+plot "%s" using 2:($6 == 0 ? $3 : NaN) with points pt 7 ps 1.2 lc rgb "#4060a0" title "compile options", \\
+     "%s" using 2:($6 == 1 ? $3 : NaN) with points pt 9 ps 1.5 lc rgb "#a040a0" title "shading mode forced (other frames)", \\
      "%s" using 1:2 with linespoints lw 2 pt 6 ps 2 lc rgb "#d04020" title "Pareto front", \\
      "%s" using 2:3:1 with labels offset 0.8,0.6 left font ",8" notitle, \\
      "%s" using (strcol(1) eq "default" ? $2 : NaN):3 with points pt 5 ps 2 lc rgb "#20a040" title "default"
-''' % (os.path.join(ROOT, a.png), len(scenes), dat, fdat, dat, dat))
+''' % (os.path.join(ROOT, a.png), len(scenes), dat, dat, fdat, dat, dat))
     r = subprocess.run(['gnuplot', gp], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     if r.returncode != 0:
         sys.exit('report: gnuplot failed: ' + r.stderr.strip())
     with open(os.path.join(ROOT, a.md), 'w') as f:
-        f.write(report_md(a, results, rows, front, scenes, seconds))
+        f.write(report_md(a, results, rows, front, scenes, seconds, load))
 
 
 def fmt_opts(r):
@@ -290,7 +307,7 @@ def fmt_opts(r):
     return ', '.join('%s=%d' % (k, v) for k, v in sorted(r['opts'].items()))
 
 
-def report_md(a, results, rows, front, scenes, seconds):
+def report_md(a, results, rows, front, scenes, seconds, load):
     L = []
     w = L.append
     w('# Error against run time')
@@ -309,7 +326,8 @@ def report_md(a, results, rows, front, scenes, seconds):
     w('  arithmetic (power tables, rsqrt) from the rasterization differences against GL.')
     w('- **Time**: fxr_render alone, median of %d renders in one process per scene (fxr-report-probe),' % a.frames)
     w('  summed over the scenes, with the summed quartiles as the spread.  Wall-clock on a shared machine:')
-    w('  the instruction counts are the repeatable cost.')
+    w('  the instruction counts are the repeatable cost (load average %.1f on %d cores during this run).' % (
+        load, os.cpu_count() or 0))
     w('- **Instructions**: callgrind `--toggle-collect=fxr_render`, one frame per scene, summed')
     w('  (fxr-report-probe has no OpenImageIO, which valgrind cannot load).')
     w('- **Cortex-M4 / M0**: not measured: the firmware port\'s QEMU instruction counter (ports/fw,')
@@ -336,7 +354,9 @@ def report_md(a, results, rows, front, scenes, seconds):
     w('![error vs instructions](img/%s)' % os.path.basename(a.png))
     w('')
     w('The plot puts every measured configuration at (instructions per frame set, mean RMSE vs OSMesa);')
-    w('the red line joins the Pareto front (no other configuration is both cheaper and closer to GL).')
+    w('the red line joins the Pareto front of the compile-option builds (no other build is both cheaper')
+    w('and closer to GL on the same frames).  The shade-* rows re-shade every object, so they render')
+    w('different frames: they show what each shading mode costs and are not part of the front.')
     w('')
     d = next((r for r in rows if r['name'] == 'default' and r.get('agg')), None)
     if d:
@@ -347,7 +367,23 @@ def report_md(a, results, rows, front, scenes, seconds):
             ', '.join('%s=%d' % kv for kv in DEFAULTS.items()), g['psnr_mean']))
         w('scene %.2f dB, mean RMSE %.3f levels) for %s instructions per frame set (%.2f ms on the host);' % (
             g['psnr_min'], g['rmse_mean'], '{:,}'.format(g['ir']) if g['ir'] else 'n/a', g['ms']))
-        w('it is %s the Pareto front.' % ('on' if 'default' in front else 'not on'))
+        dom = [r for r in rows if r.get('agg') and r['agg']['ir'] and not r['shading'] and r['name'] != 'default'
+               and r['agg']['ir'] <= g['ir'] and r['agg']['rmse_mean'] <= g['rmse_mean']]
+        if 'default' in front:
+            w('it is on the Pareto front.')
+        else:
+            w('it is not on the Pareto front: %s reach%s the same or lower mean RMSE with fewer instructions.' % (
+                ', '.join('%s (%s, RMSE %.4f vs %.4f)' % (r['name'], '{:,}'.format(r['agg']['ir']), r['agg']['rmse_mean'],
+                                                         g['rmse_mean']) for r in dom), 'es' if len(dom) == 1 else ''))
+            ds = d.get('shade')
+            for r in dom:
+                if ds and r.get('shade'):
+                    w('The image metric does not see what %s gives up: its light equation is %.2e from the double' % (
+                        r['name'], r['shade']['light_max']))
+                    w('evaluation against %.2e for the default (%.2f vs %.2f of an 8-bit level); the default keeps' % (
+                        ds['light_max'], r['shade']['light_max'] * 255, ds['light_max'] * 255))
+                    w('its own error well inside one level at %.1f %% more instructions.' % (100 * (g['ir'] / r['agg']['ir'] - 1)) if r['shade']['light_max'] > ds['light_max']
+                      else 'the default is dominated here.')
         cheaper = [r for r in rows if r.get('agg') and r['agg']['ir'] and g['ir'] and r['agg']['ir'] < g['ir']]
         if cheaper:
             w('Cheaper configurations and what they cost in error:')
