@@ -310,11 +310,22 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             FAIL();
         hp_from_poly(&h, r.v, r.n, w);
         int rc = fxr_region_clip_poly(&r, out, scratch, 64, tri, 3);
+        /* a triangle cut by an n-gon has up to 3 + n vertices: beyond the
+           capacity the documented answer is FXR_CLIP_ECAPACITY */
+        if (rc == FXR_CLIP_ECAPACITY && 3 + r.n > 64)
+            return 0;
         if (rc < 0 || rc > 64 || rc == 1 || rc == 2)
             FAIL();
         for (int i = 0; i < rc; i++)
-            if (hp_out(&h, d(out[i])) > 0.71 * r.n * LSB + 1e-12)
+            if (hp_out(&h, d(out[i])) > 0.71 * r.n * LSB + 1e-12) {
+#ifdef FUZZ_DEBUG
+                fprintf(stderr, "region n %d: out[%d] = (%d, %d) outside by %.3f LSB; tri (%d,%d) (%d,%d) (%d,%d) rc %d\n", r.n, i,
+                        out[i].x, out[i].y, hp_out(&h, d(out[i])) / LSB, tri[0].x, tri[0].y, tri[1].x, tri[1].y, tri[2].x,
+                        tri[2].y, rc);
+                for (int k = 0; k < r.n; k++) fprintf(stderr, "  v%d (%d, %d)\n", k, r.v[k].x, r.v[k].y);
+#endif
                 FAIL();
+            }
         /* OUTSIDE must be truly invisible: nothing survives clipping by more
            than the rounding bound */
         if (cls == FXR_REGION_OUTSIDE && rc > 0 && fabs(area2(out, rc)) > 4 * r.n * LSB * 1e4)
