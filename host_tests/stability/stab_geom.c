@@ -552,6 +552,36 @@ FXR_TEST(stab_framebuffers_bands)
                  "%ld bytes differ, %d order errors", diff, bad);
     }
     free(full); free(band);
+    /* a scene whose world coordinates overflow Q16.16: a box from x = 10000
+       to x = 50000 (saturates at 32768) at z = -20000, seen from the origin
+       down -z with far = 30000.  Saturation keeps it on the right of the
+       frame; a wrap would send x = 50000 to -15536, the left edge. */
+    {
+        mini_build(&m, 64, 48, 1.0, 0, 0, 0);
+        fxr_mat4 sc, tr;
+        fxr_mat4_scale(&sc, Q(20000), Q(2000), Q(1));
+        fxr_mat4_translate(&tr, Q(30000), 0, Q(-20000));
+        fxr_mat4_mul(&m.obj.model, &tr, &sc);
+        fxr_vec3 eye = {0, 0, 0}, tgt = {0, 0, Q(-1)}, up = {0, Q(1), 0};
+        FXR_CHECK("look_at", fxr_mat4_look_at(&m.scene.view, &eye, &tgt, &up));
+        FXR_CHECK("projection", fxr_projection_perspective(&m.scene.proj, fxr_angle_from_deg(Q(60)), Q(64.0 / 48),
+                                                           Q(1), Q(30000)));
+        uint8_t *f = calloc(64 * 48 * 3, 1);
+        rc = render(&m.scene, 48, f, &st, &bad);
+        long left = 0, right = 0;
+        for (int y = 0; y < 48; y++)
+            for (int x = 0; x < 64; x++) {
+                const uint8_t *p = f + 3 * (y * 64 + x);
+                int cov = p[0] || p[1] || p[2];
+                if (x < 38) left += cov; else right += cov;
+            }
+        /* x_ndc of x = 10000 at z = -20000: 10000 / (20000 tan 30 * 4/3) = 0.65 -> column 52.8 */
+        stab_row(G, "scene with world x up to 50000 (beyond Q16.16), far 30000",
+                 "vertices saturate at 32768: drawn only right of x_ndc 0.65, nothing on the left (no wrap)",
+                 (double)left + (right == 0 ? 1e6 : 0) + (rc ? 1e6 : 0), 0,
+                 "%ld px covered left of column 38, %ld right of it", left, right);
+        free(f);
+    }
     /* 1x1 and 1xN frames, cube in front of the camera */
     const int sizes[4][2] = {{1, 1}, {1, 97}, {97, 1}, {2, 2}};
     for (int k = 0; k < 4; k++) {
