@@ -282,9 +282,9 @@ set xlabel "host instructions per frame set (millions, callgrind)"
 set ylabel "RMSE vs OSMesa (8-bit levels, mean over scenes, log scale)"
 set grid
 set logscale y
-set yrange [0.5:5]
+set yrange [0.45:5]
+set offsets graph 0.05, graph 0.12, 0, 0
 set ytics ("0.5" 0.5, "0.6" 0.6, "0.7" 0.7, "0.8" 0.8, "1" 1, "1.5" 1.5, "2" 2, "3" 3, "4" 4, "5" 5)
-set xrange [40:240]
 set key top right
 plot "%s" using 2:($6 == 0 ? $3 : NaN) with points pt 7 ps 1.2 lc rgb "#4060a0" title "compile options", \\
      "%s" using 2:($6 == 1 ? $3 : NaN) with points pt 9 ps 1.5 lc rgb "#a040a0" title "shading mode forced (other frames)", \\
