@@ -13,6 +13,7 @@
 #define S FXR_SUBPIXEL_BITS
 #define HALF (1 << (S - 1))
 
+#if FXR_ENABLE_LINES
 static int64_t floordiv(int64_t n, int64_t d)
 {
     int64_t q = n / d;
@@ -45,6 +46,7 @@ static uint32_t plot(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h
     fxr_pack_px(fb->format, cp, px, py, r, g, b);
     return 1;
 }
+#endif
 
 uint32_t fxr_raster_line(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h,
                          const fxr_raster_state *st, const fxr_rvert *a, const fxr_rvert *b, int64_t offset14)

@@ -39,6 +39,7 @@ static int32_t unitfix(int32_t x, int32_t e)
     return x - (((x >> 14) * (e >> 2)) >> 13);
 }
 
+#if FXR_ENABLE_SPECULAR
 /* Q2.28 x Q2.28 -> Q2.28, |a|, |b| <= 2^29, with 32-bit multiplies only
    (Cortex-M0 has no 32x32->64): split into 14-bit halves. */
 static int32_t mul28(int32_t a, int32_t b)
@@ -47,6 +48,7 @@ static int32_t mul28(int32_t a, int32_t b)
     int32_t al = a & 0x3FFF, bl = b & 0x3FFF;
     return ah * bh + ((ah * bl + al * bh + ((al * bl) >> 14) + (1 << 13)) >> 14);
 }
+#endif
 
 static int32_t dot14(const fxr_vec3q14 *a, const fxr_vec3q14 *b)
 {
@@ -65,6 +67,7 @@ static int32_t len_err(const fxr_vec3q14 *u)
    NULL.  As fxr_vec3_normalize_q14: shift the largest component to bit 28
    so the squares keep 28+ bits, then one fxr_rsqrt64.  Zero gives (0,0,0),
    length 0 and false. */
+#if FXR_ENABLE_POINT || FXR_ENABLE_SPECULAR
 static bool unit_q14(fxr_vec3q14 *o, uint32_t *len, int32_t x, int32_t y, int32_t z)
 {
     uint32_t mx = uabs32(x) | uabs32(y) | uabs32(z);
@@ -100,17 +103,22 @@ static bool unit_q14(fxr_vec3q14 *o, uint32_t *len, int32_t x, int32_t y, int32_
     }
     return true;
 }
+#endif
 
+#if FXR_ENABLE_POINT
 static int clz64(uint64_t v)
 {
     return (v >> 32) ? fxr_clz32((uint32_t)(v >> 32)) : 32 + fxr_clz32((uint32_t)v);
 }
+
+#endif
 
 /* 1 / (kc + kl d + kq d^2) in Q16.16, saturated at INT32_MAX, with no
    division: the denominator is formed in uint64 Q16.16 (it cannot overflow:
    kq d^2 < 2^31 * 2^64 / 2^32 = 2^63, kl d / 2^16 < 2^47), reduced to a
    mantissa M in [1, 2) times 2^k, and 1/M comes from fxr_recip (table +
    Newton).  Relative error <= 2^-15 (mantissa truncation + recip). */
+#if FXR_ENABLE_POINT
 static uint32_t attenuation(fxr_q16 kc, fxr_q16 kl, fxr_q16 kq, uint32_t d)
 {
     uint64_t ukc = kc > 0 ? (uint64_t)kc : 0, ukl = kl > 0 ? (uint64_t)kl : 0, ukq = kq > 0 ? (uint64_t)kq : 0;
@@ -128,11 +136,15 @@ static uint32_t attenuation(fxr_q16 kc, fxr_q16 kl, fxr_q16 kq, uint32_t d)
     uint32_t a = r << -k;                                /* r <= 2^16, -k <= 15: < 2^32 */
     return a > (uint32_t)INT32_MAX ? (uint32_t)INT32_MAX : a;
 }
+#endif
 
+#if FXR_ENABLE_SPECULAR
 static int32_t sat_neg(int32_t v) { return v == INT32_MIN ? INT32_MAX : -v; }
+#endif
 
 void fxr_shade(const fxr_lighting *L, const fxr_material *m, const fxr_vec3 *p, const fxr_vec3q14 *n, fxr_rgb14 *out)
 {
+    (void)p;   /* unused in a build with neither point lights nor specular */
     const int32_t ka[3] = { col(m->ambient.r, FXR_Q14_ONE), col(m->ambient.g, FXR_Q14_ONE), col(m->ambient.b, FXR_Q14_ONE) };
     const int32_t kd[3] = { col(m->diffuse.r, FXR_Q14_ONE), col(m->diffuse.g, FXR_Q14_ONE), col(m->diffuse.b, FXR_Q14_ONE) };
 #if FXR_ENABLE_SPECULAR
