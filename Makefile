@@ -46,6 +46,13 @@ help:
 	@echo "make test       install missing Debian packages, run every test"
 	@echo "make firmware-check  core compiles freestanding for M0+, M4, RV32; no libc symbols"
 	@echo "make install    PREFIX=$(PREFIX) DESTDIR=  headers, libfxr.a, fxr.pc"
+	@echo "make test-firmware    every example on M0/M3/M4F/M7/RV32 under QEMU, CRC vs host"
+	@echo "make firmware-report  docs/firmware.md (instructions, sizes, stack, RAM)"
+	@echo "make bench      docs/performance.md (fxr vs OSMesa llvmpipe/softpipe, same run)"
+	@echo "make report     docs/error-vs-runtime.md + plot (option sweep)"
+	@echo "make sizes      docs/sizes.md (full vs pruned per-scene M4 builds)"
+	@echo "make test-gpio-vm     the LCD port against gpio-sim in a QEMU VM"
+	@echo "make fuzz-ply fuzz-scene fuzz-raster fuzz-clip2d   libFuzzer, FUZZ_SECONDS each"
 
 deps:
 	@scripts/deps all
