@@ -74,3 +74,18 @@ ifneq ($(and $(shell command -v arm-none-eabi-gcc),$(shell command -v riscv64-un
 TEST_TARGETS += test-firmware
 DEMO_TARGETS += fw-demo
 endif
+
+# The host simulator as an animation: the firmware examples' main loop
+# unchanged, the display replaced by image files (host_main.c), FW_ANIM_FRAMES
+# frames per example, then one animated GIF per example through oiiotool.
+FW_ANIM_FRAMES ?= 24
+.PHONY: fw-anim
+fw-anim:
+	@$(MAKE) --no-print-directory FW_OUT=$(BUILD)/fw-anim FW_FRAMES=$(FW_ANIM_FRAMES) \
+	    $(foreach e,$(FW_SCENES),$(BUILD)/fw-anim/host/$(e))
+	@mkdir -p out/anim
+	@set -e; for e in $(FW_SCENES); do \
+	    FXR_FW_DUMP=out/anim $(BUILD)/fw-anim/host/$$e; \
+	    oiiotool $$(ls out/anim/$$e-[0-9][0-9][0-9].ppm) --siappendall --attrib FramesPerSecond 12 -o out/anim/$$e.gif; \
+	    echo "fw-anim: out/anim/$$e.gif ($(FW_ANIM_FRAMES) frames)"; done
+DEMO_TARGETS += fw-anim

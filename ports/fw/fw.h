@@ -8,6 +8,7 @@
 #define FXR_FW_H
 
 #include <stdint.h>
+#include "fxr/raster.h"   /* fxr_framebuffer (display hook) */
 
 /* Port: write n bytes to the console (semihosting, UART or stdout). */
 void fxr_fw_write(const char *s, uint32_t n);
@@ -44,4 +45,7 @@ void fxr_fw_stack_paint(uint32_t *limit, uint32_t *sp);
 /* Bytes of stack used at the deepest point, measured from top. */
 uint32_t fxr_fw_stack_peak(const uint32_t *limit, const uint32_t *top);
 
+/* Display hook: every finished band of every frame (after its CRC). */
+void fxr_fw_display(const char *name, uint32_t frame, int32_t height, int32_t y0, int32_t rows,
+                    const fxr_framebuffer *band);
 #endif /* FXR_FW_H */

@@ -69,7 +69,18 @@ typedef struct {
     int32_t height;        /* frame height */
     uint32_t row_bytes;    /* colour bytes per row that enter the CRC */
     int error;             /* a band broke the order/bounds contract */
+    const char *name;      /* example, frame: for the display hook */
+    uint32_t frame;
 } fw_state;
+
+/* The display: called with every finished band after its CRC.  Firmware
+   has none (this weak default); the host simulator (host_main.c) replaces
+   it to write the frames as images. */
+__attribute__((weak)) void fxr_fw_display(const char *name, uint32_t frame, int32_t height, int32_t y0, int32_t rows,
+                                          const fxr_framebuffer *band)
+{
+    (void)name; (void)frame; (void)height; (void)y0; (void)rows; (void)band;
+}
 
 static void fw_band_ready(void *user, int32_t y0, int32_t rows, const fxr_framebuffer *band)
 {
@@ -82,6 +93,7 @@ static void fw_band_ready(void *user, int32_t y0, int32_t rows, const fxr_frameb
         const uint8_t *p = (const uint8_t *)band->color;
         for (int32_t r = 0; r < rows; r++)
             st->crc = fxr_fw_crc32(st->crc, p + (uint32_t)r * (uint32_t)band->stride, st->row_bytes);
+        fxr_fw_display(st->name, st->frame, st->height, y0, rows, band);
         st->next_row += rows;
     }
     fxr_fw_mark_begin();
@@ -179,6 +191,8 @@ static int fw_run(const fxr_example *ex)
         sink.frame = f;
         sink.pixels = 0;
         st.next_row = 0;
+        st.name = ex->name;
+        st.frame = f;
 
         fxr_fw_mark_begin();
         int rc = ex->render(&sink);
