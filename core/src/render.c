@@ -273,18 +273,25 @@ static void draw_object_band(draw_ctx *d, vsource *src, const obj_xform *x, cons
         }
         int32_t fv[FXR_MAX_VARYINGS];
         const int32_t *v0 = c0->vary, *v1 = c1->vary, *v2 = c2->vary;
+        int projectable = (c0->guard | c1->guard | c2->guard) == 0;
+        fxr_rvert a, b, c;
+        if (projectable) {
+            /* cull on the window-space area before any lighting work */
+            to_rvert(&a, &c0->win, c0->clip.w, v0, 0);
+            to_rvert(&b, &c1->win, c1->clip.w, v1, 0);
+            to_rvert(&c, &c2->win, c2->clip.w, v2, 0);
+            if (culled(s, fxr_tri_area2(&a, &b, &c))) {
+                d->stats->triangles_culled++;
+                continue;
+            }
+        }
         if (flat) {
             flat_colour(fv, s, o, x, c0, c1, c2, t);
             v0 = v1 = v2 = fv;
         }
-        if ((c0->guard | c1->guard | c2->guard) == 0) {
-            fxr_rvert a, b, c;
-            to_rvert(&a, &c0->win, c0->clip.w, v0, nv);
-            to_rvert(&b, &c1->win, c1->clip.w, v1, nv);
-            to_rvert(&c, &c2->win, c2->clip.w, v2, nv);
-            if (culled(s, fxr_tri_area2(&a, &b, &c))) {
-                d->stats->triangles_culled++;
-                continue;
+        if (projectable) {
+            for (int q = 0; q < nv; q++) {
+                a.v[q] = v0[q]; b.v[q] = v1[q]; c.v[q] = v2[q];
             }
             draw_tri(d, &a, &b, &c, edges);
             continue;
