@@ -25,7 +25,7 @@ CORE_SAN_OBJ := $(CORE_SRC:%.c=$(BUILD)/san/%.o)
 LIBFXR     := $(BUILD)/libfxr.a
 
 # Host tests: every host_tests/*.c, plus what ports add to TEST_SRCS.
-TEST_SRCS  := $(wildcard host_tests/*.c)
+TEST_SRCS  := $(wildcard host_tests/*.c) ports/fw/crc32.c
 TEST_LIBS  := -lm
 TEST_TARGETS :=
 DEMO_TARGETS :=

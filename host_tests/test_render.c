@@ -4,21 +4,12 @@
    bad targets are rejected; random scenes never write outside the band. */
 #include "check.h"
 #include "fxr/render.h"
+#include "../ports/fw/fw.h"   /* fxr_fw_crc32: the firmware's frame CRC */
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-static uint32_t crc32_update(uint32_t crc, const uint8_t *p, size_t n)
-{
-    crc = ~crc;
-    while (n--) {
-        crc ^= *p++;
-        for (int k = 0; k < 8; k++)
-            crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
-    }
-    return ~crc;
-}
 
 static fxr_q16 Q(double v) { return (fxr_q16)floor(v * 65536.0 + 0.5); }
 static fxr_q14 Q14(double v) { return (fxr_q14)floor(v * 16384.0 + 0.5); }
@@ -132,7 +123,7 @@ static void on_band(void *user, int32_t y0, int32_t rows, const fxr_framebuffer 
     if (y0 != s->next_row) s->bad_order++;
     s->next_row = y0 + rows;
     for (int32_t r = 0; r < rows; r++) {
-        s->crc = crc32_update(s->crc, (const uint8_t *)fb->color + (size_t)r * (size_t)fb->stride,
+        s->crc = fxr_fw_crc32(s->crc, (const uint8_t *)fb->color + (size_t)r * (size_t)fb->stride,
                               (size_t)fb->width * 2);
         s->bytes += (size_t)fb->width * 2;
     }

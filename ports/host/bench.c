@@ -21,6 +21,7 @@
 #define _GNU_SOURCE
 #include "bridge_build.h"
 #include "ref.h"
+#include "../fw/fw.h"   /* fxr_fw_crc32: the firmware's frame CRC, one implementation */
 #include "scene.h"
 
 #include <dirent.h>
@@ -99,16 +100,6 @@ static int cmp_double(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-static uint32_t crc32_buf(uint32_t crc, const uint8_t *p, size_t n)
-{
-    crc = ~crc;
-    while (n--) {
-        crc ^= *p++;
-        for (int k = 0; k < 8; k++)
-            crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
-    }
-    return ~crc;
-}
 
 /* A scene loaded at one size and converted for the core. */
 typedef struct {
@@ -241,7 +232,7 @@ static void run_core(const loaded *L, int rows, double budget_ms, int min_frames
     int e = fxr_render(&L->b.scene, &tb.t, &r->st);
     if (e)
         die("fxr_render failed (%d)", e);
-    r->crc = crc32_buf(0, fc.color, (size_t)w * (size_t)h * (size_t)bpp);
+    r->crc = fxr_fw_crc32(0, fc.color, (uint32_t)((size_t)w * (size_t)h * (size_t)bpp));
     for (size_t i = 0; i < (size_t)w * (size_t)h; i++)
         r->covered += fc.depth[i] != 65535;
     free(fc.color);

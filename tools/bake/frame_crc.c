@@ -5,6 +5,7 @@
    the hosted loader and the bridge and checks that the loaded scene renders
    the same bytes as the baked one. */
 #include "fxr/render.h"
+#include "../../ports/fw/fw.h"   /* fxr_fw_crc32: the firmware's frame CRC */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,23 +21,13 @@ extern const uint32_t CAT(CAT(fxr_scene_, FXR_BAKE_NAME), _sum_verts);
 #define ROWS 16
 typedef struct { uint32_t crc; } sink;
 
-static uint32_t crc32_update(uint32_t crc, const uint8_t *p, size_t n)
-{
-    crc = ~crc;
-    while (n--) {
-        crc ^= *p++;
-        for (int k = 0; k < 8; k++)
-            crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
-    }
-    return ~crc;
-}
 
 static void on_band(void *user, int32_t y0, int32_t rows, const fxr_framebuffer *fb)
 {
     sink *s = user;
     (void)y0;
     for (int32_t r = 0; r < rows; r++)
-        s->crc = crc32_update(s->crc, (const uint8_t *)fb->color + (size_t)r * (size_t)fb->stride, (size_t)fb->width * 2);
+        s->crc = fxr_fw_crc32(s->crc, (const uint8_t *)fb->color + (size_t)r * (size_t)fb->stride, (size_t)fb->width * 2);
 }
 
 static int render_crc(const fxr_scene *sc, uint32_t verts, uint32_t *crc)
