@@ -82,27 +82,25 @@ static void process_vertex(vcache *c, uint32_t i, const fxr_scene *s, const fxr_
     const fxr_mesh *m = o->mesh;
     int gouraud = FXR_ENABLE_GOURAUD && o->shading == FXR_SHADING_GOURAUD;
     int phong = FXR_ENABLE_PERPIXEL && o->shading == FXR_SHADING_PHONG;
-    {
-        fxr_vec4 e;
-        c->tag = i;
-        fxr_mat4_mul_point(&e, &x->mv, &m->positions[i]);
-        c->eye.x = e.x; c->eye.y = e.y; c->eye.z = e.z;
-        fxr_projection_apply(&c->clip, &s->proj, &c->eye);
-        c->exact = (uint8_t)fxr_clip_outcode(&c->clip);
-        c->guard = (uint8_t)fxr_clip_outcode_guard(&c->clip);
-        if (c->guard == 0 && !fxr_project(&c->win, &c->clip, vp))
-            c->guard = FXR_CLIP_NEAR;          /* cannot happen by the outcode; stay safe */
-        if (gouraud || phong) {
-            fxr_vec3q14 n;
-            eye_normal(&n, x, &m->normals[i]);
-            if (gouraud) {
-                fxr_rgb14 col;
-                fxr_shade(s->lighting, o->material, &c->eye, &n, &col);
-                set_rgb_vary(c->vary, &col);
-            } else {
-                c->vary[0] = fxr_q16_from_q14(n.x); c->vary[1] = fxr_q16_from_q14(n.y); c->vary[2] = fxr_q16_from_q14(n.z);
-                c->vary[3] = c->eye.x; c->vary[4] = c->eye.y; c->vary[5] = c->eye.z;
-            }
+    fxr_vec4 e;
+    c->tag = i;
+    fxr_mat4_mul_point(&e, &x->mv, &m->positions[i]);
+    c->eye.x = e.x; c->eye.y = e.y; c->eye.z = e.z;
+    fxr_projection_apply(&c->clip, &s->proj, &c->eye);
+    c->exact = (uint8_t)fxr_clip_outcode(&c->clip);
+    c->guard = (uint8_t)fxr_clip_outcode_guard(&c->clip);
+    if (c->guard == 0 && !fxr_project(&c->win, &c->clip, vp))
+        c->guard = FXR_CLIP_NEAR;          /* cannot happen by the outcode; stay safe */
+    if (gouraud || phong) {
+        fxr_vec3q14 n;
+        eye_normal(&n, x, &m->normals[i]);
+        if (gouraud) {
+            fxr_rgb14 col;
+            fxr_shade(s->lighting, o->material, &c->eye, &n, &col);
+            set_rgb_vary(c->vary, &col);
+        } else {
+            c->vary[0] = fxr_q16_from_q14(n.x); c->vary[1] = fxr_q16_from_q14(n.y); c->vary[2] = fxr_q16_from_q14(n.z);
+            c->vary[3] = c->eye.x; c->vary[4] = c->eye.y; c->vary[5] = c->eye.z;
         }
     }
 }
