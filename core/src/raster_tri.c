@@ -170,11 +170,22 @@ static inline int depth_pass(int func, uint32_t z, uint32_t d)
      RGB888/XRGB  8-bit channels
    chan_to_rgb8 maps a stored channel value back to 8 bits for the generic
    path; fxr_pack_px of that gives the same pixel. */
+/* v / 255 truncated: for 0 <= v < 2^32 by the exact multiply-shift
+   (v * 0x80808081) >> 39 (checked for every uint32), so the per-vertex
+   channel scaling costs no 64-bit divide (a libgcc call on Cortex-M);
+   out-of-range varyings take the plain division. */
+static int64_t div255(int64_t v)
+{
+    if (v >= 0 && v <= (int64_t)UINT32_MAX)
+        return (int64_t)(((uint64_t)v * 0x80808081u) >> 39);
+    return v / 255;
+}
+
 static void to_channels(int fmt, const int32_t *v, int64_t *c)
 {
     int64_t r = v[0], g = v[1], b = v[2];   /* Q8.16 */
     if (fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE) {
-        c[0] = r * 31 / 255; c[1] = g * 63 / 255; c[2] = b * 31 / 255;
+        c[0] = div255(r * 31); c[1] = div255(g * 63); c[2] = div255(b * 31);
     } else if (fmt == FXR_FMT_L8) {
         c[0] = (r * 77 + g * 150 + b * 29) / 256; c[1] = c[2] = 0;
     } else {
