@@ -236,3 +236,119 @@ FXR_TEST(render_random_scenes_stay_in_bounds)
     }
     FXR_CHECK_EQ_INT("canary bytes overwritten around the band buffers", canary, 0);
 }
+
+/* Two-buffer band mode: bands alternate between the two colour buffers,
+   every buffer is waited for before the core draws into it, and the pixels
+   are those of single-buffer mode for every band height. */
+typedef struct {
+    band_sink crc;
+    const void *buf[2];
+    int wrong_buffer, waits, waits_on_sent, sent[2];
+} two_sink;
+
+static void two_on_band(void *user, int32_t y0, int32_t rows, const fxr_framebuffer *fb)
+{
+    two_sink *s = (two_sink *)user;
+    /* band n (0-based) must come from buffer n & 1 */
+    int n = s->sent[0] + s->sent[1];
+    if (fb->color != s->buf[n & 1]) s->wrong_buffer++;
+    s->sent[n & 1]++;
+    on_band(&s->crc, y0, rows, fb);
+}
+
+static void two_wait(void *user, const void *color)
+{
+    two_sink *s = (two_sink *)user;
+    s->waits++;
+    if (color != s->buf[0] && color != s->buf[1]) s->wrong_buffer++;
+}
+
+FXR_TEST(render_two_buffer_bands_match_single_buffer)
+{
+    static test_scene ts;
+    build_scene(&ts, 160, 120);
+    uint32_t sum = 3 * ts.sph.mesh.nverts + 4;
+    band_sink full;
+    FXR_CHECK_EQ_INT("full frame render", render_bands(&ts.scene, 120, sum, &full, NULL), FXR_OK);
+    const int heights[] = { 1, 5, 16, 40, 119, 120 };
+    for (size_t k = 0; k < sizeof heights / sizeof heights[0]; k++) {
+        int rows = heights[k];
+        uint16_t *c0 = malloc((size_t)160 * rows * 2), *c1 = malloc((size_t)160 * rows * 2);
+        uint16_t *depth = malloc((size_t)160 * rows * 2);
+        uint32_t sb = fxr_render_scratch_size(sum);
+        void *scratch = malloc(sb);
+        two_sink s;
+        memset(&s, 0, sizeof s);
+        s.buf[0] = c0; s.buf[1] = c1;
+        fxr_target t;
+        memset(&t, 0, sizeof t);
+        t.band.color = c0; t.band.depth = depth; t.band.width = 160; t.band.height = rows;
+        t.band.stride = 160 * 2; t.band.format = FXR_FMT_RGB565;
+        t.band_ready = two_on_band; t.user = &s; t.scratch = scratch; t.scratch_bytes = sb;
+        t.color2 = c1; t.buffer_wait = two_wait;
+        char name[80];
+        snprintf(name, sizeof name, "two buffers, band height %d", rows);
+        FXR_CHECK_EQ_INT(name, fxr_render(&ts.scene, &t, NULL), FXR_OK);
+        FXR_CHECK_EQ_INT(name, s.crc.crc, full.crc);
+        FXR_CHECK_EQ_INT(name, s.wrong_buffer, 0);
+        int bands = (120 + rows - 1) / rows;
+        FXR_CHECK_EQ_INT(name, s.waits, bands);
+        FXR_CHECK_EQ_INT(name, s.sent[0], (bands + 1) / 2);
+        FXR_CHECK_EQ_INT(name, s.sent[1], bands / 2);
+        free(c0); free(c1); free(depth); free(scratch);
+    }
+}
+
+/* Vertex colours (GL_COLOR_MATERIAL, GL_AMBIENT_AND_DIFFUSE): a mesh whose
+   every vertex colour is the material's ambient = diffuse colour renders
+   exactly as the material does, in every shading mode; a different colour
+   changes the picture; no colours, an unknown source, or the option compiled
+   out are errors. */
+FXR_TEST(render_vertex_colors)
+{
+    for (int c = 0; c < 256; c++) {
+        uint32_t want = (uint32_t)((c * 16384 * 2 + 255) / 510);
+        if ((((uint32_t)c * 16448u + 128u) >> 8) != want) {
+            FXR_CHECK_EQ_INT("c8 -> Q1.14 multiply-shift", (((uint32_t)c * 16448u + 128u) >> 8), want);
+            break;
+        }
+    }
+    static test_scene ts;
+    static uint8_t cols[3 * 33 * 17];
+    const uint8_t rgb[3] = { 153, 51, 204 };   /* 0.6, 0.2, 0.8: exact in Q1.14 rounding of both paths */
+    for (int shade = 0; shade < 3; shade++) {
+        band_sink a, b;
+        build_scene(&ts, 96, 64);
+        ts.scene.nobjects = 1;
+        ts.obj[0].shading = (uint8_t)shade;
+        for (int ch = 0; ch < 3; ch++) {
+            fxr_q14 q = (fxr_q14)(((uint32_t)rgb[ch] * 16448u + 128u) >> 8);
+            fxr_q14 *amb = ch == 0 ? &ts.mat[0].ambient.r : ch == 1 ? &ts.mat[0].ambient.g : &ts.mat[0].ambient.b;
+            fxr_q14 *dif = ch == 0 ? &ts.mat[0].diffuse.r : ch == 1 ? &ts.mat[0].diffuse.g : &ts.mat[0].diffuse.b;
+            *amb = *dif = q;
+        }
+        char name[80];
+        snprintf(name, sizeof name, "material colours, shading %d", shade);
+        FXR_CHECK_EQ_INT(name, render_bands(&ts.scene, 16, 2000, &a, NULL), FXR_OK);
+        for (uint32_t v = 0; v < ts.sph.mesh.nverts; v++) {
+            cols[3 * v] = rgb[0]; cols[3 * v + 1] = rgb[1]; cols[3 * v + 2] = rgb[2];
+        }
+        ts.sph.mesh.colors = cols;
+        ts.obj[0].colors = FXR_COLORS_VERTEX;
+        ts.mat[0].ambient.r = ts.mat[0].diffuse.r = 0;   /* must not be used any more */
+        snprintf(name, sizeof name, "vertex colours = material colours, shading %d", shade);
+        FXR_CHECK_EQ_INT(name, render_bands(&ts.scene, 16, 2000, &b, NULL), FXR_OK);
+        FXR_CHECK_EQ_INT(name, b.crc, a.crc);
+        for (uint32_t v = 0; v < ts.sph.mesh.nverts; v++)
+            cols[3 * v] = (uint8_t)(v * 7);
+        snprintf(name, sizeof name, "varying vertex colours change the picture, shading %d", shade);
+        FXR_CHECK_EQ_INT(name, render_bands(&ts.scene, 16, 2000, &b, NULL), FXR_OK);
+        FXR_CHECK(name, b.crc != a.crc);
+    }
+    band_sink b;
+    ts.sph.mesh.colors = NULL;
+    FXR_CHECK_EQ_INT("vertex colours without mesh colours", render_bands(&ts.scene, 16, 2000, &b, NULL), FXR_ERR_ARG);
+    ts.sph.mesh.colors = cols;
+    ts.obj[0].colors = 2;
+    FXR_CHECK_EQ_INT("unknown colour source", render_bands(&ts.scene, 16, 2000, &b, NULL), FXR_ERR_ARG);
+}

@@ -28,7 +28,27 @@ static inline int32_t c14_to_8(fxr_q14 c) { return (c * 255 + 8192) >> 14; }
 typedef struct {
     const fxr_lighting *L;
     const fxr_material *m;
+    int vcol;               /* varyings 6..8 carry the vertex colour (Q1.14) */
 } phong_ctx;
+
+#if FXR_ENABLE_VERTEX_COLORS
+/* 0..255 -> Q1.14, round(c * 16384 / 255) = (c * 16448 + 128) >> 8 for
+   every byte (checked exhaustively by host_tests/test_render.c; no divide) */
+static inline fxr_q14 c8_to_q14(uint8_t c) { return (fxr_q14)(((uint32_t)c * 16448u + 128u) >> 8); }
+
+/* GL_COLOR_MATERIAL with GL_AMBIENT_AND_DIFFUSE: the material with its
+   ambient and diffuse replaced by one colour (field by field: no struct
+   copy, which could become a memcpy call). */
+static void color_material(fxr_material *out, const fxr_material *m, fxr_q14 r, fxr_q14 g, fxr_q14 b)
+{
+    out->ambient.r = out->diffuse.r = r;
+    out->ambient.g = out->diffuse.g = g;
+    out->ambient.b = out->diffuse.b = b;
+    out->specular.r = m->specular.r; out->specular.g = m->specular.g; out->specular.b = m->specular.b;
+    out->shininess = m->shininess;
+    out->model = m->model;
+}
+#endif
 
 /* Per-pixel lighting: varyings are the eye-space normal (Q16.16, not unit
    after interpolation) and the eye-space position (Q16.16). */
@@ -42,6 +62,13 @@ static void phong_frag(const void *user, const int32_t *v, int32_t *r, int32_t *
     n.x = v[0]; n.y = v[1]; n.z = v[2];
     p.x = v[3]; p.y = v[4]; p.z = v[5];
     fxr_vec3_normalize_q14(&nu, &n);
+#if FXR_ENABLE_VERTEX_COLORS
+    if (pc->vcol) {
+        fxr_material mm;
+        color_material(&mm, pc->m, (fxr_q14)v[6], (fxr_q14)v[7], (fxr_q14)v[8]);
+        fxr_shade(pc->L, &mm, &p, &nu, &c);
+    } else
+#endif
     fxr_shade(pc->L, pc->m, &p, &nu, &c);
     *r = c14_to_8(c.r); *g = c14_to_8(c.g); *b = c14_to_8(c.b);
 }
@@ -94,13 +121,27 @@ static void process_vertex(vcache *c, uint32_t i, const fxr_scene *s, const fxr_
     if (gouraud || phong) {
         fxr_vec3q14 n;
         eye_normal(&n, x, &m->normals[i]);
+        const fxr_material *mat = o->material;
+#if FXR_ENABLE_VERTEX_COLORS
+        fxr_material mm;
+        if (o->colors == FXR_COLORS_VERTEX) {
+            const uint8_t *vc = &m->colors[3 * (size_t)i];
+            color_material(&mm, mat, c8_to_q14(vc[0]), c8_to_q14(vc[1]), c8_to_q14(vc[2]));
+            mat = &mm;
+        }
+#endif
         if (gouraud) {
             fxr_rgb14 col;
-            fxr_shade(s->lighting, o->material, &c->eye, &n, &col);
+            fxr_shade(s->lighting, mat, &c->eye, &n, &col);
             set_rgb_vary(c->vary, &col);
         } else {
             c->vary[0] = fxr_q16_from_q14(n.x); c->vary[1] = fxr_q16_from_q14(n.y); c->vary[2] = fxr_q16_from_q14(n.z);
             c->vary[3] = c->eye.x; c->vary[4] = c->eye.y; c->vary[5] = c->eye.z;
+#if FXR_ENABLE_VERTEX_COLORS
+            if (o->colors == FXR_COLORS_VERTEX) {
+                c->vary[6] = mat->diffuse.r; c->vary[7] = mat->diffuse.g; c->vary[8] = mat->diffuse.b;
+            }
+#endif
         }
     }
 }
@@ -237,7 +278,16 @@ static void flat_colour(int32_t *vary, const fxr_scene *s, const fxr_object *o, 
         fxr_vec3_normalize_q14(&n, &cr);
     }
     /* GL's flat shading takes the provoking (last) vertex's lit colour */
-    fxr_shade(s->lighting, o->material, &c2->eye, &n, &col);
+    const fxr_material *mat = o->material;
+#if FXR_ENABLE_VERTEX_COLORS
+    fxr_material mm;
+    if (o->colors == FXR_COLORS_VERTEX) {
+        const uint8_t *vc = &m->colors[3 * (size_t)c2->tag];
+        color_material(&mm, mat, c8_to_q14(vc[0]), c8_to_q14(vc[1]), c8_to_q14(vc[2]));
+        mat = &mm;
+    }
+#endif
+    fxr_shade(s->lighting, mat, &c2->eye, &n, &col);
     set_rgb_vary(vary, &col);
 }
 
@@ -380,6 +430,12 @@ static int check_scene(const fxr_scene *s, const fxr_target *t, uint32_t *max_ve
         /* smooth shading needs vertex normals: never fall back to flat */
         if (o->shading != FXR_SHADING_FLAT && !o->mesh->normals)
             return FXR_ERR_ARG;
+        if (o->colors > FXR_COLORS_VERTEX || (o->colors == FXR_COLORS_VERTEX && !o->mesh->colors))
+            return FXR_ERR_ARG;
+#if !FXR_ENABLE_VERTEX_COLORS
+        if (o->colors == FXR_COLORS_VERTEX)
+            return FXR_ERR_FORMAT;            /* built without vertex colours */
+#endif
 #if !FXR_ENABLE_LINES
         if (o->mode != FXR_MODE_FILL)
             return FXR_ERR_FORMAT;            /* built without lines/points */
@@ -429,9 +485,15 @@ int fxr_render(const fxr_scene *s, fxr_target *t, fxr_stats *stats)
     fb.color = t->band.color; fb.depth = t->band.depth; fb.width = t->band.width;
     fb.stride = t->band.stride; fb.format = t->band.format;
     int32_t rows = t->band.height;
-    for (int32_t y = 0; y < s->height; y += rows) {
+    unsigned nband = 0;
+    for (int32_t y = 0; y < s->height; y += rows, nband++) {
         fb.y0 = y;
         fb.height = s->height - y < rows ? s->height - y : rows;
+        /* two-buffer mode: odd bands go to color2 while the port sends the
+           previous band from the other buffer */
+        fb.color = (t->color2 && (nband & 1u)) ? t->color2 : t->band.color;
+        if (t->buffer_wait)
+            t->buffer_wait(t->user, fb.color);
         fxr_fb_clear(&fb, s->clear_rgb, 65535);
         uint32_t base = 0;
         for (uint32_t i = 0; i < s->nobjects; i++) {
@@ -460,8 +522,9 @@ int fxr_render(const fxr_scene *s, fxr_target *t, fxr_stats *stats)
             d.st.offset_factor = o->offset_factor;
             d.st.offset_units = o->offset_units;
             pc.L = s->lighting; pc.m = o->material;
+            pc.vcol = FXR_ENABLE_VERTEX_COLORS && o->colors == FXR_COLORS_VERTEX;
             int perpixel = FXR_ENABLE_PERPIXEL && o->shading == FXR_SHADING_PHONG;
-            d.nvary = perpixel ? 6 : 3;
+            d.nvary = perpixel ? (pc.vcol ? 9 : 6) : 3;
             d.st.nvary = d.nvary;
             d.st.frag = perpixel ? phong_frag : (fxr_frag_fn)0;
             d.st.frag_user = &pc;

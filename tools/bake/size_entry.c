@@ -19,5 +19,6 @@ void fxr_size_entry(void)
     t.band.stride = W * 2; t.band.y0 = 0; t.band.format = FXR_FMT_RGB565;
     t.band_ready = 0; t.user = 0;
     t.scratch = scratch; t.scratch_bytes = sizeof scratch;
+    t.color2 = 0; t.buffer_wait = 0;
     (void)fxr_render(&CAT(fxr_scene_, FXR_BAKE_NAME), &t, 0);
 }

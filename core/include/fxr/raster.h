@@ -101,7 +101,7 @@ void fxr_fb_clear(const fxr_framebuffer *fb, const uint8_t rgb[3], uint16_t dept
 #define FXR_MAX_FB_DIM ((int32_t)((2 * (int64_t)FXR_RASTER_COORD_MAX) / ((FXR_GUARD_BAND + 1) * (int64_t)FXR_SUBPIXEL_ONE)))
 
 /* Varyings interpolated across a triangle (window-linear). */
-#define FXR_MAX_VARYINGS 6
+#define FXR_MAX_VARYINGS 9
 
 /* A triangle vertex as the rasterizer takes it. */
 typedef struct {

@@ -28,6 +28,21 @@
 #ifndef FXR_ENABLE_PERPIXEL
 #define FXR_ENABLE_PERPIXEL 1
 #endif
+/** Per-vertex colours (GL_COLOR_MATERIAL with GL_AMBIENT_AND_DIFFUSE: the
+    vertex colour replaces the material's ambient and diffuse colours) for
+    objects with colors == FXR_COLORS_VERTEX: 1 (default) or 0 (such an
+    object makes fxr_render return FXR_ERR_FORMAT). */
+#ifndef FXR_ENABLE_VERTEX_COLORS
+#define FXR_ENABLE_VERTEX_COLORS 1
+#endif
+
+/* Largest |eye-space coordinate| (units, not raw) of any vertex the core
+   renders within the error bounds of docs/: eye-space positions are Q16.16
+   and the light equation needs P_l - p in Q16.16 (shade.h).  Hosted loaders
+   refuse scenes beyond it (with the line of the object) rather than render
+   a saturated picture. */
+#define FXR_EYE_COORD_MAX 16384
+
 #if !FXR_ENABLE_FLAT && !FXR_ENABLE_GOURAUD && !FXR_ENABLE_PERPIXEL
 #error "enable at least one of FXR_ENABLE_FLAT, FXR_ENABLE_GOURAUD, FXR_ENABLE_PERPIXEL"
 #endif
@@ -43,11 +58,15 @@ typedef struct {
                                        line mode draws only those edges, point mode only
                                        the corners whose bit is set; NULL = all */
     uint32_t nverts, ntris;
+    const uint8_t *colors;          /* per-vertex R, G, B bytes (3 per vertex, 0..255), or NULL;
+                                       used by objects with colors == FXR_COLORS_VERTEX */
 } fxr_mesh;
 
 enum { FXR_SHADING_FLAT = 0, FXR_SHADING_GOURAUD = 1, FXR_SHADING_PHONG = 2 };
 enum { FXR_MODE_FILL = 0, FXR_MODE_LINE = 1, FXR_MODE_POINT = 2 };
 enum { FXR_CULL_OFF = 0, FXR_CULL_BACK = 1, FXR_CULL_FRONT = 2 };
+/* Where an object's ambient and diffuse colours come from. */
+enum { FXR_COLORS_MATERIAL = 0, FXR_COLORS_VERTEX = 1 };
 
 typedef struct {
     const fxr_mesh *mesh;
@@ -56,6 +75,8 @@ typedef struct {
     uint8_t shading;                /* FXR_SHADING_* */
     uint8_t mode;                   /* FXR_MODE_* (glPolygonMode) */
     fxr_q16 offset_factor, offset_units;  /* glPolygonOffset; 0,0 = off */
+    uint8_t colors;                 /* FXR_COLORS_MATERIAL (0) or FXR_COLORS_VERTEX (mesh->colors,
+                                       GL_COLOR_MATERIAL + GL_AMBIENT_AND_DIFFUSE) */
 } fxr_object;
 
 typedef struct {
@@ -79,16 +100,33 @@ typedef struct {
     uint32_t pixels_drawn;     /* fragments that passed the depth test and were written */
 } fxr_stats;
 
-/* Called after each band: rows [y0, y0 + rows) are final in the buffers. */
+/* Called after each band: rows [y0, y0 + rows) are final in band->color.
+   The port may start an asynchronous transfer of band->color (DMA) and
+   return at once: the core does not draw into that colour buffer again
+   before buffer_wait (below) has returned for it. */
 typedef void (*fxr_band_fn)(void *user, int32_t y0, int32_t rows,
                             const fxr_framebuffer *band);
+/* Called before the core draws into a colour buffer (every band, the first
+   of a frame included): returns once the port no longer reads `color` (e.g.
+   it spins on, or sleeps until, a flag its DMA-complete interrupt sets).
+   The core knows nothing of interrupts or threads; it only calls this. */
+typedef void (*fxr_buffer_wait_fn)(void *user, const void *color);
 
+/* Two-buffer band mode: with color2 set, bands alternate between
+   band.color (even bands) and color2 (odd bands), so the port can send band
+   n while the core renders band n + 1.  color2 has band.color's geometry
+   (stride, height); the depth buffer is shared (the display never reads
+   it).  The pixels of every band are those of single-buffer mode.  When
+   fxr_render returns, the last band(s) may still be in flight: the port
+   waits for them itself before it touches the buffers. */
 typedef struct {
     fxr_framebuffer band;      /* colour + depth buffers, band.height rows tall */
     fxr_band_fn band_ready;    /* may be NULL */
     void *user;
     void *scratch;             /* vertex scratch, fxr_render_scratch_size() bytes */
     uint32_t scratch_bytes;
+    void *color2;              /* second colour buffer (two-buffer mode), or NULL */
+    fxr_buffer_wait_fn buffer_wait; /* may be NULL (buffers are free as soon as band_ready returns) */
 } fxr_target;
 
 /* Bytes of vertex scratch that hold max_verts processed vertices.  Any
@@ -101,7 +139,10 @@ uint32_t fxr_render_scratch_size(uint32_t max_verts);
 
 /* Renders the scene.  Returns 0, or a negative FXR_ERR_* when the target is
    unusable (no buffers, band not as wide as the frame, scratch_bytes without
-   scratch) or the scene needs a feature compiled out (FXR_ERR_FORMAT). */
+   scratch) or the scene needs a feature compiled out (FXR_ERR_FORMAT).
+   Fields of fxr_target and fxr_object added later are zero in a
+   zero-initialised struct; set every field (or memset the struct) before
+   the call. */
 int fxr_render(const fxr_scene *s, fxr_target *t, fxr_stats *stats);
 
 enum { FXR_OK = 0, FXR_ERR_ARG = -1, FXR_ERR_SCRATCH = -2, FXR_ERR_FORMAT = -3 };

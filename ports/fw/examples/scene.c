@@ -69,6 +69,8 @@ static int sc_render(fxr_band_sink *sink)
     t.user = sink->user;
     t.scratch = sink->scratch;
     t.scratch_bytes = sink->scratch_bytes;
+    t.color2 = 0;
+    t.buffer_wait = 0;
 
     fxr_stats st;
     int rc = fxr_render(&sc_scene, &t, &st);
