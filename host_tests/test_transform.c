@@ -419,14 +419,15 @@ FXR_TEST(transform_clip_coords)
         FXR_CHECK_LE("clip w", fabs(d(c.w) - rc[3]), allowed);
         double rel = (ex / LSB - 0.5) / (0.5 * (fabs(de[0]) + fabs(de[1]) + fabs(de[2]) + 1));
         if (rel > wxy) wxy = rel;
-        /* z: the exact rational depth row with one rounding */
-        double ez = fabs(d(c.z) - rc[2]) / LSB;
+        /* z: the Q32.32 depth row (coefficients rounded once: 2^-33 each)
+           with one rounding: 0.5 LSB + (|z_e| + 1) 2^-17 LSB */
+        double ez = fabs(d(c.z) - rc[2]) / LSB - (fabs(de[2]) + 1) / 131072.0;
         if (ortho) { if (ez > wzo) wzo = ez; }
         else if (ez > wz) wz = ez;
     }
     FXR_MEASURE_LE("clip", "clip x/y/w: (error - 0.5) / (0.5 |e|_1 + 0.5)", "Q16.16", "eye points in the volume", wxy, 1.0 + EPS, "ratio");
-    FXR_MEASURE_LE("clip", "clip z (perspective) vs exact GL depth row", "Q16.16", "n 0.05..50, f/n 2..1e4", wz, 0.5 + 1e-6, "LSB");
-    FXR_MEASURE_LE("clip", "clip z (ortho) vs exact GL depth row", "Q16.16", "same", wzo, 0.5 + 1e-6, "LSB");
+    FXR_MEASURE_LE("clip", "clip z (perspective) vs exact GL depth row, less the Q32.32 coefficient term (|z_e| + 1) 2^-17", "Q16.16", "n 0.05..50, f/n 2..1e4", wz, 0.5 + 1e-6, "LSB");
+    FXR_MEASURE_LE("clip", "clip z (ortho) vs exact GL depth row, less the same term", "Q16.16", "same", wzo, 0.5 + 1e-6, "LSB");
 }
 
 /* ---- perspective divide + viewport + depth ---- */
@@ -477,7 +478,8 @@ FXR_TEST(transform_project_window)
 /* The bound on continuous depth error (depth LSB) of an eye-space point at
    distance w: clip z is rounded once (2^-17), divided by w, scaled by
    65535/2, then z14 is rounded (2^-15 depth LSB). */
-static double eye_depth_bound(double w) { return 65535.0 / 2 * (LSB / 2) / w + 1.0 / 32768 + 1e-7; }
+/* clip z error 0.5 LSB + (|z_e| + 1) 2^-17 LSB (the Q32.32 depth row), |z_e| = w */
+static double eye_depth_bound(double w) { return 65535.0 / 2 * (LSB / 2 + LSB * (w + 1) / 131072.0) / w + 1.0 / 32768 + 1e-7; }
 
 /* Bound on window x/y error (pixels) of an eye-space point: clip x/y error
    (see transform_clip_coords) over w, times W/2, plus the final rounding. */

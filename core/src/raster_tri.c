@@ -20,6 +20,7 @@
  * band rendering is byte-identical to full-frame rendering.
  */
 #include "fxr/raster.h"
+#include "raster_internal.h"
 #include "fb_pack.h"
 
 #define S FXR_SUBPIXEL_BITS
@@ -31,46 +32,11 @@ int64_t fxr_tri_area2(const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c
     return -(((int64_t)b->x - a->x) * ((int64_t)c->y - a->y) - ((int64_t)c->x - a->x) * ((int64_t)b->y - a->y));
 }
 
-/* floor(n / d) for d > 0 */
-static int64_t floordiv(int64_t n, int64_t d)
-{
-    int64_t q = n / d;
-    return (n % d != 0 && n < 0) ? q - 1 : q;
-}
+static int64_t floordiv(int64_t n, int64_t d) { return fxr_floordiv64(n, d); }
 
-typedef struct {
-    int32_t i;      /* ceil((x_edge - HALF) / 2^S) on the current row */
-    int32_t e;      /* remainder, in (0, D] */
-    int32_t D;      /* dy * 2^S */
-    int32_t sq, sr; /* per-row step: quotient and remainder */
-} edge_walk;
-
-/* Edge from (xt, yt) to (xb, yb), yb > yt, positioned on row j. */
-static void edge_init(edge_walk *w, int32_t xt, int32_t yt, int32_t xb, int32_t yb, int32_t j)
-{
-    int64_t dy = (int64_t)yb - yt, dx = (int64_t)xb - xt;
-    int64_t D = dy * (1 << S);
-    int64_t yc = (int64_t)j * (1 << S) + HALF;
-    int64_t N = ((int64_t)xt - HALF) * dy + (yc - yt) * dx;
-    int64_t i = floordiv(N + D - 1, D);          /* ceil(N / D) */
-    int64_t step = dx * (1 << S);
-    int64_t sq = floordiv(step, D);
-    w->i = (int32_t)i;
-    w->e = (int32_t)(N - (i - 1) * D);
-    w->D = (int32_t)D;
-    w->sq = (int32_t)sq;
-    w->sr = (int32_t)(step - sq * D);
-}
-
-static inline void edge_step(edge_walk *w)
-{
-    w->e += w->sr;
-    w->i += w->sq;
-    if (w->e > w->D) {
-        w->e -= w->D;
-        w->i++;
-    }
-}
+typedef fxr_edge edge_walk;
+#define edge_init fxr_edge_init64
+#define edge_step(w) ((void)fxr_edge_step(w))
 
 /* Plane gradient of attribute values (a0, a1, a2), per pixel, rounded.
    64-bit: a sliver thinner than a subpixel can have a depth slope beyond
@@ -129,10 +95,19 @@ static inline int64_t plane_at(const plane *p, const fxr_rvert *v0, int32_t i, i
     return p->base + ((dx * p->gx + dy * p->gy) >> S);
 }
 
+static int in_range(const fxr_rvert *v)
+{
+    return v->x >= -FXR_RASTER_COORD_MAX && v->x <= FXR_RASTER_COORD_MAX &&
+           v->y >= -FXR_RASTER_COORD_MAX && v->y <= FXR_RASTER_COORD_MAX;
+}
+
 int64_t fxr_polygon_offset_z14(const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c,
                                fxr_q16 factor, fxr_q16 units)
 {
-    int64_t area = -fxr_tri_area2(a, b, c);
+    /* the slope of a triangle the rasterizer rejects (a vertex beyond
+       FXR_RASTER_COORD_MAX) is not needed: 0, and no product can overflow */
+    int ok = in_range(a) && in_range(b) && in_range(c);
+    int64_t area = ok ? -fxr_tri_area2(a, b, c) : 0;
     int64_t m = 0;
     if (area != 0) {
         plane p;
@@ -151,48 +126,12 @@ int64_t fxr_polygon_offset_z14(const fxr_rvert *a, const fxr_rvert *b, const fxr
     return o;
 }
 
-static int in_range(const fxr_rvert *v)
-{
-    return v->x >= -FXR_RASTER_COORD_MAX && v->x <= FXR_RASTER_COORD_MAX &&
-           v->y >= -FXR_RASTER_COORD_MAX && v->y <= FXR_RASTER_COORD_MAX;
-}
-
 static inline int depth_pass(int func, uint32_t z, uint32_t d)
 {
     return func == FXR_DEPTH_LEQUAL ? z <= d : z < d;
 }
 
-/* Gouraud colours travel through the planes in the framebuffer's own
-   channel scale, Q.16 with the rounding half pre-added, so a span stores a
-   pixel with shifts and masks only:
-     RGB565(_BE)  r, b in 0..31, g in 0..63  (one rounding: round(c 31/255))
-     L8           luma (Rec. 601 weights 77/150/29 of 256) in channel 0
-     RGB888/XRGB  8-bit channels
-   chan_to_rgb8 maps a stored channel value back to 8 bits for the generic
-   path; fxr_pack_px of that gives the same pixel. */
-/* v / 255 truncated: for 0 <= v < 2^32 by the exact multiply-shift
-   (v * 0x80808081) >> 39 (checked for every uint32), so the per-vertex
-   channel scaling costs no 64-bit divide (a libgcc call on Cortex-M);
-   out-of-range varyings take the plain division. */
-static int64_t div255(int64_t v)
-{
-    if (v >= 0 && v <= (int64_t)UINT32_MAX)
-        return (int64_t)(((uint64_t)v * 0x80808081u) >> 39);
-    return v / 255;
-}
-
-static void to_channels(int fmt, const int32_t *v, int64_t *c)
-{
-    int64_t r = v[0], g = v[1], b = v[2];   /* Q8.16 */
-    if (fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE) {
-        c[0] = div255(r * 31); c[1] = div255(g * 63); c[2] = div255(b * 31);
-    } else if (fmt == FXR_FMT_L8) {
-        c[0] = (r * 77 + g * 150 + b * 29) / 256; c[1] = c[2] = 0;
-    } else {
-        c[0] = r; c[1] = g; c[2] = b;
-    }
-}
-
+/* Colour channel scale: raster_internal.h (fxr_to_channels). */
 static void chan_to_rgb8(int fmt, uint32_t r, uint32_t g, uint32_t b, int32_t *o)
 {
     r >>= 16; g >>= 16; b >>= 16;
@@ -419,9 +358,11 @@ static void persp_setup(persp *P, const fxr_rvert *v0, const fxr_rvert *v1, cons
 }
 #endif
 
-uint32_t fxr_raster_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h,
-                             const fxr_raster_state *st,
-                             const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c)
+/* The general path: 64-bit plane equations evaluated at every span start,
+   perspective-correct varyings, per-pixel callbacks, depth clamping. */
+uint32_t fxr_general_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h,
+                              const fxr_raster_state *st, const fxr_rvert *a, const fxr_rvert *b,
+                              const fxr_rvert *c, int channels)
 {
     /* sort by y (top first); ties keep input order, which does not matter:
        coverage depends only on the edges */
@@ -461,33 +402,37 @@ uint32_t fxr_raster_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t
         for (int k = 0; k < nv; k++) {
             a0[k] = v0->v[k]; a1[k] = v1->v[k]; a2[k] = v2->v[k];
         }
+    } else if (channels) {
+        nv = 3;
+        for (int k = 0; k < 3; k++) {
+            a0[k] = v0->v[k]; a1[k] = v1->v[k]; a2[k] = v2->v[k];
+        }
     } else {
         nv = 3;
-        to_channels(fb->format, v0->v, a0);
-        to_channels(fb->format, v1->v, a1);
-        to_channels(fb->format, v2->v, a2);
+        fxr_to_channels(fb->format, v0->v, a0);
+        fxr_to_channels(fb->format, v1->v, a1);
+        fxr_to_channels(fb->format, v2->v, a2);
         for (int k = 0; k < 3; k++) {
             a0[k] += 32768; a1[k] += 32768; a2[k] += 32768;
         }
     }
 #if FXR_PERSPECTIVE
-    /* equal w (orthographic, or a face parallel to the screen): window-
-       linear is exact, keep the affine path */
-    int32_t wlo = v0->w, whi = v0->w;
-    if (v1->w < wlo) wlo = v1->w;
-    if (v1->w > whi) whi = v1->w;
-    if (v2->w < wlo) wlo = v2->w;
-    if (v2->w > whi) whi = v2->w;
-    /* a triangle whose w varies by less than w_min / 2^FXR_PERSPECTIVE_AFFINE_SHIFT
-       is interpolated affinely: the error is below 2^-(shift+2) of a varying's
-       change across it (0: always correct) */
-    int use_persp = FXR_PERSPECTIVE_AFFINE_SHIFT == 0 ? wlo != whi
-                  : ((int64_t)whi - wlo) << FXR_PERSPECTIVE_AFFINE_SHIFT >= (int64_t)wlo;
-    /* constant varyings (flat shading) need no correction */
-    int varying = 0;
-    for (int k = 0; k < nv; k++)
-        varying |= a0[k] != a1[k] || a0[k] != a2[k];
-    use_persp = use_persp && varying;
+    /* perspective correction where it changes a pixel (raster_internal.h):
+       colours by their error bound, other varyings when w varies by 1/64 */
+    int use_persp;
+    if (st->frag) {
+        int varying = 0;
+        for (int k = 0; k < nv; k++)
+            varying |= a0[k] != a1[k] || a0[k] != a2[k];
+        use_persp = varying && fxr_persp_vary(v0->w, v1->w, v2->w);
+    } else {
+        int64_t range = 0;
+        for (int k = 0; k < nv; k++) {
+            int64_t rg = fxr_range3(a0[k], a1[k], a2[k]);
+            if (rg > range) range = rg;
+        }
+        use_persp = fxr_persp_colour(v0->w, v1->w, v2->w, range);
+    }
     persp P;
     if (use_persp)
         persp_setup(&P, v0, v1, v2, area, lim, a0, a1, a2, nv);
@@ -553,4 +498,61 @@ uint32_t fxr_raster_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t
         edge_step(&shorte);
     }
     return drawn;
+}
+
+/* rvert -> fast-path vertex: colours from Q8.16 (channels 0) or already in
+   the channel scale with the half (1), into the span format; false when a
+   value is out of the fast path's range */
+static int vrec_from(fxr_vrec *f, const fxr_rvert *v, int fmt, int channels)
+{
+    int64_t ch[3];
+    if (v->z14 < 0 || v->z14 > FXR_Z14_FAR)
+        return 0;
+    if (channels) {
+        ch[0] = v->v[0]; ch[1] = v->v[1]; ch[2] = v->v[2];
+    } else {
+        fxr_to_channels(fmt, v->v, ch);
+        for (int k = 0; k < 3; k++)
+            ch[k] += 32768;
+    }
+    f->x = v->x; f->y = v->y; f->w = v->w;
+    f->zf = (uint32_t)((v->z14 + 32) >> 6) << 8;
+    for (int k = 0; k < 3; k++) {
+        int64_t q = ch[k] >> fxr_span_shift(fmt, k);
+        if (q < 0 || q > 0xFFFF)
+            return 0;
+        f->c[k] = (uint16_t)q;
+    }
+    return 1;
+}
+
+uint32_t fxr_tri_draw(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_raster_state *st,
+                      const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, int channels)
+{
+    /* Gouraud colours (no per-pixel callback) with a written or absent
+       depth buffer take the fast path when the triangle allows it */
+    if (!st->frag && st->nvary == 3 && !FXR_DITHER && (st->depth_write || !st->depth_test)) {
+        fxr_vrec fa, fbv, fc;
+        if (vrec_from(&fa, a, fb->format, channels) && vrec_from(&fbv, b, fb->format, channels) &&
+            vrec_from(&fc, c, fb->format, channels)) {
+            fxr_fast_state fs;
+            fs.depth_test = st->depth_test;
+            fs.depth_func = st->depth_func;
+            fs.colour = FXR_FAST_GOURAUD;
+            fs.flat[0] = fs.flat[1] = fs.flat[2] = 0;
+            int64_t zo = st->offset_on ? fxr_polygon_offset_z14(a, b, c, st->offset_factor, st->offset_units) : 0;
+            fs.zoff = (int32_t)zo;
+            int32_t n = fxr_fast_triangle(fb, frame_w, frame_h, &fs, &fa, &fbv, &fc);
+            if (n >= 0)
+                return (uint32_t)n;
+        }
+    }
+    return fxr_general_triangle(fb, frame_w, frame_h, st, a, b, c, channels);
+}
+
+uint32_t fxr_raster_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h,
+                             const fxr_raster_state *st,
+                             const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c)
+{
+    return fxr_tri_draw(fb, frame_w, frame_h, st, a, b, c, 0);
 }

@@ -1,185 +1,136 @@
-/* Scene rendering: vertex processing (transform, light, outcodes), triangle
- * set-up (trivial reject, cull, clip, project) and rasterization, band by
- * band.  See fxr/render.h.
+/* Scene rendering: the frame and band loop around the vertex stage
+ * (vertex.c) and the rasterizers (raster_fast.c, raster_tri.c).
+ *
+ * Memory modes, chosen from the scratch the caller gives (fxr/render.h):
+ *   binned   every object's vertex records + object set-ups + one link per
+ *            triangle: vertices are transformed once per frame, each
+ *            triangle is rejected, culled and lit once per frame and linked
+ *            into the band where it starts; a band draws only its own list
+ *            (plus the triangles carried over from the band above), in
+ *            submission order.
+ *   frame    the same without the links: every band walks every triangle
+ *            of the objects that reach it, rejecting by y before any set-up.
+ *   object   room for the largest object's records: per band, per object.
+ *   cache    less: a direct-mapped vertex cache (any size, even none).
+ * The pixels are the same in every mode and for every band height: a
+ * triangle's set-up and coverage depend only on its vertices.
  */
 #include "fxr/render.h"
 #include "fxr/clip.h"
+#include "vertex.h"
+#include "raster_internal.h"
 
-/* One processed vertex in the caller's scratch. */
-typedef struct {
-    fxr_vec4 clip;          /* Q16.16 clip coordinates */
-    fxr_vec3 eye;           /* Q16.16 eye-space position */
-    fxr_window win;         /* valid when guard == 0 */
-    uint8_t exact;          /* outcode against the view volume */
-    uint8_t guard;          /* outcode against the guard band: 0 = projectable */
-    int32_t vary[FXR_MAX_VARYINGS];
-    uint32_t tag;           /* vertex index held (direct-mapped cache mode) */
-} vcache;
+#if FXR_CLIP_MAX_ATTR < FXR_MAX_VARYINGS
+#error "FXR_CLIP_MAX_ATTR must be >= FXR_MAX_VARYINGS (render.c carries up to that many attributes through clipping)"
+#endif
 
 uint32_t fxr_render_scratch_size(uint32_t max_verts)
 {
-    return max_verts * (uint32_t)sizeof(vcache);
+    return max_verts * (uint32_t)sizeof(vrec_pp) + 8u;
 }
+
+/* ---- scratch layout ------------------------------------------------- */
+
+#define ALIGN8(n) (((n) + 7u) & ~(uint32_t)7u)
+
+static uint32_t obj_rec_bytes(const fxr_object *o)
+{
+    return o->shading == FXR_SHADING_PHONG ? (uint32_t)sizeof(vrec_pp) : (uint32_t)sizeof(vrec);
+}
+
+typedef struct {
+    uint32_t recs, preps, tables, links;   /* byte counts of each part */
+} layout;
+
+static void scene_layout(layout *L, const fxr_scene *s, int32_t rows)
+{
+    uint32_t recs = 0, ntris = 0;
+    for (uint32_t i = 0; i < s->nobjects; i++) {
+        recs += ALIGN8(s->objects[i].mesh->nverts * obj_rec_bytes(&s->objects[i]));
+        ntris += s->objects[i].mesh->ntris;
+    }
+    uint32_t nb = rows > 0 ? (uint32_t)((s->height + rows - 1) / rows) : 1u;
+    L->recs = recs;
+    L->preps = ALIGN8(s->nobjects * (uint32_t)sizeof(vtx_prep));
+    /* per object: record offset and first triangle id (+1 sentinel) */
+    L->tables = ALIGN8((2u * s->nobjects + 1u) * 4u);
+    /* per triangle: next link; per band: head and tail */
+    L->links = ALIGN8(ntris * 4u + 2u * nb * 4u);
+}
+
+uint32_t fxr_render_scratch_bytes(const fxr_scene *s, int32_t band_rows)
+{
+    if (!s || !s->objects)
+        return 0;
+    layout L;
+    scene_layout(&L, s, band_rows);
+    return L.recs + L.preps + L.tables + L.links + 8u;
+}
+
+/* ---- colours -------------------------------------------------------- */
 
 /* Q1.14 colour -> Q8.16 (0..255 << 16): c * 255 / 16384 * 65536 = c * 1020 */
 static inline int32_t c14_to_816(fxr_q14 c) { return c * 1020; }
-static inline int32_t c14_to_8(fxr_q14 c) { return (c * 255 + 8192) >> 14; }
+
+/* ---- per-pixel lighting callback ----------------------------------- */
 
 typedef struct {
-    const fxr_lighting *L;
-    const fxr_material *m;
+    const fxr_shade_prep *sp;
     int vcol;               /* varyings 6..8 carry the vertex colour (Q1.14) */
 } phong_ctx;
 
-#if FXR_ENABLE_VERTEX_COLORS
-/* 0..255 -> Q1.14, round(c * 16384 / 255) = (c * 16448 + 128) >> 8 for
-   every byte (checked exhaustively by host_tests/test_render.c; no divide) */
-static inline fxr_q14 c8_to_q14(uint8_t c) { return (fxr_q14)(((uint32_t)c * 16448u + 128u) >> 8); }
-
-/* GL_COLOR_MATERIAL with GL_AMBIENT_AND_DIFFUSE: the material with its
-   ambient and diffuse replaced by one colour (field by field: no struct
-   copy, which could become a memcpy call). */
-static void color_material(fxr_material *out, const fxr_material *m, fxr_q14 r, fxr_q14 g, fxr_q14 b)
-{
-    out->ambient.r = out->diffuse.r = r;
-    out->ambient.g = out->diffuse.g = g;
-    out->ambient.b = out->diffuse.b = b;
-    out->specular.r = m->specular.r; out->specular.g = m->specular.g; out->specular.b = m->specular.b;
-    out->shininess = m->shininess;
-    out->model = m->model;
-}
-#endif
-
-/* Per-pixel lighting: varyings are the eye-space normal (Q16.16, not unit
-   after interpolation) and the eye-space position (Q16.16). */
 #if FXR_ENABLE_PERPIXEL
+/* Varyings: the eye-space normal (Q16.16, not unit after interpolation),
+   the eye-space position (Q16.16), optionally the vertex colour. */
 static void phong_frag(const void *user, const int32_t *v, int32_t *r, int32_t *g, int32_t *b)
 {
     const phong_ctx *pc = (const phong_ctx *)user;
     fxr_vec3 n, p;
     fxr_vec3q14 nu;
-    fxr_rgb14 c;
+    fxr_rgb14 c, kad;
     n.x = v[0]; n.y = v[1]; n.z = v[2];
     p.x = v[3]; p.y = v[4]; p.z = v[5];
     fxr_vec3_normalize_q14(&nu, &n);
-#if FXR_ENABLE_VERTEX_COLORS
-    if (pc->vcol) {
-        fxr_material mm;
-        color_material(&mm, pc->m, (fxr_q14)v[6], (fxr_q14)v[7], (fxr_q14)v[8]);
-        fxr_shade(pc->L, &mm, &p, &nu, &c);
-    } else
-#endif
-    fxr_shade(pc->L, pc->m, &p, &nu, &c);
-    *r = c14_to_8(c.r); *g = c14_to_8(c.g); *b = c14_to_8(c.b);
+    const fxr_rgb14 *kp = NULL;
+    if (FXR_ENABLE_VERTEX_COLORS && pc->vcol) {
+        kad.r = v[6]; kad.g = v[7]; kad.b = v[8];
+        kp = &kad;
+    }
+    fxr_shade_eval(pc->sp, &p, &nu, kp, &c);
+    *r = (c.r * 255 + 8192) >> 14; *g = (c.g * 255 + 8192) >> 14; *b = (c.b * 255 + 8192) >> 14;
 }
 #else
 #define phong_frag ((fxr_frag_fn)0)
 #endif
 
-static void set_rgb_vary(int32_t *vary, const fxr_rgb14 *c)
-{
-    vary[0] = c14_to_816(c->r);
-    vary[1] = c14_to_816(c->g);
-    vary[2] = c14_to_816(c->b);
-}
+/* ---- vertex sources ------------------------------------------------- */
 
+/* Where an object's processed vertices come from in one band: `full`
+   records of every vertex (slot = index), or a direct-mapped cache of
+   mask + 1 slots (a power of two) filled on demand. */
 typedef struct {
-    fxr_mat4 mv;
-    fxr_mat3 nm;
-} obj_xform;
-
-static void object_xform(obj_xform *x, const fxr_scene *s, const fxr_object *o)
-{
-    fxr_mat4_mul(&x->mv, &s->view, &o->model);
-    fxr_mat3_normal_from_mat4(&x->nm, &x->mv);
-}
-
-static void eye_normal(fxr_vec3q14 *out, const obj_xform *x, const fxr_vec3q14 *n)
-{
-    fxr_vec3 a, b;
-    a.x = fxr_q16_from_q14(n->x); a.y = fxr_q16_from_q14(n->y); a.z = fxr_q16_from_q14(n->z);
-    fxr_mat3_mul_vec3(&b, &x->nm, &a);
-    fxr_vec3_normalize_q14(out, &b);
-}
-
-/* Transform, outcode, project and light vertex i of the object into c. */
-static void process_vertex(vcache *c, uint32_t i, const fxr_scene *s, const fxr_object *o, const obj_xform *x,
-                           const fxr_viewport *vp)
-{
-    const fxr_mesh *m = o->mesh;
-    int gouraud = FXR_ENABLE_GOURAUD && o->shading == FXR_SHADING_GOURAUD;
-    int phong = FXR_ENABLE_PERPIXEL && o->shading == FXR_SHADING_PHONG;
-    fxr_vec4 e;
-    c->tag = i;
-    fxr_mat4_mul_point(&e, &x->mv, &m->positions[i]);
-    c->eye.x = e.x; c->eye.y = e.y; c->eye.z = e.z;
-    fxr_projection_apply(&c->clip, &s->proj, &c->eye);
-    c->exact = (uint8_t)fxr_clip_outcode(&c->clip);
-    c->guard = (uint8_t)fxr_clip_outcode_guard(&c->clip);
-    if (c->guard == 0 && !fxr_project(&c->win, &c->clip, vp))
-        c->guard = FXR_CLIP_NEAR;          /* cannot happen by the outcode; stay safe */
-    if (gouraud || phong) {
-        fxr_vec3q14 n;
-        eye_normal(&n, x, &m->normals[i]);
-        const fxr_material *mat = o->material;
-#if FXR_ENABLE_VERTEX_COLORS
-        fxr_material mm;
-        if (o->colors == FXR_COLORS_VERTEX) {
-            const uint8_t *vc = &m->colors[3 * (size_t)i];
-            color_material(&mm, mat, c8_to_q14(vc[0]), c8_to_q14(vc[1]), c8_to_q14(vc[2]));
-            mat = &mm;
-        }
-#endif
-        if (gouraud) {
-            fxr_rgb14 col;
-            fxr_shade(s->lighting, mat, &c->eye, &n, &col);
-            set_rgb_vary(c->vary, &col);
-        } else {
-            c->vary[0] = fxr_q16_from_q14(n.x); c->vary[1] = fxr_q16_from_q14(n.y); c->vary[2] = fxr_q16_from_q14(n.z);
-            c->vary[3] = c->eye.x; c->vary[4] = c->eye.y; c->vary[5] = c->eye.z;
-#if FXR_ENABLE_VERTEX_COLORS
-            if (o->colors == FXR_COLORS_VERTEX) {
-                c->vary[6] = mat->diffuse.r; c->vary[7] = mat->diffuse.g; c->vary[8] = mat->diffuse.b;
-            }
-#endif
-        }
-    }
-}
-
-static void process_vertices(vcache *vc, const fxr_scene *s, const fxr_object *o, const obj_xform *x,
-                             const fxr_viewport *vp)
-{
-    for (uint32_t i = 0; i < o->mesh->nverts; i++)
-        process_vertex(&vc[i], i, s, o, x, vp);
-}
-
-/* Where an object's processed vertices come from.  full: vc holds every
-   vertex (index = slot).  Otherwise vc is a direct-mapped cache of `mask +
-   1` slots (a power of two, possibly 1) filled on demand: any scratch size
-   works, a larger one repeats less vertex work. */
-typedef struct {
-    vcache *vc;
-    uint32_t mask;
+    uint8_t *base;
+    uint32_t stride, mask;
     int full;
-    const fxr_scene *s;
-    const fxr_object *o;
-    const obj_xform *x;
-    const fxr_viewport *vp;
-    vcache tmp[2];          /* for triangle vertices whose slots collide */
-    vcache own[4];          /* the cache when the caller's scratch is smaller */
+    const vtx_prep *P;
+    vrec_pp tmp[2];         /* triangle vertices whose slots collide */
+    vrec_pp own[4];         /* the cache when the caller's scratch is smaller */
 } vsource;
 
-/* Sets up the vertex source of object o for one band (or the frame). */
-static void vsource_init(vsource *src, vcache *scratch, uint32_t entries, int full,
-                         const fxr_scene *s, const fxr_object *o, const obj_xform *x, const fxr_viewport *vp)
+static inline vrec *rec_at(const vsource *src, uint32_t slot)
 {
-    src->s = s; src->o = o; src->x = x; src->vp = vp;
-    src->full = full;
-    src->vc = scratch;
-    if (full)
-        return;
+    return (vrec *)(void *)(src->base + (size_t)slot * src->stride);
+}
+
+static void vsource_cache(vsource *src, uint8_t *mem, uint32_t bytes, const vtx_prep *P)
+{
+    src->P = P;
+    src->full = 0;
+    src->stride = P->rec_bytes;
+    uint32_t entries = bytes / src->stride;
+    src->base = mem;
     if (entries < 4) {
-        src->vc = src->own;
+        src->base = (uint8_t *)(void *)src->own;
         entries = 4;
     }
     uint32_t cap = 1;
@@ -187,65 +138,66 @@ static void vsource_init(vsource *src, vcache *scratch, uint32_t entries, int fu
         cap *= 2;
     src->mask = cap - 1;
     for (uint32_t k = 0; k < cap; k++)
-        src->vc[k].tag = 0xFFFFFFFFu;       /* no vertex index reaches this */
+        rec_at(src, k)->tag = (fxr_index)~(fxr_index)0;   /* no vertex index reaches this */
 }
 
-static const vcache *fetch(vsource *src, uint32_t i, const vcache *a, const vcache *b, int k)
+static void process(const vtx_prep *P, uint32_t i, vrec *r)
+{
+    fxr_vtx_position(P, &P->o->mesh->positions[i], r);
+    r->tag = (fxr_index)i;
+}
+
+static vrec *fetch(vsource *src, uint32_t i, const vrec *a, const vrec *b, int k)
 {
     if (src->full)
-        return &src->vc[i];
-    vcache *c = &src->vc[i & src->mask];
+        return rec_at(src, i);
+    vrec *c = rec_at(src, i & src->mask);
     if ((c == a && a->tag != i) || (c == b && b->tag != i)) {
         /* the slot holds another vertex of this same triangle: keep it */
-        c = &src->tmp[k];
-        process_vertex(c, i, src->s, src->o, src->x, src->vp);
+        c = &src->tmp[k].v;
+        process(src->P, i, c);
         return c;
     }
     if (c->tag != i)
-        process_vertex(c, i, src->s, src->o, src->x, src->vp);
+        process(src->P, i, c);
     return c;
 }
+
+/* ---- triangles ------------------------------------------------------- */
 
 typedef struct {
     const fxr_scene *s;
     const fxr_framebuffer *fb;
-    fxr_raster_state st;
-    const fxr_object *o;
     fxr_stats *stats;
-    int nvary;
+    const vtx_prep *P;
+    fxr_raster_state st;    /* for the general path, lines and points */
+    fxr_fast_state fs;
+    phong_ctx pc;
+    int nvary;              /* general path varyings: 3 (Gouraud, flat), 6 or 9 (per-pixel) */
+    int32_t band_top, band_bot;   /* band rows in subpixels */
 } draw_ctx;
 
-static void to_rvert(fxr_rvert *r, const fxr_window *w, int32_t cw, const int32_t *vary, int nvary)
+static void set_state(draw_ctx *d, const fxr_scene *s, const vtx_prep *P)
 {
-    r->x = w->x; r->y = w->y; r->z14 = w->z14; r->w = cw;
-    for (int k = 0; k < nvary; k++)
-        r->v[k] = vary[k];
-}
-
-/* Draws one projected triangle (already culled) in the object's mode;
-   edges: GL edge flags (bit k = edge k -> k+1 and corner k drawn). */
-static void draw_tri(draw_ctx *d, const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, unsigned edges)
-{
-    const fxr_scene *s = d->s;
-    uint32_t n = 0;
-    d->stats->triangles_drawn++;
-    if (d->o->mode == FXR_MODE_FILL) {
-        n = fxr_raster_triangle(d->fb, s->width, s->height, &d->st, a, b, c);
-    } else {
-        int64_t off = 0;
-        if (d->st.offset_on)
-            off = fxr_polygon_offset_z14(a, b, c, d->o->offset_factor, d->o->offset_units);
-        if (d->o->mode == FXR_MODE_LINE) {
-            if (edges & 1u) n += fxr_raster_line(d->fb, s->width, s->height, &d->st, a, b, off);
-            if (edges & 2u) n += fxr_raster_line(d->fb, s->width, s->height, &d->st, b, c, off);
-            if (edges & 4u) n += fxr_raster_line(d->fb, s->width, s->height, &d->st, c, a, off);
-        } else {
-            if (edges & 1u) n += fxr_raster_point(d->fb, s->width, s->height, &d->st, a, off);
-            if (edges & 2u) n += fxr_raster_point(d->fb, s->width, s->height, &d->st, b, off);
-            if (edges & 4u) n += fxr_raster_point(d->fb, s->width, s->height, &d->st, c, off);
-        }
-    }
-    d->stats->pixels_drawn += n;
+    const fxr_object *o = P->o;
+    d->P = P;
+    d->st.depth_test = s->depth_test;
+    d->st.depth_write = 1;
+    d->st.depth_func = s->depth_func;
+    d->st.offset_on = (o->offset_factor != 0 || o->offset_units != 0);
+    d->st.offset_factor = o->offset_factor;
+    d->st.offset_units = o->offset_units;
+    d->pc.sp = &P->sp;
+    d->pc.vcol = P->vcol;
+    int perpixel = FXR_ENABLE_PERPIXEL && o->shading == FXR_SHADING_PHONG;
+    d->nvary = perpixel ? (P->vcol ? 9 : 6) : 3;
+    d->st.nvary = d->nvary;
+    d->st.frag = perpixel ? phong_frag : (fxr_frag_fn)0;
+    d->st.frag_user = &d->pc;
+    d->fs.depth_test = s->depth_test;
+    d->fs.depth_func = s->depth_func;
+    d->fs.colour = FXR_FAST_GOURAUD;
+    d->fs.zoff = 0;
 }
 
 /* Face orientation test on window-space area: true when the triangle must
@@ -261,167 +213,373 @@ static int culled(const fxr_scene *s, int64_t area2)
     return 0;
 }
 
-static void flat_colour(int32_t *vary, const fxr_scene *s, const fxr_object *o, const obj_xform *x,
-                        const vcache *c0, const vcache *c1, const vcache *c2, uint32_t t)
+/* Twice the signed window area, > 0 for CCW in GL's y-up sense (window y
+   points down): 32-bit products when the triangle is small. */
+static int64_t rec_area2(const vrec *a, const vrec *b, const vrec *c)
 {
-    const fxr_mesh *m = o->mesh;
-    fxr_vec3q14 n;
-    fxr_rgb14 col;
-    if (m->face_normals) {
-        eye_normal(&n, x, &m->face_normals[t]);
+    int32_t x10 = b->x - a->x, y10 = b->y - a->y, x20 = c->x - a->x, y20 = c->y - a->y;
+    uint32_t m = (uint32_t)(x10 < 0 ? -x10 : x10) | (uint32_t)(y10 < 0 ? -y10 : y10)
+               | (uint32_t)(x20 < 0 ? -x20 : x20) | (uint32_t)(y20 < 0 ? -y20 : y20);
+    if (FXR_NO_MUL64 && m < (1u << 15))
+        return -(int64_t)(x10 * y20 - x20 * y10);
+    return -(fxr_smul64(x10, y20) - fxr_smul64(x20, y10));
+}
+
+static void to_rvert(fxr_rvert *r, const vrec *v)
+{
+    r->x = v->x; r->y = v->y; r->z14 = vrec_z14(v); r->w = v->w;
+}
+
+/* general-path varyings of a record: Gouraud colours in the channel scale
+   with the half (fill: the span format shifted back) or Q8.16 (lines and
+   points, whose records hold Q1.14); per-pixel: normal Q16.16, eye
+   position Q16.16, vertex colour Q1.14 */
+static void rec_vary(const draw_ctx *d, const vrec *v, int32_t *out)
+{
+    if (d->nvary == 3) {
+        if (d->P->o->mode == FXR_MODE_FILL) {
+            int fmt = d->fb->format;
+            for (int k = 0; k < 3; k++)
+                out[k] = (int32_t)((uint32_t)v->c[k] << fxr_span_shift(fmt, k));
+        } else {
+            out[0] = c14_to_816((fxr_q14)v->c[0]); out[1] = c14_to_816((fxr_q14)v->c[1]); out[2] = c14_to_816((fxr_q14)v->c[2]);
+        }
+        return;
+    }
+    const vrec_pp *q = (const vrec_pp *)(const void *)v;
+    out[0] = q->n[0] * 4; out[1] = q->n[1] * 4; out[2] = q->n[2] * 4;
+    out[3] = q->p[0]; out[4] = q->p[1]; out[5] = q->p[2];
+    if (d->nvary == 9) {
+        out[6] = v->c[0]; out[7] = v->c[1]; out[8] = v->c[2];
+    }
+}
+
+/* A flat colour (Q1.14) as rec_vary would give it for a record */
+static void flat_vary(const draw_ctx *d, const uint16_t *c14, int32_t *out)
+{
+    if (d->P->o->mode == FXR_MODE_FILL) {
+        uint16_t sp[3];
+        int fmt = d->fb->format;
+        fxr_span_from_c14(fmt, c14[0], c14[1], c14[2], sp);
+        for (int k = 0; k < 3; k++)
+            out[k] = (int32_t)((uint32_t)sp[k] << fxr_span_shift(fmt, k));
     } else {
-        /* cross product in eye space: no model normal matrix needed */
-        fxr_vec3 e1, e2, cr;
-        fxr_vec3_sub(&e1, &c1->eye, &c0->eye);
-        fxr_vec3_sub(&e2, &c2->eye, &c0->eye);
+        for (int k = 0; k < 3; k++)
+            out[k] = c14_to_816((fxr_q14)c14[k]);
+    }
+}
+
+/* The flat colour of triangle t (GL: the provoking, last, vertex) as three
+   Q1.14 values. */
+static void flat_colour(const draw_ctx *d, uint32_t t, const fxr_index *idx, uint16_t *out)
+{
+    const vtx_prep *P = d->P;
+    const fxr_mesh *m = P->o->mesh;
+    fxr_vec3q14 n;
+    fxr_vec3 e;
+    fxr_rgb14 col, kad;
+    if (m->face_normals) {
+        fxr_vtx_normal(P, &m->face_normals[t], &n);
+    } else {
+        /* cross product in eye space: no normal matrix needed */
+        fxr_vec3 p0, p1, p2, e1, e2, cr;
+        fxr_vtx_eye(P, &m->positions[idx[0]], &p0);
+        fxr_vtx_eye(P, &m->positions[idx[1]], &p1);
+        fxr_vtx_eye(P, &m->positions[idx[2]], &p2);
+        fxr_vec3_sub(&e1, &p1, &p0);
+        fxr_vec3_sub(&e2, &p2, &p0);
         fxr_vec3_cross(&cr, &e1, &e2);
         fxr_vec3_normalize_q14(&n, &cr);
     }
-    /* GL's flat shading takes the provoking (last) vertex's lit colour */
-    const fxr_material *mat = o->material;
+    if (P->sp.need_pos)
+        fxr_vtx_eye(P, &m->positions[idx[2]], &e);
+    else
+        e.x = e.y = e.z = 0;
+    const fxr_rgb14 *kp = NULL;
 #if FXR_ENABLE_VERTEX_COLORS
-    fxr_material mm;
-    if (o->colors == FXR_COLORS_VERTEX) {
-        const uint8_t *vc = &m->colors[3 * (size_t)c2->tag];
-        color_material(&mm, mat, c8_to_q14(vc[0]), c8_to_q14(vc[1]), c8_to_q14(vc[2]));
-        mat = &mm;
+    if (P->vcol) {
+        const uint8_t *vc = &m->colors[3 * (size_t)idx[2]];
+        kad.r = (fxr_q14)(((uint32_t)vc[0] * 16448u + 128u) >> 8);
+        kad.g = (fxr_q14)(((uint32_t)vc[1] * 16448u + 128u) >> 8);
+        kad.b = (fxr_q14)(((uint32_t)vc[2] * 16448u + 128u) >> 8);
+        kp = &kad;
     }
+#else
+    (void)kad;
 #endif
-    fxr_shade(s->lighting, mat, &c2->eye, &n, &col);
-    set_rgb_vary(vary, &col);
+    fxr_shade_eval(&P->sp, &e, &n, kp, &col);
+    out[0] = (uint16_t)col.r; out[1] = (uint16_t)col.g; out[2] = (uint16_t)col.b;
 }
 
-static void draw_object_band(draw_ctx *d, vsource *src, const obj_xform *x, const fxr_viewport *vp)
+/* Draws one projected triangle (already culled) in the object's mode. */
+static void draw_rverts(draw_ctx *d, const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, unsigned edges)
 {
-    const fxr_object *o = d->o;
-    const fxr_mesh *m = o->mesh;
     const fxr_scene *s = d->s;
-    int flat = FXR_ENABLE_FLAT && o->shading == FXR_SHADING_FLAT;
+    uint32_t n = 0;
+    d->stats->triangles_drawn++;
+    if (d->P->o->mode == FXR_MODE_FILL) {
+        n = fxr_tri_draw(d->fb, s->width, s->height, &d->st, a, b, c, d->nvary == 3);
+    } else {
+#if FXR_ENABLE_LINES
+        int64_t off = 0;
+        if (d->st.offset_on)
+            off = fxr_polygon_offset_z14(a, b, c, d->st.offset_factor, d->st.offset_units);
+        if (d->P->o->mode == FXR_MODE_LINE) {
+            if (edges & 1u) n += fxr_raster_line(d->fb, s->width, s->height, &d->st, a, b, off);
+            if (edges & 2u) n += fxr_raster_line(d->fb, s->width, s->height, &d->st, b, c, off);
+            if (edges & 4u) n += fxr_raster_line(d->fb, s->width, s->height, &d->st, c, a, off);
+        } else {
+            if (edges & 1u) n += fxr_raster_point(d->fb, s->width, s->height, &d->st, a, off);
+            if (edges & 2u) n += fxr_raster_point(d->fb, s->width, s->height, &d->st, b, off);
+            if (edges & 4u) n += fxr_raster_point(d->fb, s->width, s->height, &d->st, c, off);
+        }
+#else
+        (void)edges;
+#endif
+    }
+    d->stats->pixels_drawn += n;
+}
+
+/* A projectable, front-facing triangle of records: the fast path when it
+   can, else the general one.  flat: NULL, or the triangle's colour (Q1.14). */
+static void draw_recs(draw_ctx *d, const vrec *r0, const vrec *r1, const vrec *r2, const uint16_t *flat,
+                      unsigned edges)
+{
+    const fxr_object *o = d->P->o;
+    if (o->mode == FXR_MODE_FILL && d->nvary == 3 && !FXR_DITHER) {
+        if (flat) {
+            d->fs.colour = FXR_FAST_FLAT;
+            fxr_span_from_c14(d->fb->format, flat[0], flat[1], flat[2], d->fs.flat);
+        } else {
+            d->fs.colour = FXR_FAST_GOURAUD;
+        }
+        d->fs.zoff = 0;
+        if (d->st.offset_on) {
+            fxr_rvert a, b, c;
+            to_rvert(&a, r0); to_rvert(&b, r1); to_rvert(&c, r2);
+            d->fs.zoff = (int32_t)fxr_polygon_offset_z14(&a, &b, &c, d->st.offset_factor, d->st.offset_units);
+        }
+        int32_t n = fxr_fast_triangle(d->fb, d->s->width, d->s->height, &d->fs, r0, r1, r2);
+        if (n >= 0) {
+            d->stats->triangles_drawn++;
+            d->stats->pixels_drawn += (uint32_t)n;
+            return;
+        }
+    }
+    fxr_rvert a, b, c;
+    to_rvert(&a, r0); to_rvert(&b, r1); to_rvert(&c, r2);
+    if (flat) {
+        int32_t fv[3];
+        flat_vary(d, flat, fv);
+        for (int q = 0; q < 3; q++) a.v[q] = b.v[q] = c.v[q] = fv[q];
+    } else {
+        rec_vary(d, r0, a.v); rec_vary(d, r1, b.v); rec_vary(d, r2, c.v);
+    }
+    draw_rverts(d, &a, &b, &c, edges);
+}
+
+/* A triangle with a vertex outside the guard band, behind the eye or beyond
+   near/far: Sutherland-Hodgman in clip space, then a fan.  Vertices the
+   clipper passes through unchanged keep their records' window positions,
+   so the triangle meets its unclipped neighbours exactly. */
+static void draw_clipped(draw_ctx *d, const fxr_index *idx, const vrec **rs, const uint16_t *flat)
+{
+    const vtx_prep *P = d->P;
+    const fxr_mesh *m = P->o->mesh;
     int nv = d->nvary;
-    /* the band's rows in subpixels (a row is drawn when its centre is in) */
-    int32_t band_top = d->fb->y0 * FXR_SUBPIXEL_ONE, band_bot = (d->fb->y0 + d->fb->height) * FXR_SUBPIXEL_ONE;
+    fxr_clip_vert in[3], out[FXR_CLIP_MAX_VERTS];
+    unsigned planes = 0;
+    for (int k = 0; k < 3; k++) {
+        fxr_vtx_clip(P, &m->positions[idx[k]], &in[k].pos);
+        planes |= fxr_clip_outcode_guard(&in[k].pos);
+        if (flat) {
+            flat_vary(d, flat, in[k].attr);
+        } else {
+            rec_vary(d, rs[k], in[k].attr);
+        }
+    }
+    d->stats->triangles_clipped++;
+    int n = fxr_clip_triangle(out, &in[0], &in[1], &in[2], nv, planes);
+    if (n < 3)
+        return;
+    fxr_viewport vp;
+    vp.x = 0; vp.y = 0; vp.width = d->s->width; vp.height = d->s->height;
+    fxr_rvert rv[FXR_CLIP_MAX_VERTS];
+    for (int k = 0; k < n; k++) {
+        int same = -1;
+        for (int q = 0; q < 3 && same < 0; q++)
+            if (!(vrec_flags(rs[q]) & VF_NOPROJ) && out[k].pos.x == in[q].pos.x && out[k].pos.y == in[q].pos.y &&
+                out[k].pos.z == in[q].pos.z && out[k].pos.w == in[q].pos.w)
+                same = q;
+        if (same >= 0) {
+            to_rvert(&rv[k], rs[same]);
+        } else {
+            fxr_window w;
+            if (!fxr_project(&w, &out[k].pos, &vp))
+                return;
+            rv[k].x = w.x; rv[k].y = w.y; rv[k].z14 = w.z14; rv[k].w = out[k].pos.w;
+        }
+        for (int q = 0; q < nv; q++)
+            rv[k].v[q] = out[k].attr[q];
+    }
+    int64_t area = 0;
+    for (int k = 1; k + 1 < n; k++)
+        area += fxr_tri_area2(&rv[0], &rv[k], &rv[k + 1]);
+    if (culled(d->s, area))
+        return;
+    /* the clipped polygon's fan: its boundary is drawn (the edges made by
+       clipping too, as GL draws a clipped polygon's boundary), the fan's
+       inner diagonals are not */
+    for (int k = 1; k + 1 < n; k++)
+        draw_rverts(d, &rv[0], &rv[k], &rv[k + 1], (k == 1 ? 1u : 0u) | 2u | (k + 2 == n ? 4u : 0u));
+}
+
+/* Lights the records the triangle needs (once: VF_LIT). */
+static inline void light3(const draw_ctx *d, const fxr_index *idx, vrec *r0, vrec *r1, vrec *r2)
+{
+    if (d->P->shading == FXR_SHADING_FLAT)
+        return;
+    if (!(vrec_flags(r0) & VF_LIT)) fxr_vtx_light(d->P, idx[0], r0);
+    if (!(vrec_flags(r1) & VF_LIT)) fxr_vtx_light(d->P, idx[1], r1);
+    if (!(vrec_flags(r2) & VF_LIT)) fxr_vtx_light(d->P, idx[2], r2);
+}
+
+enum { TRI_SKIP = 0, TRI_DRAW = 1, TRI_CLIP = 2 };
+
+/* Reject, cull (counting once per frame: count = 1) and light. */
+static int classify(draw_ctx *d, const fxr_index *idx, vrec *r0, vrec *r1, vrec *r2, int count)
+{
+    unsigned f0 = vrec_flags(r0), f1 = vrec_flags(r1), f2 = vrec_flags(r2);
+    if (f0 & f1 & f2 & VF_OUT)
+        return TRI_SKIP;                               /* trivially outside */
+    if (!((f0 | f1 | f2) & VF_NOPROJ)) {
+        if (culled(d->s, rec_area2(r0, r1, r2))) {
+            if (count)
+                d->stats->triangles_culled++;
+            return TRI_SKIP;
+        }
+        light3(d, idx, r0, r1, r2);
+        return TRI_DRAW;
+    }
+    light3(d, idx, r0, r1, r2);
+    return TRI_CLIP;
+}
+
+static void draw_classified(draw_ctx *d, int kind, uint32_t t, const fxr_index *idx, const vrec *r0, const vrec *r1,
+                            const vrec *r2)
+{
+    const fxr_mesh *m = d->P->o->mesh;
+    unsigned edges = m->edge_flags ? m->edge_flags[t] : 7u;
+    uint16_t fc[3];
+    const uint16_t *flat = NULL;
+    if (FXR_ENABLE_FLAT && d->P->shading == FXR_SHADING_FLAT) {
+        flat_colour(d, t, idx, fc);
+        flat = fc;
+    }
+    if (kind == TRI_DRAW) {
+        draw_recs(d, r0, r1, r2, flat, edges);
+    } else {
+        const vrec *rs[3] = { r0, r1, r2 };
+        draw_clipped(d, idx, rs, flat);
+    }
+}
+
+static inline void rec_yrange(const vrec *a, const vrec *b, const vrec *c, int32_t *lo, int32_t *hi)
+{
+    int32_t l = a->y, h = a->y;
+    if (b->y < l) l = b->y;
+    if (b->y > h) h = b->y;
+    if (c->y < l) l = c->y;
+    if (c->y > h) h = c->y;
+    *lo = l; *hi = h;
+}
+
+/* Every triangle of the object that reaches the band (frame, object and
+   cache modes). */
+static void draw_object_band(draw_ctx *d, vsource *src)
+{
+    const fxr_mesh *m = d->P->o->mesh;
+    int first_band = d->fb->y0 == 0;
     for (uint32_t t = 0; t < m->ntris; t++) {
         const fxr_index *idx = &m->indices[3 * t];
-        unsigned edges = m->edge_flags ? m->edge_flags[t] : 7u;
-        const vcache *c0 = fetch(src, idx[0], NULL, NULL, 0);
-        const vcache *c1 = fetch(src, idx[1], c0, NULL, 0);
-        const vcache *c2 = fetch(src, idx[2], c0, c1, 1);
-        if (c0->exact & c1->exact & c2->exact)
-            continue;                                  /* trivially outside */
-        if ((c0->guard | c1->guard | c2->guard) == 0) {
-            /* projectable: skip a triangle entirely above or below the band
-               before any set-up (each band walks the whole triangle list) */
-            int32_t ylo = c0->win.y, yhi = c0->win.y;
-            if (c1->win.y < ylo) ylo = c1->win.y;
-            if (c1->win.y > yhi) yhi = c1->win.y;
-            if (c2->win.y < ylo) ylo = c2->win.y;
-            if (c2->win.y > yhi) yhi = c2->win.y;
-            if (yhi < band_top || ylo > band_bot)
+        vrec *r0 = fetch(src, idx[0], NULL, NULL, 0);
+        vrec *r1 = fetch(src, idx[1], r0, NULL, 0);
+        vrec *r2 = fetch(src, idx[2], r0, r1, 1);
+        int count = first_band;
+        if (!((vrec_flags(r0) | vrec_flags(r1) | vrec_flags(r2)) & VF_NOPROJ)) {
+            /* skip a triangle entirely above or below the band before any
+               set-up; count it once, in the first band it reaches */
+            int32_t lo, hi;
+            rec_yrange(r0, r1, r2, &lo, &hi);
+            if (hi < d->band_top || lo > d->band_bot)
                 continue;
+            count = (lo >= d->band_top && lo < d->band_bot) || (first_band && lo < d->band_top);
         }
-        int32_t fv[FXR_MAX_VARYINGS];
-        const int32_t *v0 = c0->vary, *v1 = c1->vary, *v2 = c2->vary;
-        int projectable = (c0->guard | c1->guard | c2->guard) == 0;
-        fxr_rvert a, b, c;
-        if (projectable) {
-            /* cull on the window-space area before any lighting work */
-            to_rvert(&a, &c0->win, c0->clip.w, v0, 0);
-            to_rvert(&b, &c1->win, c1->clip.w, v1, 0);
-            to_rvert(&c, &c2->win, c2->clip.w, v2, 0);
-            if (culled(s, fxr_tri_area2(&a, &b, &c))) {
-                d->stats->triangles_culled++;
-                continue;
-            }
-        }
-        if (flat) {
-            flat_colour(fv, s, o, x, c0, c1, c2, t);
-            v0 = v1 = v2 = fv;
-        }
-        if (projectable) {
-            for (int q = 0; q < nv; q++) {
-                a.v[q] = v0[q]; b.v[q] = v1[q]; c.v[q] = v2[q];
-            }
-            draw_tri(d, &a, &b, &c, edges);
-            continue;
-        }
-        /* needs clipping: Sutherland-Hodgman in clip space, then a fan */
-        d->stats->triangles_clipped++;
-        fxr_clip_vert in[3], out[FXR_CLIP_MAX_VERTS];
-        const vcache *cs[3] = { c0, c1, c2 };
-        const int32_t *vs[3] = { v0, v1, v2 };
-        for (int k = 0; k < 3; k++) {
-            fxr_vec4_copy(&in[k].pos, &cs[k]->clip);
-            for (int q = 0; q < nv; q++)
-                in[k].attr[q] = vs[k][q];
-        }
-        int n = fxr_clip_triangle(out, &in[0], &in[1], &in[2], nv, (unsigned)(c0->guard | c1->guard | c2->guard));
-        if (n < 3)
-            continue;
-        fxr_rvert rv[FXR_CLIP_MAX_VERTS];
-        int ok = 1;
-        for (int k = 0; k < n && ok; k++) {
-            fxr_window w;
-            ok = fxr_project(&w, &out[k].pos, vp);
-            to_rvert(&rv[k], &w, out[k].pos.w, out[k].attr, nv);
-        }
-        if (!ok)
-            continue;
-        int64_t area = 0;
-        for (int k = 1; k + 1 < n; k++)
-            area += fxr_tri_area2(&rv[0], &rv[k], &rv[k + 1]);
-        if (culled(s, area)) {
-            d->stats->triangles_culled++;
-            continue;
-        }
-        /* the clipped polygon's fan: its boundary is drawn (the edges made
-           by clipping too, as GL draws a clipped polygon's boundary), the
-           fan's inner diagonals are not; the source triangle's edge flags
-           are not tracked through clipping (all its surviving edges draw) */
-        for (int k = 1; k + 1 < n; k++)
-            draw_tri(d, &rv[0], &rv[k], &rv[k + 1],
-                     (k == 1 ? 1u : 0u) | 2u | (k + 2 == n ? 4u : 0u));
+        int kind = classify(d, idx, r0, r1, r2, count);
+        if (kind != TRI_SKIP)
+            draw_classified(d, kind, t, idx, r0, r1, r2);
     }
 }
 
 /* False when no triangle of the object can touch the band: every vertex is
-   projectable (inside the guard band) and all lie above or all below it.
-   Clipped geometry stays inside the hull of its vertices, so this is exact
-   for the projectable case; any unprojectable vertex keeps the object. */
-static int object_in_band(const vcache *vc, uint32_t n, const fxr_framebuffer *fb)
+   projectable and all lie above or all below it. */
+static int object_in_band(const vsource *src, uint32_t n, const draw_ctx *d)
 {
-    int32_t top = fb->y0 * FXR_SUBPIXEL_ONE, bot = (fb->y0 + fb->height) * FXR_SUBPIXEL_ONE;
     int above = 1, below = 1;
     for (uint32_t i = 0; i < n; i++) {
-        if (vc[i].guard)
+        const vrec *r = rec_at(src, i);
+        if (vrec_flags(r) & VF_NOPROJ)
             return 1;
-        if (vc[i].win.y >= top) above = 0;
-        if (vc[i].win.y <= bot) below = 0;
+        if (r->y >= d->band_top) above = 0;
+        if (r->y <= d->band_bot) below = 0;
         if (!above && !below)
             return 1;
     }
     return n == 0 ? 0 : !(above || below);
 }
 
-static int check_scene(const fxr_scene *s, const fxr_target *t, uint32_t *max_verts, uint32_t *sum_verts)
+/* ---- checks --------------------------------------------------------- */
+
+static int check_scene(const fxr_scene *s, const fxr_target *t)
 {
+    if (!s || !t)
+        return FXR_ERR_ARG;
     const fxr_framebuffer *fb = &t->band;
-    if (!s || !t || !fb->color || s->width <= 0 || s->height <= 0 || fb->width != s->width ||
+    if (!fb->color || s->width <= 0 || s->height <= 0 || fb->width != s->width ||
         s->width > FXR_MAX_FB_DIM || s->height > FXR_MAX_FB_DIM ||
-        fb->height <= 0 || fb->stride < fb->width * fxr_format_bpp(fb->format))
+        fb->height <= 0 || fb->stride < fb->width * fxr_format_bpp(fb->format) || !s->lighting ||
+        (s->nobjects && !s->objects))
         return FXR_ERR_ARG;
     if (fxr_format_bpp(fb->format) == 0)
         return FXR_ERR_FORMAT;
+    /* rows and depth values are stored through aligned pointers */
+    int bpp = fxr_format_bpp(fb->format);
+    uintptr_t ca = bpp == 2 ? 1u : bpp == 4 ? 3u : 0u;
+    if (((uintptr_t)fb->color & ca) || ((uintptr_t)t->color2 & ca) || ((uint32_t)fb->stride & (uint32_t)ca) ||
+        ((uintptr_t)fb->depth & 1u))
+        return FXR_ERR_ARG;
 #if !FXR_ENABLE_DEPTH
     if (s->depth_test)
         return FXR_ERR_FORMAT;               /* built without a depth buffer */
 #endif
     if (s->depth_test && !fb->depth)
         return FXR_ERR_ARG;
-    *max_verts = 0;
-    *sum_verts = 0;
+    /* every light the scene uses must be compiled in (fxr_light_check) */
+    const fxr_lighting *L = s->lighting;
+    if (L->nlights < 0 || L->nlights > FXR_MAX_LIGHTS)
+        return FXR_ERR_FORMAT;
+    for (int i = 0; i < L->nlights; i++) {
+        uint8_t ty = L->light[i].type;
+        if ((ty == FXR_LIGHT_DIRECTIONAL && !FXR_ENABLE_DIRECTIONAL) || (ty == FXR_LIGHT_POINT && !FXR_ENABLE_POINT) ||
+            (ty == FXR_LIGHT_SPOT && !FXR_ENABLE_SPOT))
+            return FXR_ERR_FORMAT;
+        if (ty > FXR_LIGHT_SPOT)
+            return FXR_ERR_ARG;
+    }
     for (uint32_t i = 0; i < s->nobjects; i++) {
         const fxr_object *o = &s->objects[i];
-        if (!o->mesh || !o->material || o->shading > FXR_SHADING_PHONG || o->mode > FXR_MODE_POINT)
+        if (!o->mesh || !o->material || o->shading > FXR_SHADING_PHONG || o->mode > FXR_MODE_POINT ||
+            (o->mesh->ntris && (!o->mesh->indices || !o->mesh->positions)))
             return FXR_ERR_ARG;
         if ((o->shading == FXR_SHADING_FLAT && !FXR_ENABLE_FLAT) ||
             (o->shading == FXR_SHADING_GOURAUD && !FXR_ENABLE_GOURAUD) ||
@@ -436,23 +594,142 @@ static int check_scene(const fxr_scene *s, const fxr_target *t, uint32_t *max_ve
         if (o->colors == FXR_COLORS_VERTEX)
             return FXR_ERR_FORMAT;            /* built without vertex colours */
 #endif
+#if !FXR_ENABLE_SPECULAR
+        const fxr_material *mt = o->material;
+        if ((mt->specular.r | mt->specular.g | mt->specular.b) != 0 && mt->shininess)
+            return FXR_ERR_FORMAT;            /* built without the specular term */
+#endif
 #if !FXR_ENABLE_LINES
         if (o->mode != FXR_MODE_FILL)
             return FXR_ERR_FORMAT;            /* built without lines/points */
 #endif
-        if (o->mesh->nverts > *max_verts)
-            *max_verts = o->mesh->nverts;
-        *sum_verts += o->mesh->nverts;
     }
     if (t->scratch_bytes && !t->scratch)
         return FXR_ERR_SCRATCH;
     return FXR_OK;
 }
 
+/* ---- the frame -------------------------------------------------------- */
+
+typedef struct {
+    int mode;                   /* MODE_* */
+    uint8_t *recs;              /* per object at rec_off[i] (binned, frame) */
+    vtx_prep *preps;
+    uint32_t *rec_off, *tri_base;
+    uint32_t *next, *head, *tail;
+    uint8_t *mem;               /* object / cache modes: the aligned scratch */
+    uint32_t mem_bytes;
+    uint32_t nb;
+} frame_mem;
+
+enum { MODE_BINNED, MODE_FRAME, MODE_OBJECT, MODE_CACHE };
+#define NO_TRI 0xFFFFFFFFu
+
+static void frame_setup(frame_mem *F, const fxr_scene *s, const fxr_target *t)
+{
+    uintptr_t p = (uintptr_t)t->scratch;
+    uint32_t bytes = t->scratch ? t->scratch_bytes : 0;
+    uint32_t skip = (uint32_t)((8u - (p & 7u)) & 7u);        /* align to 8 inside the scratch */
+    bytes = bytes > skip ? bytes - skip : 0;
+    uint8_t *mem = t->scratch ? (uint8_t *)t->scratch + skip : NULL;
+    F->recs = NULL; F->preps = NULL; F->rec_off = F->tri_base = NULL;
+    F->next = F->head = F->tail = NULL;
+    layout L;
+    scene_layout(&L, s, t->band.height);
+    F->nb = (uint32_t)((s->height + t->band.height - 1) / t->band.height);
+    F->mem = mem;
+    F->mem_bytes = bytes;
+    uint32_t frame = L.recs + L.preps + L.tables;
+    if (mem && bytes >= frame) {
+        F->recs = mem;
+        F->preps = (vtx_prep *)(void *)(mem + L.recs);
+        F->rec_off = (uint32_t *)(void *)(mem + L.recs + L.preps);
+        F->tri_base = F->rec_off + s->nobjects;
+        uint32_t off = 0, tb = 0;
+        for (uint32_t i = 0; i < s->nobjects; i++) {
+            F->rec_off[i] = off;
+            F->tri_base[i] = tb;
+            off += ALIGN8(s->objects[i].mesh->nverts * obj_rec_bytes(&s->objects[i]));
+            tb += s->objects[i].mesh->ntris;
+        }
+        F->tri_base[s->nobjects] = tb;
+        if (bytes >= frame + L.links && F->nb > 1) {
+            F->mode = MODE_BINNED;
+            F->next = (uint32_t *)(void *)(mem + frame);
+            F->head = F->next + tb;
+            F->tail = F->head + F->nb;
+        } else {
+            F->mode = MODE_FRAME;
+        }
+        return;
+    }
+    uint32_t need = 0;
+    for (uint32_t i = 0; i < s->nobjects; i++) {
+        uint32_t b = s->objects[i].mesh->nverts * obj_rec_bytes(&s->objects[i]);
+        if (b > need) need = b;
+    }
+    F->mode = mem && bytes >= need ? MODE_OBJECT : MODE_CACHE;
+}
+
+static void vsource_full(vsource *src, uint8_t *base, const vtx_prep *P)
+{
+    src->base = base;
+    src->stride = P->rec_bytes;
+    src->full = 1;
+    src->mask = 0;
+    src->P = P;
+}
+
+static void position_pass(const vtx_prep *P, uint8_t *base)
+{
+    const fxr_mesh *m = P->o->mesh;
+    uint32_t stride = P->rec_bytes;
+    for (uint32_t i = 0; i < m->nverts; i++)
+        process(P, i, (vrec *)(void *)(base + (size_t)i * stride));
+}
+
+/* Binned mode, once per frame: reject, cull and light every triangle and
+   link it into the list of the first band it reaches. */
+static void bin_pass(frame_mem *F, draw_ctx *d, const fxr_scene *s, int32_t rows)
+{
+    for (uint32_t b = 0; b < F->nb; b++)
+        F->head[b] = F->tail[b] = NO_TRI;
+    int32_t rsub = rows * FXR_SUBPIXEL_ONE;
+    for (uint32_t o = 0; o < s->nobjects; o++) {
+        const vtx_prep *P = &F->preps[o];
+        const fxr_mesh *m = P->o->mesh;
+        vsource src;
+        vsource_full(&src, F->recs + F->rec_off[o], P);
+        set_state(d, s, P);
+        uint32_t base = F->tri_base[o];
+        for (uint32_t t = 0; t < m->ntris; t++) {
+            const fxr_index *idx = &m->indices[3 * t];
+            vrec *r0 = rec_at(&src, idx[0]), *r1 = rec_at(&src, idx[1]), *r2 = rec_at(&src, idx[2]);
+            int kind = classify(d, idx, r0, r1, r2, 1);
+            if (kind == TRI_SKIP)
+                continue;
+            uint32_t b0 = 0;
+            if (kind == TRI_DRAW) {
+                int32_t lo, hi;
+                rec_yrange(r0, r1, r2, &lo, &hi);
+                /* first row whose centre can be covered: (lo - HALF) / 2^S */
+                int32_t j = lo < 0 ? 0 : (lo >> FXR_SUBPIXEL_BITS);
+                if (hi < 0 || j >= s->height)
+                    continue;
+                b0 = (uint32_t)(j * FXR_SUBPIXEL_ONE / rsub);
+            }
+            uint32_t g = base + t;
+            F->next[g] = NO_TRI;
+            if (F->head[b0] == NO_TRI) F->head[b0] = g;
+            else F->next[F->tail[b0]] = g;
+            F->tail[b0] = g;
+        }
+    }
+}
+
 int fxr_render(const fxr_scene *s, fxr_target *t, fxr_stats *stats)
 {
-    uint32_t max_verts, sum_verts;
-    int err = check_scene(s, t, &max_verts, &sum_verts);
+    int err = check_scene(s, t);
     if (err)
         return err;
     fxr_stats local;
@@ -463,28 +740,28 @@ int fxr_render(const fxr_scene *s, fxr_target *t, fxr_stats *stats)
     for (uint32_t i = 0; i < s->nobjects; i++)
         stats->triangles_in += s->objects[i].mesh->ntris;
 
-    fxr_viewport vp;
-    vp.x = 0; vp.y = 0; vp.width = s->width; vp.height = s->height;
-    vcache *vc = (vcache *)t->scratch;
-    uint32_t entries = t->scratch ? t->scratch_bytes / (uint32_t)sizeof(vcache) : 0;
-    /* Scratch for every object's vertices: transform and light once per
-       frame, and skip an object in the bands its vertices cannot reach.
-       Else per band: all of an object's vertices when they fit, or a
-       direct-mapped cache of what fits (RAM traded for time). */
-    int frame_cached = entries >= sum_verts;
-    if (frame_cached) {
-        uint32_t base = 0;
+    frame_mem F;
+    frame_setup(&F, s, t);
+    draw_ctx d;
+    d.s = s;
+    d.stats = stats;
+    if (F.mode == MODE_BINNED || F.mode == MODE_FRAME) {
         for (uint32_t i = 0; i < s->nobjects; i++) {
-            obj_xform x;
-            object_xform(&x, s, &s->objects[i]);
-            process_vertices(vc + base, s, &s->objects[i], &x, &vp);
-            base += s->objects[i].mesh->nverts;
+            fxr_vtx_prepare(&F.preps[i], s, &s->objects[i], t->band.format);
+            position_pass(&F.preps[i], F.recs + F.rec_off[i]);
         }
     }
     fxr_framebuffer fb;
     fb.color = t->band.color; fb.depth = t->band.depth; fb.width = t->band.width;
     fb.stride = t->band.stride; fb.format = t->band.format;
+    fb.y0 = 0; fb.height = t->band.height;
+    d.fb = &fb;
     int32_t rows = t->band.height;
+    if (F.mode == MODE_BINNED) {
+        d.band_top = 0; d.band_bot = INT32_MAX;
+        bin_pass(&F, &d, s, rows);
+    }
+    uint32_t carry = NO_TRI;         /* binned: triangles continuing into this band, in order */
     unsigned nband = 0;
     for (int32_t y = 0; y < s->height; y += rows, nband++) {
         fb.y0 = y;
@@ -495,40 +772,70 @@ int fxr_render(const fxr_scene *s, fxr_target *t, fxr_stats *stats)
         if (t->buffer_wait)
             t->buffer_wait(t->user, fb.color);
         fxr_fb_clear(&fb, s->clear_rgb, 65535);
-        uint32_t base = 0;
-        for (uint32_t i = 0; i < s->nobjects; i++) {
-            const fxr_object *o = &s->objects[i];
-            obj_xform x;
+        /* the band's rows in subpixels (a row is drawn when its centre is in) */
+        d.band_top = fb.y0 * FXR_SUBPIXEL_ONE;
+        d.band_bot = (fb.y0 + fb.height) * FXR_SUBPIXEL_ONE;
+        if (F.mode == MODE_BINNED) {
+            /* merge the carried triangles with the band's own list (both in
+               submission order), draw, and carry what goes on below */
+            uint32_t a = carry, b = F.head[nband], ctail = NO_TRI;
+            carry = NO_TRI;
+            uint32_t o = 0;
+            const vtx_prep *P = NULL;
             vsource src;
-            object_xform(&x, s, o);
-            if (frame_cached) {
-                vsource_init(&src, vc + base, 0, 1, s, o, &x, &vp);
-                if (!object_in_band(vc + base, o->mesh->nverts, &fb))
-                    { base += o->mesh->nverts; continue; }
-            } else if (entries >= o->mesh->nverts) {
-                process_vertices(vc, s, o, &x, &vp);
-                vsource_init(&src, vc, 0, 1, s, o, &x, &vp);
-            } else {
-                vsource_init(&src, vc, entries, 0, s, o, &x, &vp);
+            while (a != NO_TRI || b != NO_TRI) {
+                uint32_t g;
+                if (b == NO_TRI || (a != NO_TRI && a < b)) { g = a; a = F.next[a]; }
+                else { g = b; b = F.next[b]; }
+                if (!P || g >= F.tri_base[o + 1]) {
+                    if (!P) o = 0;
+                    while (g >= F.tri_base[o + 1]) o++;
+                    P = &F.preps[o];
+                    vsource_full(&src, F.recs + F.rec_off[o], P);
+                    set_state(&d, s, P);
+                }
+                uint32_t tt = g - F.tri_base[o];
+                const fxr_index *idx = &P->o->mesh->indices[3 * tt];
+                vrec *r0 = rec_at(&src, idx[0]), *r1 = rec_at(&src, idx[1]), *r2 = rec_at(&src, idx[2]);
+                int kind = ((vrec_flags(r0) | vrec_flags(r1) | vrec_flags(r2)) & VF_NOPROJ) ? TRI_CLIP : TRI_DRAW;
+                int more = 1;
+                if (kind == TRI_DRAW) {
+                    int32_t lo, hi;
+                    rec_yrange(r0, r1, r2, &lo, &hi);
+                    more = hi > d.band_bot;
+                }
+                draw_classified(&d, kind, tt, idx, r0, r1, r2);
+                if (more && nband + 1 < F.nb) {
+                    F.next[g] = NO_TRI;
+                    if (carry == NO_TRI) carry = g;
+                    else F.next[ctail] = g;
+                    ctail = g;
+                }
             }
-            base += o->mesh->nverts;
-            draw_ctx d;
-            phong_ctx pc;
-            d.s = s; d.fb = &fb; d.o = o; d.stats = stats;
-            d.st.depth_test = s->depth_test;
-            d.st.depth_write = 1;
-            d.st.depth_func = s->depth_func;
-            d.st.offset_on = (o->offset_factor != 0 || o->offset_units != 0);
-            d.st.offset_factor = o->offset_factor;
-            d.st.offset_units = o->offset_units;
-            pc.L = s->lighting; pc.m = o->material;
-            pc.vcol = FXR_ENABLE_VERTEX_COLORS && o->colors == FXR_COLORS_VERTEX;
-            int perpixel = FXR_ENABLE_PERPIXEL && o->shading == FXR_SHADING_PHONG;
-            d.nvary = perpixel ? (pc.vcol ? 9 : 6) : 3;
-            d.st.nvary = d.nvary;
-            d.st.frag = perpixel ? phong_frag : (fxr_frag_fn)0;
-            d.st.frag_user = &pc;
-            draw_object_band(&d, &src, &x, &vp);
+        } else {
+            for (uint32_t i = 0; i < s->nobjects; i++) {
+                const fxr_object *o = &s->objects[i];
+                vsource src;
+                vtx_prep localp;
+                const vtx_prep *P;
+                if (F.mode == MODE_FRAME) {
+                    P = &F.preps[i];
+                    vsource_full(&src, F.recs + F.rec_off[i], P);
+                    if (!object_in_band(&src, o->mesh->nverts, &d))
+                        continue;
+                } else {
+                    fxr_vtx_prepare(&localp, s, o, t->band.format);
+                    P = &localp;
+                    if (F.mode == MODE_OBJECT) {
+                        position_pass(P, F.mem);
+                        vsource_full(&src, F.mem, P);
+                    } else {
+                        vsource_cache(&src, F.mem, F.mem_bytes, P);
+                    }
+                }
+                set_state(&d, s, P);
+                draw_object_band(&d, &src);
+            }
         }
         if (t->band_ready)
             t->band_ready(t->user, fb.y0, fb.height, &fb);

@@ -20,6 +20,7 @@
  * the division is one more 32-bit multiply (unitfix).
  */
 #include "fxr/shade.h"
+#include "shade_internal.h"
 
 #define Q28_ONE ((int32_t)1 << 28)
 
@@ -142,15 +143,85 @@ static uint32_t attenuation(fxr_q16 kc, fxr_q16 kl, fxr_q16 kq, uint32_t d)
 static int32_t sat_neg(int32_t v) { return v == INT32_MIN ? INT32_MAX : -v; }
 #endif
 
-void fxr_shade(const fxr_lighting *L, const fxr_material *m, const fxr_vec3 *p, const fxr_vec3q14 *n, fxr_rgb14 *out)
+void fxr_shade_prepare(fxr_shade_prep *P, const fxr_lighting *L, const fxr_material *m)
 {
-    (void)p;   /* unused in a build with neither point lights nor specular */
     const int32_t ka[3] = { col(m->ambient.r, FXR_Q14_ONE), col(m->ambient.g, FXR_Q14_ONE), col(m->ambient.b, FXR_Q14_ONE) };
     const int32_t kd[3] = { col(m->diffuse.r, FXR_Q14_ONE), col(m->diffuse.g, FXR_Q14_ONE), col(m->diffuse.b, FXR_Q14_ONE) };
+    int32_t ks[3] = { 0, 0, 0 };
+    P->shin = NULL;
 #if FXR_ENABLE_SPECULAR
-    const int32_t ks[3] = { col(m->specular.r, FXR_Q14_ONE), col(m->specular.g, FXR_Q14_ONE), col(m->specular.b, FXR_Q14_ONE) };
-    const bool spec_on = m->shininess != NULL && (ks[0] | ks[1] | ks[2]) != 0;
+    ks[0] = col(m->specular.r, FXR_Q14_ONE); ks[1] = col(m->specular.g, FXR_Q14_ONE); ks[2] = col(m->specular.b, FXR_Q14_ONE);
+    if (m->shininess != NULL && (ks[0] | ks[1] | ks[2]) != 0)
+        P->shin = m->shininess;
 #endif
+    P->model = m->model;
+    const int32_t ga[3] = { col(L->global_ambient.r, 32767), col(L->global_ambient.g, 32767), col(L->global_ambient.b, 32767) };
+    for (int c = 0; c < 3; c++) {
+        /* Global ambient Ia * ka, Q2.28 -> Q1.14. */
+        uint32_t t = ((uint32_t)(ga[c] * ka[c]) + (1u << 13)) >> 14;
+        P->base[c] = t > FXR_Q14_ONE ? FXR_Q14_ONE : t;
+        P->ga[c] = (uint32_t)ga[c];
+        P->ks[c] = (uint32_t)ks[c];
+    }
+    int nl = L->nlights < 0 ? 0 : L->nlights > FXR_MAX_LIGHTS ? FXR_MAX_LIGHTS : L->nlights;
+    P->need_pos = P->shin != NULL && nl > 0;
+    int k = 0;
+    for (int li = 0; li < nl; li++) {
+        const fxr_light *l = &L->light[li];
+        fxr_shade_light_prep *q = &P->lp[k];
+        q->l = l;
+        if (l->type == FXR_LIGHT_DIRECTIONAL) {
+#if FXR_ENABLE_DIRECTIONAL
+            q->kind = SHL_DIR;
+            q->s.x = l->to_light.x; q->s.y = l->to_light.y; q->s.z = l->to_light.z;
+            if (uabs32(q->s.x) > 16385 || uabs32(q->s.y) > 16385 || uabs32(q->s.z) > 16385)
+                continue;                             /* not a unit vector: fxr_light_check says so */
+            q->es = len_err(&q->s);
+#else
+            continue;
+#endif
+        } else if (l->type == FXR_LIGHT_POINT || l->type == FXR_LIGHT_SPOT) {
+#if FXR_ENABLE_POINT
+#if FXR_ENABLE_SPOT
+            q->kind = l->type == FXR_LIGHT_SPOT ? SHL_SPOT : SHL_POINT;
+            if (q->kind == SHL_SPOT && l->spot_cos_cutoff > -FXR_Q14_ONE) {
+                const fxr_vec3q14 *sd = &l->spot_dir;
+                if (uabs32(sd->x) > 16385 || uabs32(sd->y) > 16385 || uabs32(sd->z) > 16385)
+                    continue;                         /* no light at all (fxr_light_check says so) */
+            }
+#else
+            if (l->type == FXR_LIGHT_SPOT)
+                continue;
+            q->kind = SHL_POINT;
+#endif
+            P->need_pos = 1;
+#else
+            continue;
+#endif
+        } else {
+            continue;                                 /* unknown type */
+        }
+        const fxr_rgb14 *lac = &l->ambient, *lcc = &l->color;
+        const int32_t la[3] = { col(lac->r, 32767), col(lac->g, 32767), col(lac->b, 32767) };
+        const int32_t lc[3] = { col(lcc->r, 32767), col(lcc->g, 32767), col(lcc->b, 32767) };
+        for (int c = 0; c < 3; c++) {
+            q->la[c] = (uint32_t)la[c];
+            q->lc[c] = (uint32_t)lc[c];
+            q->ak[c] = (uint32_t)(la[c] * ka[c]);
+            q->dk[c] = (uint32_t)(lc[c] * kd[c]);     /* Q2.28 light x material, < 2^29 */
+            q->sk[c] = (uint32_t)(lc[c] * ks[c]);
+            q->dk14[c] = (q->dk[c] + (1u << 13)) >> 14;
+            q->sk14[c] = (q->sk[c] + (1u << 13)) >> 14;
+        }
+        k++;
+    }
+    P->nl = k;
+}
+
+void fxr_shade_eval(const fxr_shade_prep *P, const fxr_vec3 *p, const fxr_vec3q14 *n, const fxr_rgb14 *kad,
+                    fxr_rgb14 *out)
+{
+    (void)p;   /* unused in a build with neither point lights nor specular */
     /* n used as given; components clamped to Q1.14's range so the dot
        products below stay in int32 whatever the caller passes. */
     fxr_vec3q14 nn;
@@ -158,52 +229,47 @@ void fxr_shade(const fxr_lighting *L, const fxr_material *m, const fxr_vec3 *p, 
     nn.y = n->y < -32767 ? -32767 : n->y > 32767 ? 32767 : n->y;
     nn.z = n->z < -32767 ? -32767 : n->z > 32767 ? 32767 : n->z;
 
-    /* Global ambient Ia * ka, Q2.28 -> Q1.14. */
     uint32_t acc[3];
-    const int32_t ga[3] = { col(L->global_ambient.r, 32767), col(L->global_ambient.g, 32767), col(L->global_ambient.b, 32767) };
-    for (int c = 0; c < 3; c++) {
-        uint32_t t = ((uint32_t)(ga[c] * ka[c]) + (1u << 13)) >> 14;
-        acc[c] = t > FXR_Q14_ONE ? FXR_Q14_ONE : t;
+    int32_t kv[3] = { 0, 0, 0 };                      /* per-point ka = kd (vertex colours) */
+    if (kad) {
+        kv[0] = col(kad->r, FXR_Q14_ONE); kv[1] = col(kad->g, FXR_Q14_ONE); kv[2] = col(kad->b, FXR_Q14_ONE);
+        for (int c = 0; c < 3; c++) {
+            uint32_t t = ((uint32_t)((int32_t)P->ga[c] * kv[c]) + (1u << 13)) >> 14;
+            acc[c] = t > FXR_Q14_ONE ? FXR_Q14_ONE : t;
+        }
+    } else {
+        acc[0] = P->base[0]; acc[1] = P->base[1]; acc[2] = P->base[2];
     }
 
 #if FXR_ENABLE_SPECULAR
+    const bool spec_on = P->shin != NULL;
     /* View vector from the true eye at the origin (LOCAL_VIEWER); only the
        specular term uses it, so diffuse-only materials skip the rsqrt. */
     fxr_vec3q14 v = { 0, 0, 0 };
-    if (spec_on && L->nlights > 0)
+    if (spec_on && P->nl > 0)
         unit_q14(&v, NULL, sat_neg(p->x), sat_neg(p->y), sat_neg(p->z));
     const int32_t ev = len_err(&v);
     const int32_t nv = dot14(&nn, &v);
 #endif
 
-    int nl = L->nlights < 0 ? 0 : L->nlights > FXR_MAX_LIGHTS ? FXR_MAX_LIGHTS : L->nlights;
-    for (int li = 0; li < nl; li++) {
-        const fxr_light *l = &L->light[li];
+    for (int li = 0; li < P->nl; li++) {
+        const fxr_shade_light_prep *q = &P->lp[li];
         fxr_vec3q14 s;
+        int32_t es;
         uint32_t a = 65536;                           /* att * spot, Q16.16 */
-        if (l->type == FXR_LIGHT_DIRECTIONAL) {
-#if FXR_ENABLE_DIRECTIONAL
-            s.x = l->to_light.x; s.y = l->to_light.y; s.z = l->to_light.z;
-            if (uabs32(s.x) > 16385 || uabs32(s.y) > 16385 || uabs32(s.z) > 16385)
-                continue;                             /* not a unit vector: fxr_light_check says so */
-#else
-            continue;
-#endif
-        } else if (l->type == FXR_LIGHT_POINT || l->type == FXR_LIGHT_SPOT) {
+        if (q->kind == SHL_DIR) {
+            s.x = q->s.x; s.y = q->s.y; s.z = q->s.z;
+            es = q->es;
+        } else {
 #if FXR_ENABLE_POINT
-#if !FXR_ENABLE_SPOT
-            if (l->type == FXR_LIGHT_SPOT)
-                continue;
-#endif
+            const fxr_light *l = q->l;
             uint32_t d;
             unit_q14(&s, &d, fxr_sub_sat(l->position.x, p->x), fxr_sub_sat(l->position.y, p->y),
                      fxr_sub_sat(l->position.z, p->z));
             a = attenuation(l->kc, l->kl, l->kq, d);
 #if FXR_ENABLE_SPOT
-            if (l->type == FXR_LIGHT_SPOT && l->spot_cos_cutoff > -FXR_Q14_ONE) {
+            if (q->kind == SHL_SPOT && l->spot_cos_cutoff > -FXR_Q14_ONE) {
                 const fxr_vec3q14 *sd = &l->spot_dir;
-                if (uabs32(sd->x) > 16385 || uabs32(sd->y) > 16385 || uabs32(sd->z) > 16385)
-                    continue;
                 /* -s.d / (|s| |d|), Q2.28, vs the cutoff cosine in Q2.28. */
                 int32_t xs = unitfix(-dot14(&s, sd), len_err(&s) + len_err(sd));
                 int32_t cc = l->spot_cos_cutoff > FXR_Q14_ONE ? FXR_Q14_ONE : l->spot_cos_cutoff;
@@ -214,16 +280,14 @@ void fxr_shade(const fxr_lighting *L, const fxr_material *m, const fxr_vec3 *p, 
                 a = as > (uint64_t)INT32_MAX ? (uint32_t)INT32_MAX : (uint32_t)as;
             }
 #endif
+            es = len_err(&s);
 #else
             continue;
 #endif
-        } else {
-            continue;                                 /* unknown type */
         }
         if (a == 0)
             continue;
 
-        const int32_t es = len_err(&s);
         const int32_t ns = dot14(&nn, &s);            /* Q2.28, |s| not yet divided out */
         const int32_t nsc = unitfix(ns, es);
         int32_t dfac = 0;                             /* max(0, n.s), Q1.14 */
@@ -234,7 +298,7 @@ void fxr_shade(const fxr_lighting *L, const fxr_material *m, const fxr_vec3 *p, 
 #if FXR_ENABLE_SPECULAR
             if (spec_on) {
                 int32_t x;
-                if (m->model == FXR_MODEL_PHONG) {
+                if (P->model == FXR_MODEL_PHONG) {
                     /* r.v = 2 (n.s)(n.v) - s.v with r = 2(n.s)n - s; both
                        cosines clamped to +-1.5 (a normal longer than 1.5 is
                        outside the contract) so 2 * 1.5^2 + 1 fits Q2.28. */
@@ -261,37 +325,32 @@ void fxr_shade(const fxr_lighting *L, const fxr_material *m, const fxr_vec3 *p, 
                         x = unitfix(dot14(&nn, &h), len_err(&h));
                     }
                 }
-                sfac = fxr_pow_lookup28(m->shininess, x);
+                sfac = fxr_pow_lookup28(P->shin, x);
             }
 #endif
         }
 
-        const fxr_rgb14 *lac = &l->ambient, *lcc = &l->color;
-        const int32_t la[3] = { col(lac->r, 32767), col(lac->g, 32767), col(lac->b, 32767) };
-        const int32_t lc[3] = { col(lcc->r, 32767), col(lcc->g, 32767), col(lcc->b, 32767) };
         for (int c = 0; c < 3; c++) {
-            uint32_t dk = (uint32_t)(lc[c] * kd[c]);   /* Q2.28 light x material, < 2^29 */
-#if FXR_ENABLE_SPECULAR
-            uint32_t sk = (uint32_t)(lc[c] * ks[c]);
-#else
-            uint32_t sk = 0;
-#endif
+            uint32_t ak = q->ak[c], dk = q->dk[c], dk14 = q->dk14[c];
+            if (kad) {
+                ak = (uint32_t)((int32_t)q->la[c] * kv[c]);
+                dk = (uint32_t)((int32_t)q->lc[c] * kv[c]);
+                dk14 = (dk + (1u << 13)) >> 14;
+            }
             uint32_t contrib;
             if (a <= 65536) {
                 /* att * spot <= 1: all 32-bit.  Terms < 2^29 + 2^30 + 2^29. */
-                uint32_t term = (uint32_t)(la[c] * ka[c]) + (uint32_t)dfac * ((dk + (1u << 13)) >> 14)
-                              + (uint32_t)sfac * ((sk + (1u << 13)) >> 14);             /* Q2.28 */
-                uint32_t t14 = (term + (1u << 13)) >> 14;                                /* < 2^17 */
-                contrib = (t14 * ((a + 2) >> 2) + (1u << 13)) >> 14;
+                uint32_t term = ak + (uint32_t)dfac * dk14 + (uint32_t)sfac * q->sk14[c];   /* Q2.28 */
+                uint32_t t14 = (term + (1u << 13)) >> 14;                                  /* < 2^17 */
+                contrib = a == 65536 ? t14 : (t14 * ((a + 2) >> 2) + (1u << 13)) >> 14;
             } else {
                 /* att * spot > 1 (kc < 1, or d < 1 with kq): the factor
                    amplifies every rounding, so keep the products unrounded
                    and n.s at 28 bits (Q.56 sum < 2^60). */
                 uint32_t ns28 = nsc > 0 ? (uint32_t)(nsc > (1 << 30) ? (1 << 30) : nsc) : 0;
-                uint64_t t = ((uint64_t)(uint32_t)(la[c] * ka[c]) << 28) + (uint64_t)ns28 * dk
-                           + ((uint64_t)(uint32_t)sfac * sk << 14);
-                uint64_t q = ((t >> 28) * a + (1u << 29)) >> 30;                         /* Q1.14 */
-                contrib = q > FXR_Q14_ONE ? FXR_Q14_ONE : (uint32_t)q;
+                uint64_t t = ((uint64_t)ak << 28) + (uint64_t)ns28 * dk + ((uint64_t)(uint32_t)sfac * q->sk[c] << 14);
+                uint64_t qq = ((t >> 28) * a + (1u << 29)) >> 30;                          /* Q1.14 */
+                contrib = qq > FXR_Q14_ONE ? FXR_Q14_ONE : (uint32_t)qq;
             }
             /* Every contribution is >= 0, so clamping the running sum at 1
                gives the same result as clamping the total (and no overflow). */
@@ -303,6 +362,13 @@ void fxr_shade(const fxr_lighting *L, const fxr_material *m, const fxr_vec3 *p, 
     out->r = (fxr_q14)acc[0];
     out->g = (fxr_q14)acc[1];
     out->b = (fxr_q14)acc[2];
+}
+
+void fxr_shade(const fxr_lighting *L, const fxr_material *m, const fxr_vec3 *p, const fxr_vec3q14 *n, fxr_rgb14 *out)
+{
+    fxr_shade_prep P;
+    fxr_shade_prepare(&P, L, m);
+    fxr_shade_eval(&P, p, n, NULL, out);
 }
 
 /* Q1.14 unit vector -> Q16.16 (times 4, by multiplication: left shifts of

@@ -59,13 +59,37 @@ bool fxr_mat4_look_at(fxr_mat4 *m, const fxr_vec3 *eye, const fxr_vec3 *target, 
     return true;
 }
 
+/* round(num 2^sh / den) for sh = 16 or 32, den != 0, by long division in
+   16-bit steps (no intermediate beyond 2^48 for |den| <= 2^32), saturated
+   to int64 */
+static int64_t ratio_sh(int64_t num, int64_t den, int sh)
+{
+    if (den < 0) { num = -num; den = -den; }
+    int64_t q = num / den, r = num % den;               /* r has num's sign */
+    for (int k = 16; k < sh; k += 16) {
+        if (q > (INT64_MAX >> 16) || q < (INT64_MIN >> 16))
+            return q > 0 ? INT64_MAX : INT64_MIN;
+        int64_t r1 = r * 65536;
+        q = q * 65536 + r1 / den;
+        r = r1 % den;
+    }
+    if (q > (INT64_MAX >> 16) || q < (INT64_MIN >> 16))
+        return q > 0 ? INT64_MAX : INT64_MIN;
+    return q * 65536 + fxr_div64_round(r * 65536, den);
+}
+
 static void projection_z_row(fxr_projection *p)
 {
     int64_t fn = (int64_t)p->f - p->n;
+    /* A and B from the Q16.16 n and f, one rounding each into Q32.32 */
     if (p->ortho) {
+        p->za = ratio_sh(-2 * 65536, fn, 32);
+        p->zb = ratio_sh(-((int64_t)p->f + p->n), fn, 32);
         p->m.m[10] = ratio(-2 * ((int64_t)1 << 32), fn);
         p->m.m[11] = ratio(-((int64_t)p->f + p->n) * 65536, fn);
     } else {
+        p->za = ratio_sh(-((int64_t)p->f + p->n), fn, 32);
+        p->zb = ratio_sh(-2 * ((int64_t)p->f * p->n), fn, 16);   /* 2 f n: Q32.32, < 2^61 */
         p->m.m[10] = ratio(-((int64_t)p->f + p->n) * 65536, fn);
         p->m.m[11] = ratio(-2 * ((int64_t)p->f * p->n), fn);
     }
@@ -143,16 +167,15 @@ void fxr_projection_apply(fxr_vec4 *clip, const fxr_projection *p, const fxr_vec
 {
     fxr_vec4 o;
     fxr_mat4_mul_point(&o, &p->m, e);
-    int64_t fn = (int64_t)p->f - p->n;
-    if (p->ortho) {
-        /* z_c = (-2 z_e - (f + n)) / (f - n) */
-        o.z = ratio((-2 * (int64_t)e->z - ((int64_t)p->f + p->n)) * 65536, fn);
-    } else {
-        /* z_c = (-(f + n) z_e - 2 f n) / (f - n); f + n < 32768 (checked
-           when the projection was built) and |z_e| <= 32768 keep the
-           numerator below 2^62 + 2^61 */
-        o.z = ratio(-((int64_t)p->f + p->n) * e->z - 2 * ((int64_t)p->f * p->n), fn);
-    }
+    /* z_c = round(za z_e + zb) in Q16.16, exactly: za z_e (Q32.32 x
+       Q16.16) needs 96 bits, so za = zh 2^32 + zl is split and the result
+       is zh z_e + (zl z_e + zb 2^16) / 2^32, rounded once */
+    int64_t zh = p->za >> 32;
+    uint32_t zl = (uint32_t)p->za;
+    int64_t hi = zh * e->z + (p->zb >> 16);
+    int64_t lo = (int64_t)zl * e->z + (int64_t)(p->zb & 0xFFFF) * 65536;
+    int64_t z = hi + (((lo >> 1) + ((int64_t)1 << 30)) >> 31);     /* floor: arithmetic shift */
+    o.z = fxr_sat64(z);
     fxr_vec4_copy(clip, &o);
 }
 

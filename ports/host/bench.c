@@ -186,7 +186,7 @@ static void target_make(target_bufs *tb, const loaded *L, int rows, core_result 
     r->depth_bytes = (size_t)w * (size_t)rows * sizeof(uint16_t);
     /* room for every vertex of every object: each vertex is transformed and
        lit once per frame, in both the full-frame and the band mode */
-    uint32_t sb = fxr_render_scratch_size(L->b.sum_verts);
+    uint32_t sb = fxr_render_scratch_bytes(&L->b.scene, rows);
     r->scratch_bytes = sb;
     tb->color = malloc(r->color_bytes);
     tb->depth = malloc(r->depth_bytes);

@@ -353,7 +353,7 @@ int fxr_bridge_render(const fxr_host_scene *s, int format, uint8_t *rgb, uint16_
     int bpp = fxr_format_bpp(fmt);
     size_t npx = (size_t)s->width * (size_t)s->height;
     void *color = malloc(npx * (size_t)bpp);
-    uint32_t sb = fxr_render_scratch_size(b.sum_verts);
+    uint32_t sb = fxr_render_scratch_bytes(&b.scene, s->height);
     void *scratch = malloc(sb ? sb : 1);
     if (!color || !scratch) {
         free(color); free(scratch); fxr_bridge_free(&b);

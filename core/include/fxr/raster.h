@@ -46,16 +46,25 @@
 #define FXR_ENABLE_LINES 1
 #endif
 
-/** Triangles whose clip w varies by less than w_min / 2^N are interpolated
-    affinely even when FXR_PERSPECTIVE is on: the affine error there is below
-    2^-(N+2) of a varying's change across the triangle, and most triangles of
-    a tessellated mesh are that small.  Values 0 (always correct) .. 12;
-    default 6. */
-#ifndef FXR_PERSPECTIVE_AFFINE_SHIFT
-#define FXR_PERSPECTIVE_AFFINE_SHIFT 6
+/** Perspective correction only where it changes a pixel: a triangle whose
+    colours, interpolated window-linearly, would be off by at most
+    FXR_PERSPECTIVE_MAX_ERROR / 64 of one framebuffer channel step anywhere
+    (bound: colour range x (w_max / w_min - 1) / 4) is drawn affinely; the
+    others get perspective-correct colours (FXR_PERSPECTIVE).  Per-pixel
+    lighting varyings (normals, positions) are corrected when w varies by
+    more than w_min / 64.  Values 0 (correct every triangle whose w varies)
+    .. 64 (one whole step); default 8 (1/8 step: the rounded pixel moves for
+    at most the pixels within 1/8 step of a rounding boundary).  The error
+    it leaves and the instructions it saves are measured in
+    docs/error-vs-runtime.md. */
+#ifndef FXR_PERSPECTIVE_MAX_ERROR
+#define FXR_PERSPECTIVE_MAX_ERROR 8
 #endif
-#if FXR_PERSPECTIVE_AFFINE_SHIFT < 0 || FXR_PERSPECTIVE_AFFINE_SHIFT > 12
-#error "FXR_PERSPECTIVE_AFFINE_SHIFT must be 0..12"
+#if FXR_PERSPECTIVE_MAX_ERROR < 0 || FXR_PERSPECTIVE_MAX_ERROR > 64
+#error "FXR_PERSPECTIVE_MAX_ERROR must be 0..64"
+#endif
+#ifdef FXR_PERSPECTIVE_AFFINE_SHIFT
+#error "FXR_PERSPECTIVE_AFFINE_SHIFT was replaced by FXR_PERSPECTIVE_MAX_ERROR (an error bound in 1/64 channel steps)"
 #endif
 
 #if FXR_PERSPECTIVE != 0 && FXR_PERSPECTIVE != 1 && FXR_PERSPECTIVE != 8 && FXR_PERSPECTIVE != 16

@@ -129,12 +129,20 @@ typedef struct {
     fxr_buffer_wait_fn buffer_wait; /* may be NULL (buffers are free as soon as band_ready returns) */
 } fxr_target;
 
-/* Bytes of vertex scratch that hold max_verts processed vertices.  Any
-   scratch size works (even none): with room for every vertex of every
-   object, vertices are transformed and lit once per frame; with room for
-   the largest object, once per band; with less, the scratch is a
-   direct-mapped vertex cache (fewer bytes, more repeated vertex work).  The
-   pixels are the same in every case. */
+/* Scratch bytes for the fastest mode of fxr_render with bands of band_rows
+   rows: every vertex transformed and lit once per frame, every triangle
+   rejected, culled and lit once per frame and linked into the band where it
+   starts (24 bytes per Gouraud or flat vertex with 16-bit indices, 44 per
+   per-pixel-lit vertex, 4 per triangle, ~1 KB per object).  Any scratch size
+   works (even none): with room for the vertices and objects but not the
+   links, every band walks every triangle of the objects that reach it;
+   with room for the largest object, vertices are processed once per band;
+   with less, the scratch is a direct-mapped vertex cache (fewer bytes, more
+   repeated vertex work).  The pixels are the same in every case.  The
+   scratch needs no particular alignment (fxr_render aligns inside it). */
+uint32_t fxr_render_scratch_bytes(const fxr_scene *s, int32_t band_rows);
+/* Bytes that hold max_verts processed vertices of any shading mode (a
+   bound for sizing a vertex cache; fxr_render_scratch_bytes is exact). */
 uint32_t fxr_render_scratch_size(uint32_t max_verts);
 
 /* Renders the scene.  Returns 0, or a negative FXR_ERR_* when the target is

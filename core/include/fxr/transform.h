@@ -34,14 +34,20 @@ void fxr_mat4_rotate(fxr_mat4 *m, fxr_angle angle, const fxr_vec3 *axis);
    between up and the view direction) (docs/fixed-point.md). */
 bool fxr_mat4_look_at(fxr_mat4 *m, const fxr_vec3 *eye, const fxr_vec3 *target, const fxr_vec3 *up);
 /* Projection (glFrustum / glOrtho / gluPerspective).  The x, y and w rows
-   live in a Q16.16 matrix; clip z is computed from the eye-space z by the
-   exact rational formula of the depth row with one rounding, because a
-   Q16.16 matrix entry such as -2/(f-n) = -0.002 would carry a 0.4% error
-   (250 LSB of depth) - see docs/fixed-point.md. */
+   live in a Q16.16 matrix; the depth row z_c = za z_e + zb (both GL forms:
+   perspective and ortho) is kept apart in Q32.32, because a Q16.16 entry
+   such as -2/(f-n) = -0.002 would carry a 0.4% error (250 LSB of depth),
+   and because near planes like 0.01 are not Q16.16 numbers: the builders
+   below derive za, zb from the Q16.16 n and f with one rounding; a host
+   that knows the true near/far (a double scene file) may overwrite za, zb
+   with round(A 2^32), round(B 2^32) of GL's
+     perspective A = -(f+n)/(f-n), B = -2fn/(f-n);  ortho A = -2/(f-n), B = -(f+n)/(f-n)
+   (docs/fixed-point.md). */
 typedef struct {
     fxr_mat4 m;        /* full GL matrix (row 2 rounded: informational only) */
     fxr_q16 n, f;      /* near and far distances */
     bool ortho;
+    int64_t za, zb;    /* depth row, Q32.32: z_c = za z_e + zb */
 } fxr_projection;
 
 /* Return false for degenerate volumes (l == r, b == t, n == f; n <= 0 or
@@ -51,7 +57,8 @@ bool fxr_projection_frustum(fxr_projection *p, fxr_q16 l, fxr_q16 r, fxr_q16 b, 
 bool fxr_projection_ortho(fxr_projection *p, fxr_q16 l, fxr_q16 r, fxr_q16 b, fxr_q16 t, fxr_q16 n, fxr_q16 f);
 /* gluPerspective(fovy, aspect, n, f), fovy a binary angle in (0, half turn). */
 bool fxr_projection_perspective(fxr_projection *p, fxr_angle fovy, fxr_q16 aspect, fxr_q16 n, fxr_q16 f);
-/* clip = P * (eye, 1).  Exact-rational z row, saturating. */
+/* clip = P * (eye, 1), saturating; z from the Q32.32 depth row with one
+   rounding. */
 void fxr_projection_apply(fxr_vec4 *clip, const fxr_projection *p, const fxr_vec3 *eye);
 
 /* Viewport: the framebuffer rectangle the NDC square maps to (pixels). */

@@ -1,0 +1,223 @@
+/* Shared by the triangle rasterizers (internal to the core): the exact
+ * edge walk, the colour channel scale, and the fast path's entry point.
+ *
+ * Both paths (raster_fast.c for well-conditioned triangles, raster_tri.c
+ * for slivers, perspective-corrected varyings and per-pixel callbacks)
+ * decide coverage with the same exact edge walk, so a triangle covers the
+ * same pixels whichever path draws it and neighbours never crack.
+ */
+#ifndef FXR_RASTER_INTERNAL_H
+#define FXR_RASTER_INTERNAL_H
+#include "fxr/raster.h"
+#include "fxr/shade.h"   /* fxr_index */
+#include "xmath.h"
+
+#define FXR_S FXR_SUBPIXEL_BITS
+#define FXR_HALF (1 << (FXR_S - 1))
+
+/* Span ends of one edge, row by row: i = ceil((x_edge(yc) - HALF) / 2^S)
+   exactly, as quotient + remainder (Bresenham). */
+typedef struct {
+    int32_t i;      /* ceil((x_edge - HALF) / 2^S) on the current row */
+    int32_t e;      /* remainder, in (0, D] */
+    int32_t D;      /* dy * 2^S */
+    int32_t sq, sr; /* per-row step: quotient and remainder */
+} fxr_edge;
+
+/* Edge from (xt, yt) to (xb, yb), yb > yt, positioned on row j.  64-bit:
+   any coordinates within FXR_RASTER_COORD_MAX. */
+static inline void fxr_edge_init64(fxr_edge *w, int32_t xt, int32_t yt, int32_t xb, int32_t yb, int32_t j)
+{
+    int64_t dy = (int64_t)yb - yt, dx = (int64_t)xb - xt;
+    int64_t D = dy * (1 << FXR_S);
+    int64_t yc = (int64_t)j * (1 << FXR_S) + FXR_HALF;
+    int64_t N = ((int64_t)xt - FXR_HALF) * dy + (yc - yt) * dx;
+    int64_t i = fxr_floordiv64(N + D - 1, D);          /* ceil(N / D) */
+    int64_t sq = fxr_floordiv64(dx, dy);                /* floor(dx 2^S / (dy 2^S)) */
+    w->i = (int32_t)i;
+    w->e = (int32_t)(N - (i - 1) * D);
+    w->D = (int32_t)D;
+    w->sq = (int32_t)sq;
+    w->sr = (int32_t)((dx - sq * dy) * (1 << FXR_S));
+}
+
+/* The same in 32 bits, for coordinates relative to a pixel corner with
+   every |coordinate| and extent below 2^14 (so |N| < 2^30). */
+static inline void fxr_edge_init32(fxr_edge *w, int32_t xt, int32_t yt, int32_t xb, int32_t yb, int32_t j)
+{
+    int32_t dy = yb - yt, dx = xb - xt;
+    int32_t D = dy * (1 << FXR_S);
+    int32_t yc = j * (1 << FXR_S) + FXR_HALF;
+    int32_t N = (xt - FXR_HALF) * dy + (yc - yt) * dx;
+    int32_t i = fxr_floordiv32(N + D - 1, D);
+    int32_t sq = fxr_floordiv32(dx, dy);
+    w->i = i;
+    w->e = N - (i - 1) * D;
+    w->D = D;
+    w->sq = sq;
+    w->sr = (dx - sq * dy) * (1 << FXR_S);
+}
+
+/* One row down; returns 1 when the remainder carried (i moved sq + 1). */
+static inline int fxr_edge_step(fxr_edge *w)
+{
+    w->e += w->sr;
+    w->i += w->sq;
+    if (w->e > w->D) {
+        w->e -= w->D;
+        w->i++;
+        return 1;
+    }
+    return 0;
+}
+
+/* Gouraud colours travel in the framebuffer's own channel scale, Q.16 with
+   the rounding half pre-added, so spans store pixels with shifts and masks:
+     RGB565(_BE)  r, b in 0..31, g in 0..63  (one rounding: round(c 31/255))
+     L8           luma (Rec. 601 weights 77/150/29 of 256) in channel 0
+     RGB888/XRGB  8-bit channels
+   v / 255 truncated: for 0 <= v < 2^32 by the exact multiply-shift
+   (v * 0x80808081) >> 39 (checked for every uint32); out-of-range varyings
+   take the plain division. */
+static inline int64_t fxr_div255(int64_t v)
+{
+    if (v >= 0 && v <= (int64_t)UINT32_MAX)
+        return (int64_t)(((uint64_t)v * 0x80808081u) >> 39);
+    return v / 255;
+}
+
+/* Q8.16 colour (0..255 << 16) -> channel scale (without the half). */
+static inline void fxr_to_channels(int fmt, const int32_t *v, int64_t *c)
+{
+    int64_t r = v[0], g = v[1], b = v[2];
+    if (fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE) {
+        c[0] = fxr_div255(r * 31); c[1] = fxr_div255(g * 63); c[2] = fxr_div255(b * 31);
+    } else if (fmt == FXR_FMT_L8) {
+        c[0] = (r * 77 + g * 150 + b * 29) / 256; c[1] = c[2] = 0;
+    } else {
+        c[0] = r; c[1] = g; c[2] = b;
+    }
+}
+
+/* Perspective policy (FXR_PERSPECTIVE_MAX_ERROR, raster.h).  Window-linear
+   interpolation differs from perspective-correct interpolation by
+   Cov_b(a, q / q_min - 1) / (1 + ...) <= range(a) (w_max / w_min - 1) / 4
+   (q = 1 / w).  Colours (Q.16 channel scale, a step = 2^16): correct when
+   that bound exceeds MAX_ERROR / 64 steps. */
+static inline int fxr_persp_colour(int32_t w0, int32_t w1, int32_t w2, int64_t range)
+{
+#if FXR_PERSPECTIVE
+    int32_t wlo = w0, whi = w0;
+    if (w1 < wlo) wlo = w1;
+    if (w1 > whi) whi = w1;
+    if (w2 < wlo) wlo = w2;
+    if (w2 > whi) whi = w2;
+    if (wlo < 1) wlo = 1;
+    if (range <= 0 || whi == wlo)
+        return 0;
+    /* (whi - wlo) range / 4 > MAX_ERROR 2^10 wlo, as 32x32->64 products
+       (range < 2^31, whi - wlo < 2^32; no 64-bit multiply on the M0) */
+    uint64_t lhs = fxr_umul64((uint32_t)whi - (uint32_t)wlo, (uint32_t)(range > INT32_MAX ? INT32_MAX : range));
+    return lhs > fxr_umul64((uint32_t)FXR_PERSPECTIVE_MAX_ERROR << 12, (uint32_t)wlo);
+#else
+    (void)w0; (void)w1; (void)w2; (void)range;
+    return 0;
+#endif
+}
+/* Other varyings: correct when w varies by w_min / 64 or more. */
+static inline int fxr_persp_vary(int32_t w0, int32_t w1, int32_t w2)
+{
+    int32_t wlo = w0, whi = w0;
+    if (w1 < wlo) wlo = w1;
+    if (w1 > whi) whi = w1;
+    if (w2 < wlo) wlo = w2;
+    if (w2 > whi) whi = w2;
+    return FXR_PERSPECTIVE && ((int64_t)whi - wlo) * 64 >= (int64_t)wlo;
+}
+static inline int64_t fxr_range3(int64_t a, int64_t b, int64_t c)
+{
+    int64_t lo = a, hi = a;
+    if (b < lo) lo = b;
+    if (b > hi) hi = b;
+    if (c < lo) lo = c;
+    if (c > hi) hi = c;
+    return hi - lo;
+}
+
+/* ---- the fast path ---------------------------------------------------- */
+
+/* Colours in the span format: the precision the fast span steps and stores,
+   16 bits per channel, rounding half included:
+     RGB565(_BE)   red, blue Q5.11; green Q6.10
+     RGB888/XRGB   Q8.8 each
+     L8            luma Q8.8 in channel 0
+   fxr_span_shift: the shift from the Q.16 channel scale to the span format. */
+static inline int fxr_span_shift(int fmt, int ch)
+{
+    if (fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE)
+        return ch == 1 ? 6 : 5;
+    return 8;
+}
+
+/* Q1.14 colour (0..16384) -> span format (exactly fxr_to_channels of the
+   Q8.16 colour c * 1020, plus the half, shifted). */
+static inline void fxr_span_from_c14(int fmt, int32_t r, int32_t g, int32_t b, uint16_t *o)
+{
+    if (fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE) {
+        o[0] = (uint16_t)(((uint32_t)r * 124u + 32768u) >> 5);
+        o[1] = (uint16_t)(((uint32_t)g * 252u + 32768u) >> 6);
+        o[2] = (uint16_t)(((uint32_t)b * 124u + 32768u) >> 5);
+    } else if (fmt == FXR_FMT_L8) {
+        /* (1020 (77 r + 150 g + 29 b)) / 256 = (255 (...)) / 64 */
+        o[0] = (uint16_t)((((255u * (77u * (uint32_t)r + 150u * (uint32_t)g + 29u * (uint32_t)b)) >> 6) + 32768u) >> 8);
+        o[1] = o[2] = 128;
+    } else {
+        o[0] = (uint16_t)(((uint32_t)r * 1020u + 32768u) >> 8);
+        o[1] = (uint16_t)(((uint32_t)g * 1020u + 32768u) >> 8);
+        o[2] = (uint16_t)(((uint32_t)b * 1020u + 32768u) >> 8);
+    }
+}
+
+/* A vertex as the fast path takes it (and as fxr_render caches it: 24
+   bytes with 16-bit indices). */
+typedef struct {
+    int32_t x, y;           /* window, subpixels */
+    uint32_t zf;            /* bits 31..8: z14 >> 6 (depth with 8 fraction bits); bits 7..0: flags */
+    int32_t w;              /* clip w, Q16.16, > 0 */
+    uint16_t c[3];          /* colour in the span format (Gouraud) */
+    fxr_index tag;          /* fxr_render's direct-mapped cache: the vertex index held */
+} fxr_vrec;
+
+static inline int32_t fxr_vrec_z14(const fxr_vrec *r) { return (int32_t)((r->zf >> 8) << 6); }
+
+enum { FXR_FAST_GOURAUD = 0, FXR_FAST_FLAT = 1 };
+
+typedef struct {
+    uint8_t depth_test;     /* with depth write (other combinations: general path) */
+    uint8_t depth_func;
+    uint8_t colour;         /* FXR_FAST_* */
+    uint16_t flat[3];       /* FXR_FAST_FLAT: the colour in the span format */
+    int32_t zoff;           /* polygon offset, z14 (0: none) */
+} fxr_fast_state;
+
+/* Draws the triangle and returns the pixels written, or -1 when it is not
+   for the fast path (larger than FXR_FAST_MAX_EXTENT pixels, a sliver whose
+   planes would need more than 32 bits, colours that need perspective
+   correction, an offset that can leave the depth range): the caller then
+   uses the general path. */
+int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_fast_state *st,
+                          const fxr_vrec *a, const fxr_vrec *b, const fxr_vrec *c);
+
+/* The general path with the varyings either as fxr_raster_triangle takes
+   them (channels 0: Q8.16 colours, or the callback's varyings) or already
+   in the channel scale with the half (channels 1: Gouraud colours from the
+   span format shifted back, fxr_render's clipped triangles). */
+uint32_t fxr_general_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h,
+                              const fxr_raster_state *st, const fxr_rvert *a, const fxr_rvert *b,
+                              const fxr_rvert *c, int channels);
+/* fxr_raster_triangle with the same choice of varyings: the fast path
+   where it can, else the general one. */
+uint32_t fxr_tri_draw(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_raster_state *st,
+                      const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, int channels);
+
+#endif

@@ -1,0 +1,339 @@
+/* Vertex stage: per-object matrices and lighting products, per-vertex
+   transform + project + light (see vertex.h for the formats). */
+#include "vertex.h"
+#include "xmath.h"
+#include "fxr/clip.h"
+
+#define S FXR_SUBPIXEL_BITS
+
+/* ---- per object ---------------------------------------------------- */
+
+typedef struct { fxr_xf a[4][4]; } xmat;
+
+static void xmat_from_q16(xmat *o, const fxr_mat4 *m)
+{
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++)
+            fxr_xf_set(&o->a[i][j], m->m[4 * i + j], -16);
+}
+
+static void xmat_mul(xmat *o, const xmat *a, const xmat *b)
+{
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            fxr_xf *s = &o->a[i][j];
+            fxr_xf_mul(s, &a->a[i][0], &b->a[0][j]);
+            for (int k = 1; k < 4; k++)
+                fxr_xf_madd(s, &a->a[i][k], &b->a[k][j]);
+        }
+}
+
+/* One row (4 entries) into row-mantissa form: the largest entry in
+   [2^29, 2^30). */
+static void row_store(vtx_rows *r, int i, const fxr_xf *e)
+{
+    int32_t lg = -100000;
+    for (int j = 0; j < 4; j++) {
+        int32_t l = fxr_xf_log2(&e[j]);
+        if (l > lg) lg = l;
+    }
+    int32_t f = lg == -100000 ? 0 : 29 - lg;
+    r->f[i] = f;
+    for (int j = 0; j < 4; j++)
+        r->m[i][j] = (int32_t)fxr_xf_to_fixed(&e[j], f);
+}
+
+/* acc = row . (p, 1): the row's value times 2^(16 + f) */
+static inline int64_t row_acc(const vtx_rows *r, int i, const fxr_vec3 *p)
+{
+    return fxr_smul64(r->m[i][0], p->x) + fxr_smul64(r->m[i][1], p->y) + fxr_smul64(r->m[i][2], p->z)
+         + (int64_t)((uint64_t)(int64_t)r->m[i][3] << 16);
+}
+
+/* acc * 2^-s rounded, saturated to int32 */
+static int32_t acc_to32(int64_t acc, int32_t s)
+{
+    if (s >= 63)
+        return 0;
+    if (s <= 0) {
+        if (s < -31 || acc > ((int64_t)INT32_MAX >> -s) || acc < ((int64_t)INT32_MIN >> -s))
+            return acc > 0 ? INT32_MAX : acc < 0 ? INT32_MIN : 0;
+        return (int32_t)(uint32_t)((uint64_t)acc << -s);
+    }
+    /* round half up without overflowing near INT64_MAX */
+    return fxr_sat64(((acc >> (s - 1)) + 1) >> 1);
+}
+
+static int32_t bitlen32(uint32_t v) { return v ? 32 - fxr_clz32(v) : 0; }
+
+void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int fmt)
+{
+    xmat V, M, MV, Pm, PMV;
+    xmat_from_q16(&V, &s->view);
+    xmat_from_q16(&M, &o->model);
+    xmat_mul(&MV, &V, &M);
+    xmat_from_q16(&Pm, &s->proj.m);
+    /* the depth row from its Q32.32 coefficients: z_c = za z_e + zb */
+    fxr_xf_set(&Pm.a[2][0], 0, 0);
+    fxr_xf_set(&Pm.a[2][1], 0, 0);
+    fxr_xf_set(&Pm.a[2][2], s->proj.za, -32);
+    fxr_xf_set(&Pm.a[2][3], s->proj.zb, -32);
+    xmat_mul(&PMV, &Pm, &MV);
+
+    P->o = o;
+    P->fmt = (uint8_t)fmt;
+    for (int i = 0; i < 4; i++)
+        row_store(&P->clip, i, PMV.a[i]);
+    for (int i = 0; i < 3; i++)
+        row_store(&P->eye, i, MV.a[i]);
+
+    /* viewport folded in: X = Kx (x + w), Y = Ky (w - y), Z = Kz (z + w) */
+    int32_t kx = s->width * (FXR_SUBPIXEL_ONE / 2), ky = s->height * (FXR_SUBPIXEL_ONE / 2);
+    fxr_xf Kx, Ky, Kz, t;
+    fxr_xf_set(&Kx, kx, 0);
+    fxr_xf_set(&Ky, ky, 0);
+    fxr_xf_set(&Kz, 65535, 13);
+    fxr_xf e[4];
+    for (int j = 0; j < 4; j++) {
+        fxr_xf_add(&t, &PMV.a[0][j], &PMV.a[3][j]);
+        fxr_xf_mul(&e[j], &Kx, &t);
+    }
+    row_store(&P->win, 0, e);
+    for (int j = 0; j < 4; j++) {
+        t.m = -PMV.a[1][j].m; t.e = PMV.a[1][j].e;
+        fxr_xf_add(&t, &PMV.a[3][j], &t);
+        fxr_xf_mul(&e[j], &Ky, &t);
+    }
+    row_store(&P->win, 1, e);
+    for (int j = 0; j < 4; j++) {
+        fxr_xf_add(&t, &PMV.a[2][j], &PMV.a[3][j]);
+        fxr_xf_mul(&e[j], &Kz, &t);
+    }
+    row_store(&P->win, 2, e);
+    row_store(&P->win, 3, PMV.a[3]);
+
+    /* |window| bounds of projectable vertices -> shifts (vertex.h) */
+    int32_t lx = bitlen32((uint32_t)((FXR_GUARD_BAND + 1) * kx)) + 1;
+    int32_t ly = bitlen32((uint32_t)((FXR_GUARD_BAND + 1) * ky)) + 1;
+    int32_t lz = 31;
+    P->cx = lx + P->win.f[0] - P->win.f[3];
+    P->cy = ly + P->win.f[1] - P->win.f[3];
+    P->cz = lz + P->win.f[2] - P->win.f[3];
+    P->shx = 61 - lx;
+    P->shy = 61 - ly;
+    P->shz = 61 - lz;
+    P->gxlo = (1 - FXR_GUARD_BAND) * kx;
+    P->gxhi = (1 + FXR_GUARD_BAND) * kx;
+    P->gylo = (1 - FXR_GUARD_BAND) * ky;
+    P->gyhi = (1 + FXR_GUARD_BAND) * ky;
+    P->wsub = 2 * kx;
+    P->hsub = 2 * ky;
+
+    /* normal matrix: the cofactor matrix of MV's 3x3 is det * MV^-T, so
+       it transforms normals like the inverse transpose (the sign of det
+       restored); scaled so its largest row has unit length */
+    fxr_xf C[3][3];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+            fxr_xf_mul(&t, &MV.a[i2][j1], &MV.a[i1][j2]);
+            fxr_xf_neg(&t);
+            fxr_xf_madd(&t, &MV.a[i1][j1], &MV.a[i2][j2]);
+            C[i][j].m = t.m; C[i][j].e = t.e;
+        }
+    fxr_xf det;
+    fxr_xf_mul(&det, &MV.a[0][0], &C[0][0]);
+    fxr_xf_madd(&det, &MV.a[0][1], &C[0][1]);
+    fxr_xf_madd(&det, &MV.a[0][2], &C[0][2]);
+    fxr_xf n2[3];
+    for (int i = 0; i < 3; i++) {
+        fxr_xf_mul(&n2[i], &C[i][0], &C[i][0]);
+        fxr_xf_madd(&n2[i], &C[i][1], &C[i][1]);
+        fxr_xf_madd(&n2[i], &C[i][2], &C[i][2]);
+    }
+    /* rotation times a uniform scale <=> rows orthogonal, equal lengths:
+       then unit rows keep unit normals unit (to 2^-15) and no per-vertex
+       renormalisation is needed */
+    int sim = n2[0].m != 0;
+    const int64_t one = (int64_t)1 << 30, tol = (int64_t)1 << 13;   /* 2^-17 relative in |row|^2 */
+    for (int a = 0; a < 3 && sim; a++) {
+        fxr_xf r;
+        if (a > 0) {
+            fxr_xf_div(&r, &n2[a], &n2[0]);
+            int64_t l = fxr_xf_to_fixed(&r, 30);
+            sim = l > one - tol && l < one + tol;
+        }
+        int b = (a + 1) % 3;
+        fxr_xf_mul(&t, &C[a][0], &C[b][0]);
+        fxr_xf_madd(&t, &C[a][1], &C[b][1]);
+        fxr_xf_madd(&t, &C[a][2], &C[b][2]);
+        fxr_xf_div(&r, &t, &n2[0]);
+        int64_t dr = fxr_xf_to_fixed(&r, 30);
+        sim = sim && dr > -tol && dr < tol;
+    }
+    int big = 0;
+    for (int i = 1; i < 3; i++)
+        if (fxr_xf_log2(&n2[i]) > fxr_xf_log2(&n2[big]) ||
+            (fxr_xf_log2(&n2[i]) == fxr_xf_log2(&n2[big]) && (n2[i].m > n2[big].m)))
+            big = i;
+    /* 1 / |row| by the software float: |row| = sqrt(n2) with n2 = m 2^e;
+       sqrt through fxr_isqrt64 of the mantissa at an even exponent */
+    fxr_xf inv;
+    fxr_xf_set(&inv, 0, 0);
+    if (n2[big].m > 0) {
+        int64_t m = n2[big].m;
+        int32_t ex = n2[big].e;
+        if (ex & 1) { m >>= 1; ex++; }
+        uint32_t r = fxr_isqrt64((uint64_t)m);   /* sqrt(m 2^ex) = r 2^(ex/2) */
+        fxr_xf one_x, rx;
+        fxr_xf_set(&one_x, 1, 0);
+        fxr_xf_set(&rx, r, ex / 2);
+        fxr_xf_div(&inv, &one_x, &rx);
+    }
+    if (det.m < 0)
+        fxr_xf_neg(&inv);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            fxr_xf_mul(&t, &C[i][j], &inv);
+            int64_t v = fxr_xf_to_fixed(&t, 16);
+            P->nm[i][j] = (int32_t)(v > 65536 ? 65536 : v < -65536 ? -65536 : v);
+        }
+    P->renorm = (uint8_t)!sim;
+
+    fxr_shade_prepare(&P->sp, s->lighting, o->material);
+    P->shading = o->shading;
+    P->vcol = (uint8_t)(FXR_ENABLE_VERTEX_COLORS && o->colors == FXR_COLORS_VERTEX);
+    P->need_eye = (uint8_t)(P->sp.need_pos || o->shading == FXR_SHADING_PHONG);
+    P->rec_bytes = o->shading == FXR_SHADING_PHONG ? (uint32_t)sizeof(vrec_pp) : (uint32_t)sizeof(vrec);
+}
+
+/* ---- per vertex ----------------------------------------------------- */
+
+/* acc * 2^-s (floor) into int32; false when it does not fit */
+static inline int fit31(int64_t acc, int32_t s, int32_t *out)
+{
+    int64_t v;
+    if (s >= 0) {
+        v = s >= 63 ? (acc < 0 ? -1 : 0) : acc >> s;
+    } else {
+        if (s < -31 || acc >= ((int64_t)1 << (31 + s)) || acc < -((int64_t)1 << (31 + s)))
+            return 0;
+        v = (int64_t)((uint64_t)acc << -s);
+    }
+    if (v > INT32_MAX || v < INT32_MIN)
+        return 0;
+    *out = (int32_t)v;
+    return 1;
+}
+
+void fxr_vtx_clip(const vtx_prep *P, const fxr_vec3 *pos, fxr_vec4 *clip)
+{
+    clip->x = acc_to32(row_acc(&P->clip, 0, pos), P->clip.f[0]);
+    clip->y = acc_to32(row_acc(&P->clip, 1, pos), P->clip.f[1]);
+    clip->z = acc_to32(row_acc(&P->clip, 2, pos), P->clip.f[2]);
+    clip->w = acc_to32(row_acc(&P->clip, 3, pos), P->clip.f[3]);
+}
+
+void fxr_vtx_eye(const vtx_prep *P, const fxr_vec3 *pos, fxr_vec3 *eye)
+{
+    eye->x = acc_to32(row_acc(&P->eye, 0, pos), P->eye.f[0]);
+    eye->y = acc_to32(row_acc(&P->eye, 1, pos), P->eye.f[1]);
+    eye->z = acc_to32(row_acc(&P->eye, 2, pos), P->eye.f[2]);
+}
+
+void fxr_vtx_position(const vtx_prep *P, const fxr_vec3 *pos, vrec *r)
+{
+    int64_t aw = row_acc(&P->win, 3, pos);
+    r->w = acc_to32(aw, P->win.f[3]);
+    if (aw > 0) {
+        int32_t ew = 33 - fxr_clz64((uint64_t)aw);          /* wm = aw 2^-ew in [2^30, 2^31) */
+        uint32_t wm = (uint32_t)(ew >= 0 ? (uint64_t)aw >> ew : (uint64_t)aw << -ew);
+        uint32_t rw = fxr_recip31(wm);                     /* ~2^61 / wm */
+        if (rw > (uint32_t)INT32_MAX)
+            rw = (uint32_t)INT32_MAX;
+        int32_t xq, yq, zq;
+        if (fit31(row_acc(&P->win, 0, pos), ew + P->cx, &xq) && fit31(row_acc(&P->win, 1, pos), ew + P->cy, &yq) &&
+            fit31(row_acc(&P->win, 2, pos), ew + P->cz, &zq)) {
+            int64_t x = (fxr_smul64(xq, (int32_t)rw) + ((int64_t)1 << (P->shx - 1))) >> P->shx;
+            int64_t y = (fxr_smul64(yq, (int32_t)rw) + ((int64_t)1 << (P->shy - 1))) >> P->shy;
+            int64_t z = (fxr_smul64(zq, (int32_t)rw) + ((int64_t)1 << (P->shz - 1))) >> P->shz;
+            if (x >= P->gxlo && x <= P->gxhi && y >= P->gylo && y <= P->gyhi && z >= 0 && z <= FXR_Z14_FAR) {
+                unsigned oc = 0;
+                if (x < 0) oc |= FXR_CLIP_LEFT;
+                if (x > P->wsub) oc |= FXR_CLIP_RIGHT;
+                if (y > P->hsub) oc |= FXR_CLIP_BOTTOM;
+                if (y < 0) oc |= FXR_CLIP_TOP;
+                r->x = (int32_t)x;
+                r->y = (int32_t)y;
+                r->zf = ((uint32_t)(z >> 6) << 8) | oc;
+                return;
+            }
+        }
+    }
+    /* not projectable: the exact outcode from the clip coordinates */
+    fxr_vec4 c;
+    fxr_vtx_clip(P, pos, &c);
+    r->x = r->y = 0;
+    r->zf = (fxr_clip_outcode(&c) & VF_OUT) | VF_NOPROJ;
+}
+
+void fxr_vtx_normal(const vtx_prep *P, const fxr_vec3q14 *n, fxr_vec3q14 *out)
+{
+    /* Q1.16 x Q1.14 = Q2.30 per term; the sums are taken mod 2^32 (for a
+       unit normal and unit rows they are within +-2^30 by Cauchy-Schwarz;
+       for anything else the result is garbage but defined) */
+    int32_t v[3];
+    for (int k = 0; k < 3; k++) {
+        uint32_t a = (uint32_t)P->nm[k][0] * (uint32_t)n->x + (uint32_t)P->nm[k][1] * (uint32_t)n->y
+                   + (uint32_t)P->nm[k][2] * (uint32_t)n->z;
+        v[k] = (int32_t)(a + (1u << 15)) >> 16;            /* Q1.14, rounded */
+    }
+    if (P->renorm) {
+        fxr_vec3 t;
+        t.x = v[0]; t.y = v[1]; t.z = v[2];
+        fxr_vec3_normalize_q14(out, &t);
+        return;
+    }
+    out->x = v[0]; out->y = v[1]; out->z = v[2];
+}
+
+static inline fxr_q14 c8_to_q14(uint8_t c) { return (fxr_q14)(((uint32_t)c * 16448u + 128u) >> 8); }
+
+void fxr_vtx_light(const vtx_prep *P, uint32_t i, vrec *r)
+{
+    const fxr_mesh *m = P->o->mesh;
+    fxr_vec3q14 n;
+    fxr_vec3 e;
+    fxr_rgb14 kad, col;
+    fxr_vtx_normal(P, &m->normals[i], &n);
+    if (P->need_eye)
+        fxr_vtx_eye(P, &m->positions[i], &e);
+    else
+        e.x = e.y = e.z = 0;
+    const fxr_rgb14 *kp = NULL;
+#if FXR_ENABLE_VERTEX_COLORS
+    if (P->vcol) {
+        const uint8_t *vc = &m->colors[3 * (size_t)i];
+        kad.r = c8_to_q14(vc[0]); kad.g = c8_to_q14(vc[1]); kad.b = c8_to_q14(vc[2]);
+        kp = &kad;
+    }
+#else
+    (void)kad;
+#endif
+    if (P->shading == FXR_SHADING_PHONG) {
+        vrec_pp *q = (vrec_pp *)(void *)r;
+        q->n[0] = (int16_t)n.x; q->n[1] = (int16_t)n.y; q->n[2] = (int16_t)n.z;
+        q->p[0] = e.x; q->p[1] = e.y; q->p[2] = e.z;
+        if (kp) {
+            r->c[0] = (uint16_t)kp->r; r->c[1] = (uint16_t)kp->g; r->c[2] = (uint16_t)kp->b;
+        }
+    } else {
+        fxr_shade_eval(&P->sp, &e, &n, kp, &col);
+        if (P->o->mode == FXR_MODE_FILL) {
+            fxr_span_from_c14(P->fmt, col.r, col.g, col.b, r->c);
+        } else {
+            r->c[0] = (uint16_t)col.r; r->c[1] = (uint16_t)col.g; r->c[2] = (uint16_t)col.b;   /* lines, points: Q1.14 */
+        }
+    }
+    r->zf |= VF_LIT;
+}

@@ -1,0 +1,82 @@
+/* The vertex stage of fxr_render (internal to the core): per-object
+ * preparation (one matrix from object to window space, the lighting
+ * products) and per-vertex processing into compact cached records.
+ *
+ * Formats:
+ *   rows      a 4x4 matrix in "row-mantissa" form: row i has int32 entries
+ *             m[i][0..3] and a fraction count f[i] chosen so the row's
+ *             largest entry is in [2^29, 2^30): 30 significant bits per row.
+ *             Applied to a Q16.16 point p: acc_i = m[i][0..2] . p +
+ *             m[i][3] 2^16 (exact int64: |acc| < 3 * 2^61 + 2^46), which is
+ *             the row's value times 2^(16 + f[i]).
+ *   window    the composed matrix V = viewport * P * view * model, rows
+ *             X = Kx (x_c + w_c), Y = Ky (w_c - y_c), Z = Kz (z_c + w_c),
+ *             W = w_c with Kx = W 2^(S-1), Ky = H 2^(S-1), Kz = 65535 2^13:
+ *             window x = X / W (subpixels), y = Y / W, depth z14 = Z / W.
+ *             One reciprocal of W per vertex (table + Newton, no divide).
+ */
+#ifndef FXR_VERTEX_H
+#define FXR_VERTEX_H
+#include "fxr/render.h"
+#include "shade_internal.h"
+#include "raster_internal.h"
+
+/* vrec flags (low byte of zf) */
+enum {
+    VF_OUT = 0x3F,          /* outcode against the view volume (FXR_CLIP_LEFT..FXR_CLIP_FAR) */
+    VF_NOPROJ = 0x40,       /* outside the guard band, behind the eye or beyond near/far: clip */
+    VF_LIT = 0x80           /* colour (or per-pixel varyings) computed */
+};
+
+/* One processed vertex (raster_internal.h): window x, y, depth + flags,
+   clip w, and the Gouraud colour in the framebuffer's span format (for
+   per-pixel shading: the vertex colour, Q1.14). */
+typedef fxr_vrec vrec;
+
+/* Per-pixel shading adds the eye-space normal and position. */
+typedef struct {
+    vrec v;
+    int16_t n[3];           /* unit eye normal, Q1.14 */
+    int16_t pad;
+    int32_t p[3];           /* eye position, Q16.16 */
+} vrec_pp;
+
+static inline int32_t vrec_z14(const vrec *r) { return fxr_vrec_z14(r); }
+static inline unsigned vrec_flags(const vrec *r) { return r->zf & 0xFFu; }
+
+typedef struct {
+    int32_t m[4][4];
+    int32_t f[4];
+} vtx_rows;
+
+typedef struct {
+    const fxr_object *o;
+    vtx_rows win;                     /* X, Y, Z, W (see above) */
+    int32_t cx, cy, cz;               /* pre-shifts of X, Y, Z relative to W's exponent */
+    int32_t shx, shy, shz;            /* final shifts after the reciprocal */
+    int32_t gxlo, gxhi, gylo, gyhi;   /* window range inside the guard band, subpixels */
+    int32_t wsub, hsub;               /* framebuffer size, subpixels */
+    vtx_rows clip;                    /* P * view * model (clip path), rows x, y, z, w */
+    vtx_rows eye;                     /* view * model, rows 0..2 (eye positions) */
+    int32_t nm[3][3];                 /* normal matrix, Q1.16 (unit rows when !renorm) */
+    uint8_t renorm;                   /* transformed normals need renormalising */
+    uint8_t need_eye;                 /* lighting needs the eye position */
+    uint8_t vcol;                     /* vertex colours */
+    uint8_t shading;                  /* FXR_SHADING_* */
+    uint8_t fmt;                      /* framebuffer format (the span format of colours) */
+    uint32_t rec_bytes;               /* bytes of one cached vertex of this object */
+    fxr_shade_prep sp;
+} vtx_prep;
+
+void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int fmt);
+/* Transform + project vertex `pos` into r (x, y, zf, w; colour not lit). */
+void fxr_vtx_position(const vtx_prep *P, const fxr_vec3 *pos, vrec *r);
+/* Light vertex i of the object into r (Gouraud colour or per-pixel varyings) and set VF_LIT. */
+void fxr_vtx_light(const vtx_prep *P, uint32_t i, vrec *r);
+/* Eye position (Q16.16, saturated) and clip coordinates (Q16.16) of a point. */
+void fxr_vtx_eye(const vtx_prep *P, const fxr_vec3 *pos, fxr_vec3 *eye);
+void fxr_vtx_clip(const vtx_prep *P, const fxr_vec3 *pos, fxr_vec4 *clip);
+/* Object-space normal -> unit eye-space normal, Q1.14. */
+void fxr_vtx_normal(const vtx_prep *P, const fxr_vec3q14 *n, fxr_vec3q14 *out);
+
+#endif

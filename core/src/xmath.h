@@ -1,0 +1,103 @@
+/* Integer helpers of the hot path (internal to the core).
+ *
+ * fxr_smul64 / fxr_umul64: exact 32 x 32 -> 64-bit products.  Cores with a
+ * 32x32->64 multiply instruction (x86-64, ARMv7-M's SMULL, RV32M's MULH) use
+ * it; ARMv6-M (Cortex-M0/M0+) and RV32I have none, and GCC would call
+ * libgcc's general 64 x 64 multiply (__aeabi_lmul: ~40 instructions on the
+ * M0), so there the product is assembled from four 16 x 16 -> 32 products.
+ * Both give the same 64-bit value, so the frame bytes stay identical on
+ * every target.
+ */
+#ifndef FXR_XMATH_H
+#define FXR_XMATH_H
+#include "fxr/fixed.h"
+
+#if (defined(__ARM_ARCH_6M__) || (defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M' && __ARM_ARCH < 7)) \
+    || (defined(__riscv) && !defined(__riscv_mul))
+#define FXR_NO_MUL64 1
+#else
+#define FXR_NO_MUL64 0
+#endif
+
+static inline uint64_t fxr_umul64(uint32_t a, uint32_t b)
+{
+#if FXR_NO_MUL64
+    uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
+    uint32_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
+    uint32_t mid = (ll >> 16) + (lh & 0xFFFFu) + (hl & 0xFFFFu);      /* < 3 * 2^16 */
+    uint32_t lo = (ll & 0xFFFFu) | (mid << 16);
+    uint32_t hi = hh + (lh >> 16) + (hl >> 16) + (mid >> 16);
+    return ((uint64_t)hi << 32) | lo;
+#else
+    return (uint64_t)a * b;
+#endif
+}
+
+static inline int64_t fxr_smul64(int32_t a, int32_t b)
+{
+#if FXR_NO_MUL64
+    /* signed product = unsigned product - 2^32 (a < 0 ? b : 0) - 2^32 (b < 0 ? a : 0), mod 2^64 */
+    uint64_t p = fxr_umul64((uint32_t)a, (uint32_t)b);
+    uint32_t hi = (uint32_t)(p >> 32);
+    if (a < 0) hi -= (uint32_t)b;
+    if (b < 0) hi -= (uint32_t)a;
+    return (int64_t)(((uint64_t)hi << 32) | (uint32_t)p);
+#else
+    return (int64_t)a * b;
+#endif
+}
+
+static inline int fxr_clz64(uint64_t v)
+{
+    return (v >> 32) ? fxr_clz32((uint32_t)(v >> 32)) : 32 + fxr_clz32((uint32_t)v);
+}
+
+/* x * 2^-s for s > 0 (rounded to nearest, ties up), x * 2^-s = x << -s
+   for s <= 0 (the caller guarantees the left shift cannot overflow). */
+static inline int64_t fxr_shr_round64(int64_t x, int s)
+{
+    if (s <= 0)
+        return (int64_t)((uint64_t)x << -s);
+    return (x + ((int64_t)1 << (s - 1))) >> s;
+}
+
+/* floor(n / d) for d > 0 */
+static inline int32_t fxr_floordiv32(int32_t n, int32_t d)
+{
+    int32_t q = n / d;
+    return (n % d != 0 && n < 0) ? q - 1 : q;
+}
+static inline int64_t fxr_floordiv64(int64_t n, int64_t d)
+{
+    int64_t q = n / d;
+    return (n % d != 0 && n < 0) ? q - 1 : q;
+}
+
+/* ~2^61 / m for m in [2^30, 2^31), in (2^30, 2^31]: a 64-entry seed and
+   two Newton steps on 32-bit halves, relative error < 2^-28 (as fxr_recip,
+   docs/fixed-point.md), no divide instruction. */
+uint32_t fxr_recip31(uint32_t m);
+
+/* ------------------------------------------------------------------ */
+/* A tiny software float for per-object set-up (matrix products, depth
+   coefficients): value = m * 2^e with |m| in [2^61, 2^62) (or m = 0).
+   Each operation keeps 31 bits of the product mantissas: deterministic
+   integer arithmetic, used a few hundred times per object, never per
+   vertex. */
+typedef struct { int64_t m; int32_t e; } fxr_xf;
+
+/* Results go through pointers (o may alias an input): no struct is
+   returned or assigned, which GCC would turn into memcpy calls on MCUs. */
+void fxr_xf_set(fxr_xf *o, int64_t v, int32_t e);            /* v * 2^e */
+void fxr_xf_mul(fxr_xf *o, const fxr_xf *a, const fxr_xf *b);
+void fxr_xf_add(fxr_xf *o, const fxr_xf *a, const fxr_xf *b);
+void fxr_xf_div(fxr_xf *o, const fxr_xf *a, const fxr_xf *b); /* b != 0 */
+/* o += a * b */
+void fxr_xf_madd(fxr_xf *o, const fxr_xf *a, const fxr_xf *b);
+static inline void fxr_xf_neg(fxr_xf *o) { o->m = -o->m; }
+/* round(a * 2^f) saturated to int64 */
+int64_t fxr_xf_to_fixed(const fxr_xf *a, int32_t f);
+/* floor(log2 |a|) for a != 0 (a huge negative number for 0) */
+static inline int32_t fxr_xf_log2(const fxr_xf *a) { return a->m == 0 ? -100000 : a->e + 61; }
+
+#endif /* FXR_XMATH_H */
