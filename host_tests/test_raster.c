@@ -343,3 +343,26 @@ FXR_TEST(raster_no_out_of_bounds_random)
     free(dmem);
     FXR_CHECK_EQ_INT("canary bytes overwritten around colour/depth buffers", canary_bad, 0);
 }
+
+/* The fast span's 64-bit RGB565 packing (raster_fast.c): for every red,
+   green, blue integer part and any fraction bits, ((c & MASK) * 0x400801)
+   >> 33 is the pixel the 32-bit targets build with shifts and masks. */
+FXR_TEST(raster_565_packed_gather_exhaustive)
+{
+    const uint64_t mask = 0x1F001F800F800u;
+    long bad = 0;
+    const uint32_t fr[3] = { 0, 0x7FF, 0x2A5 };
+    for (uint32_t r = 0; r < 32; r++)
+        for (uint32_t g = 0; g < 64; g++)
+            for (uint32_t b = 0; b < 32; b++)
+                for (int f = 0; f < 3; f++) {
+                    uint64_t R = (r << 11) | fr[f], G = (g << 10) | (fr[f] & 0x3FF), B = (b << 11) | fr[f];
+                    uint64_t c = (R << 33) | (G << 17) | B;
+                    uint16_t px = (uint16_t)(((c & mask) * 0x400801u) >> 33);
+                    uint32_t rb = (uint32_t)((R << 16) | B), gg = (uint32_t)G;
+                    uint16_t want = (uint16_t)(((rb >> 16) & 0xF800u) | ((gg >> 5) & 0x07E0u) | ((rb >> 11) & 0x1Fu));
+                    if (px != want || want != ((r << 11) | (g << 5) | b))
+                        bad++;
+                }
+    FXR_CHECK_EQ_INT("channel values whose 64-bit gather differs from the 32-bit pack", bad, 0);
+}

@@ -227,7 +227,8 @@ int main(int argc, char **argv)
     write_mat4(f, &s->view);
     fprintf(f, ",\n    { ");
     write_mat4(f, &s->proj.m);
-    fprintf(f, ", %d, %d, %d },\n", s->proj.n, s->proj.f, s->proj.ortho ? 1 : 0);
+    fprintf(f, ", %d, %d, %d, INT64_C(%lld), INT64_C(%lld) },\n", s->proj.n, s->proj.f, s->proj.ortho ? 1 : 0,
+            (long long)s->proj.za, (long long)s->proj.zb);
     fprintf(f, "    %u, %u, %u, &lighting, objects, %u\n};\n", s->depth_test, s->depth_func, s->cull, s->nobjects);
     fprintf(f, "const uint32_t fxr_scene_%s_max_verts = %u;\nconst uint32_t fxr_scene_%s_sum_verts = %u;\n",
             name, b.max_verts, name, b.sum_verts);

@@ -57,6 +57,7 @@ typedef struct {
     int32_t nrows;
     uint32_t c[NPL];            /* plane values at pixel 0 of the first row */
     uint32_t gx[NPL], gy[NPL];  /* per pixel, per row */
+    uint64_t gx64;              /* RGB565 on 64-bit hosts: the three colour steps in one word */
     uint8_t *crow;              /* colour row of the first row */
     uint16_t *drow;             /* depth row of the first row, or NULL: no depth test */
     int32_t stride, width;
@@ -65,46 +66,63 @@ typedef struct {
 
 #if defined(__GNUC__)
 #define FXR_NOINLINE __attribute__((noinline))
-#define FXR_INLINE __attribute__((always_inline)) inline
 #else
 #define FXR_NOINLINE
-#define FXR_INLINE inline
 #endif
 
-/* The span loops, per pixel: depth load, compare, store, colour steps,
-   pack, store (LEQUAL is LESS on d - 1: one depth unit pre-subtracted in
-   the plane, added back on the store). */
-#define DEF_ROWS(FN, PXT, STORE)                                                          \
-    static FXR_NOINLINE uint32_t FN(const fast_rows *R)                                   \
+/* RGB565 on a 64-bit host: the three channels in one word, blue Q5.11 at
+   bit 0, green Q6.10 at bit 17, red Q5.11 at bit 33, so one add steps all
+   three and ((c & MASK) * 0x400801) >> 33 gathers the three integer parts
+   into the pixel (MASK keeps them; the multiply moves them next to each
+   other; checked for every channel value by host_tests/test_raster.c).
+   The fields never carry into each other (each stays inside its 16 bits at
+   covered pixels, as the 32-bit packing), so the pixels are exactly those
+   of the 32-bit targets. */
+#if UINTPTR_MAX > 0xFFFFFFFFu
+#define FXR_FAST_565_64 1
+#define PX565_MASK ((uint64_t)0x1F001F800F800u)
+#define PX565_64(c) ((uint16_t)((((c) & PX565_MASK) * 0x400801u) >> 33))
+#else
+#define FXR_FAST_565_64 0
+#endif
+
+/* The span loops: per pixel, depth load, compare (LESS, or LEQUAL), store,
+   colour step, pack, store.  CT/CINIT/CSTEP/STORE: the colour state of a
+   format (from the packed rb and g planes at the span's first pixel). */
+#define SPAN_LOOP(CMP)                                                                    \
+    for (int32_t k = cl; k < cr; k++) {                                                 \
+        int32_t dd = (int32_t)z >> 14;                                                  \
+        if (dd CMP (int32_t)drow[k]) {                                                  \
+            drow[k] = (uint16_t)dd;                                                     \
+            STORE;                                                                      \
+            drawn++;                                                                    \
+        }                                                                               \
+        z += gz; CSTEP;                                                                 \
+    }
+
+#define DEF_ROWS_BODY                                                                   \
     {                                                                                   \
         uint32_t cz = R->c[PZ], crb = R->c[PRB], cg = R->c[PG];                         \
         const uint32_t gz = R->gx[PZ], grb = R->gx[PRB], gg = R->gx[PG];                \
         uint8_t *crow = R->crow;                                                        \
         uint16_t *drow = R->drow;                                                       \
-        const int32_t leq = R->leq;                                                     \
         uint32_t drawn = 0;                                                             \
+        (void)grb; (void)gg;                                                            \
         for (int32_t n = 0; n < R->nrows; n++) {                                        \
             int32_t cl = R->l[n], cr = R->r[n];                                         \
             if (cl < cr) {                                                              \
                 uint32_t z = cz + gz * (uint32_t)cl;                                    \
                 uint32_t rb = crb + grb * (uint32_t)cl, g = cg + gg * (uint32_t)cl;     \
+                CT c = CINIT;                                                           \
                 PXT *row = (PXT *)(void *)crow;                                         \
-                if (drow) {                                                             \
-                    for (int32_t k = cl; k < cr; k++) {                                 \
-                        int32_t dd = (int32_t)z >> 14;                                  \
-                        if (dd < (int32_t)drow[k]) {                                    \
-                            drow[k] = (uint16_t)(dd + leq);                             \
-                            STORE;                                                      \
-                            drawn++;                                                    \
-                        }                                                               \
-                        z += gz; rb += grb; g += gg;                                    \
-                    }                                                                   \
-                } else {                                                                \
-                    for (int32_t k = cl; k < cr; k++) {                                 \
-                        STORE;                                                          \
-                        rb += grb; g += gg;                                             \
-                    }                                                                   \
+                (void)rb; (void)g;                                                      \
+                if (!drow) {                                                            \
+                    for (int32_t k = cl; k < cr; k++) { STORE; CSTEP; }                 \
                     drawn += (uint32_t)(cr - cl);                                       \
+                } else if (R->leq) {                                                    \
+                    SPAN_LOOP(<=)                                                       \
+                } else {                                                                \
+                    SPAN_LOOP(<)                                                        \
                 }                                                                       \
             }                                                                           \
             cz += R->gy[PZ]; crb += R->gy[PRB]; cg += R->gy[PG];                        \
@@ -116,22 +134,72 @@ typedef struct {
 
 #define PX565(rb, g) ((((rb) >> 16) & 0xF800u) | (((g) >> 5) & 0x07E0u) | (((rb) >> 11) & 0x001Fu))
 
+/* colour state: the packed rb and g words (32-bit hosts, and the other formats) */
+typedef struct { uint32_t rb, g; } rbg;
+
 #if FXR_FORMATS & (1 << FXR_FMT_RGB565)
-DEF_ROWS(rows_565, uint16_t, row[k] = (uint16_t)PX565(rb, g))
+static FXR_NOINLINE uint32_t rows_565(const fast_rows *R)
+#if FXR_FAST_565_64
+#define CT uint64_t
+#define CINIT (((uint64_t)(rb >> 16) << 33) | ((uint64_t)g << 17) | (rb & 0xFFFFu))
+#define CSTEP c += R->gx64
+#define PXT uint16_t
+#define STORE row[k] = PX565_64(c)
+DEF_ROWS_BODY
+#else
+#define CT rbg
+#define CINIT { rb, g }
+#define CSTEP (c.rb += grb, c.g += gg)
+#define PXT uint16_t
+#define STORE row[k] = (uint16_t)PX565(c.rb, c.g)
+DEF_ROWS_BODY
 #endif
+#undef CT
+#undef CINIT
+#undef CSTEP
+#undef PXT
+#undef STORE
+#endif
+
+#define CT rbg
+#define CINIT { rb, g }
+#define CSTEP (c.rb += grb, c.g += gg)
+
 #if FXR_FORMATS & (1 << FXR_FMT_RGB565_BE)
-DEF_ROWS(rows_565be, uint8_t, { uint32_t p = PX565(rb, g); row[2 * k] = (uint8_t)(p >> 8); row[2 * k + 1] = (uint8_t)p; })
+static FXR_NOINLINE uint32_t rows_565be(const fast_rows *R)
+#define PXT uint8_t
+#define STORE { uint32_t p_ = PX565(c.rb, c.g); row[2 * k] = (uint8_t)(p_ >> 8); row[2 * k + 1] = (uint8_t)p_; }
+DEF_ROWS_BODY
+#undef PXT
+#undef STORE
 #endif
 #if FXR_FORMATS & (1 << FXR_FMT_RGB888)
-DEF_ROWS(rows_888, uint8_t,
-         { row[3 * k] = (uint8_t)(rb >> 24); row[3 * k + 1] = (uint8_t)(g >> 8); row[3 * k + 2] = (uint8_t)(rb >> 8); })
+static FXR_NOINLINE uint32_t rows_888(const fast_rows *R)
+#define PXT uint8_t
+#define STORE { row[3 * k] = (uint8_t)(c.rb >> 24); row[3 * k + 1] = (uint8_t)(c.g >> 8); row[3 * k + 2] = (uint8_t)(c.rb >> 8); }
+DEF_ROWS_BODY
+#undef PXT
+#undef STORE
 #endif
 #if FXR_FORMATS & (1 << FXR_FMT_XRGB8888)
-DEF_ROWS(rows_x888, uint32_t, row[k] = ((rb >> 8) & 0x00FF00FFu) | (g & 0xFF00u))
+static FXR_NOINLINE uint32_t rows_x888(const fast_rows *R)
+#define PXT uint32_t
+#define STORE row[k] = ((c.rb >> 8) & 0x00FF00FFu) | (c.g & 0xFF00u)
+DEF_ROWS_BODY
+#undef PXT
+#undef STORE
 #endif
 #if FXR_FORMATS & (1 << FXR_FMT_L8)
-DEF_ROWS(rows_l8, uint8_t, row[k] = (uint8_t)(rb >> 8))
+static FXR_NOINLINE uint32_t rows_l8(const fast_rows *R)
+#define PXT uint8_t
+#define STORE row[k] = (uint8_t)(c.rb >> 8)
+DEF_ROWS_BODY
+#undef PXT
+#undef STORE
 #endif
+#undef CT
+#undef CINIT
+#undef CSTEP
 
 static uint32_t rows(const fast_rows *R, int fmt)
 {
@@ -157,7 +225,7 @@ static uint32_t rows(const fast_rows *R, int fmt)
 
 /* The spans of rows [j, jend) between edges a (left) and b (right),
    clamped to [0, xmax); appends to R->l, R->r. */
-static FXR_INLINE void walk(fast_rows *R, fxr_edge *a, fxr_edge *b, int32_t j, int32_t jend, int32_t xmax)
+static inline void walk(fast_rows *R, fxr_edge *a, fxr_edge *b, int32_t j, int32_t jend, int32_t xmax)
 {
     int32_t ai = a->i, ae = a->e, aD = a->D, asq = a->sq, asr = a->sr;
     int32_t bi = b->i, be = b->e, bD = b->D, bsq = b->sq, bsr = b->sr;
@@ -294,8 +362,8 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
     uint32_t pc[NPL], pgx[NPL], pgy[NPL];
     int leq = st->depth_func == FXR_DEPTH_LEQUAL;
     PLANE(fxr_vrec_z14(v0), fxr_vrec_z14(v1), fxr_vrec_z14(v2), 30, pc[PZ], pgx[PZ], pgy[PZ]);
-    /* depth: the offset, the rounding half and LEQUAL's one unit folded in */
-    pc[PZ] += (uint32_t)st->zoff + (1u << 13) - (uint32_t)leq * (1u << 14);
+    /* depth: the offset and the rounding half folded in */
+    pc[PZ] += (uint32_t)st->zoff + (1u << 13);
     if (gouraud) {
         uint32_t cr, gxr, gyr, cb, gxb, gyb;
         PLANE(v0->c[0], v1->c[0], v2->c[0], 24, cr, gxr, gyr);
@@ -306,12 +374,17 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
         } else {
             pc[PRB] = (cr << 16) + cb; pgx[PRB] = (gxr << 16) + gxb; pgy[PRB] = (gyr << 16) + gyb;
         }
+#if FXR_FAST_565_64
+        R.gx64 = ((uint64_t)(int64_t)(int32_t)gxr << 33) + ((uint64_t)(int64_t)(int32_t)pgx[PG] << 17) +
+                 (uint64_t)(int64_t)(int32_t)gxb;
+#endif
     } else {
         /* flat: the same planes with zero gradients (the span packs the
            constant colour as it would a Gouraud one) */
         pc[PRB] = fmt == FXR_FMT_L8 ? st->flat[0] : ((uint32_t)st->flat[0] << 16) + st->flat[2];
         pc[PG] = st->flat[1];
         pgx[PRB] = pgy[PRB] = pgx[PG] = pgy[PG] = 0;
+        R.gx64 = 0;
     }
     /* planes at pixel 0 (absolute index) of row j0: C - gx io + gy (j0 - jo) */
     for (int q = 0; q < NPL; q++) {
