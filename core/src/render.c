@@ -215,13 +215,16 @@ static int culled(const fxr_scene *s, int64_t area2)
 
 /* Twice the signed window area, > 0 for CCW in GL's y-up sense (window y
    points down): 32-bit products when the triangle is small. */
-static int64_t rec_area2(const vrec *a, const vrec *b, const vrec *c)
+static inline int64_t rec_area2(const vrec *a, const vrec *b, const vrec *c)
 {
     int32_t x10 = b->x - a->x, y10 = b->y - a->y, x20 = c->x - a->x, y20 = c->y - a->y;
+#if FXR_NO_MUL64
+    /* no 32x32->64 multiply: 32-bit products when the triangle is small */
     uint32_t m = (uint32_t)(x10 < 0 ? -x10 : x10) | (uint32_t)(y10 < 0 ? -y10 : y10)
                | (uint32_t)(x20 < 0 ? -x20 : x20) | (uint32_t)(y20 < 0 ? -y20 : y20);
-    if (FXR_NO_MUL64 && m < (1u << 15))
+    if (m < (1u << 15))
         return -(int64_t)(x10 * y20 - x20 * y10);
+#endif
     return -(fxr_smul64(x10, y20) - fxr_smul64(x20, y10));
 }
 
@@ -500,13 +503,20 @@ static void draw_object_band(draw_ctx *d, vsource *src)
 {
     const fxr_mesh *m = d->P->o->mesh;
     int first_band = d->fb->y0 == 0;
+    /* one band for the whole frame: no y test */
+    int whole = first_band && d->fb->height >= d->s->height;
     for (uint32_t t = 0; t < m->ntris; t++) {
         const fxr_index *idx = &m->indices[3 * t];
-        vrec *r0 = fetch(src, idx[0], NULL, NULL, 0);
-        vrec *r1 = fetch(src, idx[1], r0, NULL, 0);
-        vrec *r2 = fetch(src, idx[2], r0, r1, 1);
+        vrec *r0, *r1, *r2;
+        if (src->full) {
+            r0 = rec_at(src, idx[0]); r1 = rec_at(src, idx[1]); r2 = rec_at(src, idx[2]);
+        } else {
+            r0 = fetch(src, idx[0], NULL, NULL, 0);
+            r1 = fetch(src, idx[1], r0, NULL, 0);
+            r2 = fetch(src, idx[2], r0, r1, 1);
+        }
         int count = first_band;
-        if (!((vrec_flags(r0) | vrec_flags(r1) | vrec_flags(r2)) & VF_NOPROJ)) {
+        if (!whole && !((vrec_flags(r0) | vrec_flags(r1) | vrec_flags(r2)) & VF_NOPROJ)) {
             /* skip a triangle entirely above or below the band before any
                set-up; count it once, in the first band it reaches */
             int32_t lo, hi;

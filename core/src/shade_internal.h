@@ -19,6 +19,7 @@ typedef struct {
     uint32_t ak[3];               /* la * ka, Q2.28 */
     uint32_t dk[3], sk[3];        /* lc * kd, lc * ks, Q2.28 (unrounded) */
     uint32_t dk14[3], sk14[3];    /* the same rounded to Q1.14 */
+    uint32_t ak14[3];             /* la * ka rounded to Q1.14 (the contribution where n.s <= 0) */
 } fxr_shade_light_prep;
 
 enum { SHL_DIR = 0, SHL_POINT = 1, SHL_SPOT = 2 };
@@ -30,6 +31,7 @@ typedef struct {
     const fxr_pow_table *shin;    /* NULL: no specular term */
     uint8_t model;
     uint8_t need_pos;             /* the point p is used (point/spot light, specular) */
+    uint8_t simple;               /* only directional lights, no specular: the short path */
     int nl;
     fxr_shade_light_prep lp[FXR_MAX_LIGHTS];
 } fxr_shade_prep;

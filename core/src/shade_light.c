@@ -212,10 +212,15 @@ void fxr_shade_prepare(fxr_shade_prep *P, const fxr_lighting *L, const fxr_mater
             q->sk[c] = (uint32_t)(lc[c] * ks[c]);
             q->dk14[c] = (q->dk[c] + (1u << 13)) >> 14;
             q->sk14[c] = (q->sk[c] + (1u << 13)) >> 14;
+            q->ak14[c] = (q->ak[c] + (1u << 13)) >> 14;
         }
         k++;
     }
     P->nl = k;
+    P->simple = P->shin == NULL;
+    for (int li = 0; li < k; li++)
+        if (P->lp[li].kind != SHL_DIR)
+            P->simple = 0;
 }
 
 void fxr_shade_eval(const fxr_shade_prep *P, const fxr_vec3 *p, const fxr_vec3q14 *n, const fxr_rgb14 *kad,
@@ -230,6 +235,29 @@ void fxr_shade_eval(const fxr_shade_prep *P, const fxr_vec3 *p, const fxr_vec3q1
     nn.z = n->z < -32767 ? -32767 : n->z > 32767 ? 32767 : n->z;
 
     uint32_t acc[3];
+    if (P->simple && !kad) {
+        /* directional lights, no specular: the general path below with
+           att * spot = 1 and sfac = 0, term by term (same bits) */
+        uint32_t a0 = P->base[0], a1 = P->base[1], a2 = P->base[2];
+        for (int li = 0; li < P->nl; li++) {
+            const fxr_shade_light_prep *q = &P->lp[li];
+            int32_t nsc = unitfix(dot14(&nn, &q->s), q->es);
+            uint32_t c0 = q->ak14[0], c1 = q->ak14[1], c2 = q->ak14[2];
+            if (nsc > 0) {
+                uint32_t dfac = (uint32_t)(nsc + (1 << 13)) >> 14;
+                if (dfac > 32767) dfac = 32767;
+                c0 = (q->ak[0] + dfac * q->dk14[0] + (1u << 13)) >> 14;
+                c1 = (q->ak[1] + dfac * q->dk14[1] + (1u << 13)) >> 14;
+                c2 = (q->ak[2] + dfac * q->dk14[2] + (1u << 13)) >> 14;
+            }
+            a0 += c0; a1 += c1; a2 += c2;
+            if (a0 > FXR_Q14_ONE) a0 = FXR_Q14_ONE;
+            if (a1 > FXR_Q14_ONE) a1 = FXR_Q14_ONE;
+            if (a2 > FXR_Q14_ONE) a2 = FXR_Q14_ONE;
+        }
+        out->r = (fxr_q14)a0; out->g = (fxr_q14)a1; out->b = (fxr_q14)a2;
+        return;
+    }
     int32_t kv[3] = { 0, 0, 0 };                      /* per-point ka = kd (vertex colours) */
     if (kad) {
         kv[0] = col(kad->r, FXR_Q14_ONE); kv[1] = col(kad->g, FXR_Q14_ONE); kv[2] = col(kad->b, FXR_Q14_ONE);
