@@ -1,7 +1,8 @@
-/* Triangulation: fan for convex polygons (exact index order), ear
- * clipping for concave ones (n - 2 triangles, winding kept, and the
- * triangles tile the polygon: every sample point inside the polygon is in
- * exactly one triangle, every point outside in none).
+/* Triangulation: fan for strictly convex polygons (exact index order), ear
+ * clipping for concave ones and ones with a collinear corner (n - 2
+ * triangles, winding kept, and the triangles tile the polygon: every sample
+ * point inside the polygon is in exactly one triangle, every point outside
+ * in none).
  */
 #include <math.h>
 #include <stdlib.h>
@@ -96,10 +97,20 @@ FXR_TEST(mesh_tri_convex_fan)
     FXR_CHECK_EQ_INT("pentagon rc", tri_poly(p, 5, t, &nt), FXR_OK);
     FXR_CHECK("pentagon fan", nt == 3 && memcmp(t, pent, sizeof pent) == 0);
     check_tiling("pentagon", p, 5, t, nt, 1);
-    /* a collinear corner keeps the fan */
+    /* a collinear corner: not the fan, whose first triangle (0,1,2) would
+       have zero area (vertex 1 in no real triangle), but ear clipping:
+       every triangle strictly counter-clockwise, tiling the square */
     set2(&p[0], 0, 0); set2(&p[1], 1, 0); set2(&p[2], 2, 0); set2(&p[3], 2, 2); set2(&p[4], 0, 2);
     FXR_CHECK_EQ_INT("collinear rc", tri_poly(p, 5, t, &nt), FXR_OK);
-    FXR_CHECK("collinear fan", nt == 3 && t[0] == 0 && t[3] == 2 && t[6] == 3);
+    check_tiling("collinear corner", p, 5, t, nt, 1);
+    /* the square with its four edge midpoints: 6 triangles, none flat */
+    {
+        fxr_vec3 q[8];
+        set2(&q[0], -1, -1); set2(&q[1], 0, -1); set2(&q[2], 1, -1); set2(&q[3], 1, 0);
+        set2(&q[4], 1, 1); set2(&q[5], 0, 1); set2(&q[6], -1, 1); set2(&q[7], -1, 0);
+        FXR_CHECK_EQ_INT("midpoints rc", tri_poly(q, 8, t, &nt), FXR_OK);
+        check_tiling("square with edge midpoints", q, 8, t, nt, 1);
+    }
 }
 
 FXR_TEST(mesh_tri_concave)

@@ -1,5 +1,5 @@
-/* Polygon triangulation: fan for convex polygons, ear clipping for concave
- * ones (method and guarantees in fxr/mesh.h).
+/* Polygon triangulation: fan for strictly convex polygons, ear clipping for
+ * the others (concave, or with collinear corners) (method and guarantees in fxr/mesh.h).
  *
  * Number formats: positions Q16.16; inside a polygon, coordinates relative
  * to its first vertex, arithmetic-shifted right by `sh` so that every
@@ -185,9 +185,13 @@ int fxr_mesh_triangulate(const fxr_vec3 *pos, uint32_t nverts,
             u[k] = (int32_t)rel(p, o, ua, sh);
             v[k] = (int32_t)rel(p, o, va, sh);
         }
+        /* strictly convex only: a fan over a collinear corner would cut a
+           zero-area triangle (its outline edges lost in line mode, the
+           corner's colour and normal in every mode); ear clipping cuts
+           only strict corners */
         for (k = 0; k < n && convex; k++) {
             int32_t a = (int32_t)((k + n - 1u) % n), c = (int32_t)((k + 1u) % n);
-            if (turn(u, v, a, (int32_t)k, c) * sgn < 0)
+            if (turn(u, v, a, (int32_t)k, c) * sgn <= 0)
                 convex = false;
         }
         if (!convex) {

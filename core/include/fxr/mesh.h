@@ -36,14 +36,16 @@ static inline uint32_t fxr_mesh_scratch_words(uint32_t max_poly) { return 4u * m
  *
  * Method, per polygon of n vertices v0..v(n-1):
  *   n == 3: the triangle itself.
- *   convex (every corner turns the same way as the polygon's Newell
- *   normal, collinear corners allowed): a fan from v0.  Triangle 0 is
+ *   strictly convex (every corner turns the same way as the polygon's
+ *   Newell normal, none is collinear): a fan from v0.  Triangle 0 is
  *   (v0, v1, v2), triangle k >= 1 is (v(k+1), v(k+2), v0): the fan
  *   triangle rotated so that a quad (a,b,c,d) gives (a,b,c), (c,d,a), the
  *   notes' triangle table.
- *   concave: ear clipping (Meisters 1975) in the plane that drops the
+ *   concave, or with a collinear corner (a fan there would cut a zero-area
+ *   triangle, losing outline edges in line mode and that corner's colour
+ *   and normal): ear clipping (Meisters 1975) in the plane that drops the
  *   largest axis of the Newell normal: repeatedly cut the first ear (a
- *   convex corner whose triangle contains no other remaining vertex, on
+ *   strictly convex corner whose triangle contains no other remaining vertex, on
  *   its edges included), scanning on from the last cut, until three
  *   vertices are left.  O(n^2) per cut, exact integer orientation tests.
  *   If no ear exists (self-intersecting or degenerate input) the next
