@@ -61,7 +61,7 @@ static void write_mat4(FILE *f, const fxr_mat4 *m)
 
 /* What the scene uses, for the pruned configuration. */
 typedef struct {
-    int spec, dir, point, spot, lines, flat, gouraud, phong, depth, phong_model, blinn_model;
+    int spec, dir, point, spot, lines, flat, gouraud, phong, depth, phong_model, blinn_model, vcolors;
     double max_shininess;
 } usage;
 
@@ -86,6 +86,7 @@ static void scan(usage *u, const fxr_bridge_scene *b, const fxr_host_scene *s)
         if (o->shading == FXR_SHADING_FLAT) u->flat = 1;
         if (o->shading == FXR_SHADING_GOURAUD) u->gouraud = 1;
         if (o->shading == FXR_SHADING_PHONG) u->phong = 1;
+        if (o->colors == FXR_COLORS_VERTEX) u->vcolors = 1;
     }
     u->depth = b->scene.depth_test;
 }
@@ -101,6 +102,7 @@ static int write_config(FILE *f, const char *name, const usage *u, const char *s
     fprintf(f, "#define FXR_ENABLE_FLAT %d\n#define FXR_ENABLE_GOURAUD %d\n#define FXR_ENABLE_PERPIXEL %d\n",
             u->flat, u->gouraud, u->phong);
     fprintf(f, "#define FXR_ENABLE_DEPTH %d\n", u->depth);
+    fprintf(f, "#define FXR_ENABLE_VERTEX_COLORS %d   /* an object has `colors vertex` */\n", u->vcolors);
     if (!u->gouraud && !u->phong)
         fprintf(f, "#define FXR_PERSPECTIVE 0   /* flat colours are constant: nothing to correct */\n");
     fprintf(f, "#define FXR_FORMATS (1 << 0)   /* RGB565 only: the firmware band format */\n");
@@ -174,12 +176,22 @@ int main(int argc, char **argv)
             if (!m->ntris) fprintf(f, "0");
             fprintf(f, "\n};\n");
         }
+        if (m->colors) {
+            /* `colors vertex`: R, G, B per vertex */
+            fprintf(f, "static const uint8_t o%u_col[%u] = {", i, m->nverts ? 3 * m->nverts : 1);
+            for (uint32_t k = 0; k < 3 * m->nverts; k++)
+                fprintf(f, "%s%u,", k % 24 == 0 ? "\n    " : " ", m->colors[k]);
+            if (!m->nverts) fprintf(f, "0");
+            fprintf(f, "\n};\n");
+        }
         fprintf(f, "static const fxr_mesh o%u_mesh = { o%u_pos, ", i, i);
         if (m->normals) fprintf(f, "o%u_nrm, ", i); else fprintf(f, "NULL, ");
         fprintf(f, "o%u_idx, ", i);
         if (m->face_normals) fprintf(f, "o%u_fnrm, ", i); else fprintf(f, "NULL, ");
         if (m->edge_flags) fprintf(f, "o%u_edges, ", i); else fprintf(f, "NULL, ");
-        fprintf(f, "%u, %u };\n", m->nverts, m->ntris);
+        /* fxr_mesh's fields in order: ..., nverts, ntris, colors */
+        fprintf(f, "%u, %u, ", m->nverts, m->ntris);
+        if (m->colors) fprintf(f, "o%u_col };\n", i); else fprintf(f, "NULL };\n");
         const fxr_material *mt = &b.materials[i];
         /* no specular colour: no power table in flash (the bridge leaves
            the pointer NULL too, so both render the same) */
@@ -219,7 +231,8 @@ int main(int argc, char **argv)
         const fxr_object *o = &s->objects[i];
         fprintf(f, "    { &o%u_mesh, &o%u_mat, ", i, i);
         write_mat4(f, &o->model);
-        fprintf(f, ", %u, %u, %d, %d },\n", o->shading, o->mode, o->offset_factor, o->offset_units);
+        /* fxr_object's fields in order: ..., offset_factor, offset_units, colors */
+        fprintf(f, ", %u, %u, %d, %d, %u },\n", o->shading, o->mode, o->offset_factor, o->offset_units, o->colors);
     }
     if (!s->nobjects) fprintf(f, "    { 0 }\n");
     fprintf(f, "};\n\nconst fxr_scene fxr_scene_%s = {\n    %d, %d, {%u, %u, %u},\n    ", name, s->width, s->height,

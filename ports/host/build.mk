@@ -3,8 +3,9 @@
 
 HOST_CFLAGS   := -std=c11 -Wall -Wextra -Werror -O2 -g -Icore/include -Iports/hosted -Iports/host $(CORE_DEFS)
 HOST_CXXFLAGS := -std=c++17 -Wall -Wextra -Werror -O2 -g -Iports/host $(shell pkg-config --cflags OpenImageIO 2>/dev/null)
-# -lOSMesa alone exports the gl* entry points (no libGL needed).
-HOST_LIBS     := $(shell pkg-config --libs OpenImageIO 2>/dev/null || echo -lOpenImageIO -lOpenImageIO_Util) -lOSMesa -lm
+# -lOSMesa alone exports the gl* entry points (no libGL needed); -lGLU is the
+# reference's own polygon tessellator (gluTess*, Debian libglu1-mesa-dev).
+HOST_LIBS     := $(shell pkg-config --libs OpenImageIO 2>/dev/null || echo -lOpenImageIO -lOpenImageIO_Util) -lOSMesa -lGLU -lm
 
 # The scene parser and the built-in shapes (this port's part of ports/hosted).
 HOSTED_SCENE_SRC := ports/hosted/scene.c ports/hosted/shapes_host.c

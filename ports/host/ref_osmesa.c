@@ -24,6 +24,7 @@
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/glu.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -111,8 +112,11 @@ static void look_at(double m[16], const double eye[3], const double target[3], c
 static const char *glsl_light =
     "uniform int nlights;\n"
     "uniform int phong_model;\n"
-    "vec4 fxr_light(vec3 P, vec3 N) {\n"
-    "  vec3 c = gl_FrontLightModelProduct.sceneColor.rgb;\n"
+    "uniform int color_material;\n"
+    "vec4 fxr_light(vec3 P, vec3 N, vec3 col) {\n"
+    "  bool cm = color_material != 0;\n"
+    "  vec3 c = cm ? gl_FrontMaterial.emission.rgb + gl_LightModel.ambient.rgb * col\n"
+    "              : gl_FrontLightModelProduct.sceneColor.rgb;\n"
     "  vec3 V = normalize(-P);\n"
     "  for (int i = 0; i < 8; i++) {\n"
     "    if (i >= nlights) break;\n"
@@ -132,7 +136,9 @@ static const char *glsl_light =
     "      }\n"
     "    }\n"
     "    float ndl = dot(N, L);\n"
-    "    vec3 t = gl_FrontLightProduct[i].ambient.rgb + max(ndl, 0.0) * gl_FrontLightProduct[i].diffuse.rgb;\n"
+    "    vec3 la = cm ? gl_LightSource[i].ambient.rgb * col : gl_FrontLightProduct[i].ambient.rgb;\n"
+    "    vec3 ld = cm ? gl_LightSource[i].diffuse.rgb * col : gl_FrontLightProduct[i].diffuse.rgb;\n"
+    "    vec3 t = la + max(ndl, 0.0) * ld;\n"
     "    if (ndl > 0.0) {\n"
     "      float s = phong_model != 0 ? max(dot(reflect(-L, N), V), 0.0) : max(dot(N, normalize(L + V)), 0.0);\n"
     "      float sh = gl_FrontMaterial.shininess;\n"
@@ -147,7 +153,7 @@ static const char *vs_vertex =
     "void main() {\n"
     "  vec4 pe = gl_ModelViewMatrix * gl_Vertex;\n"
     "  vec3 n = normalize(gl_NormalMatrix * gl_Normal);\n"
-    "  gl_FrontColor = fxr_light(pe.xyz / pe.w, n);\n"
+    "  gl_FrontColor = fxr_light(pe.xyz / pe.w, n, gl_Color.rgb);\n"
     "  gl_BackColor = gl_FrontColor;\n"
     "  gl_Position = ftransform();\n"
     "}\n";
@@ -156,16 +162,19 @@ static const char *fs_vertex =
 static const char *vs_pixel =
     "varying vec3 vpos;\n"
     "varying vec3 vnorm;\n"
+    "varying vec3 vcol;\n"
     "void main() {\n"
     "  vec4 pe = gl_ModelViewMatrix * gl_Vertex;\n"
     "  vpos = pe.xyz / pe.w;\n"
     "  vnorm = gl_NormalMatrix * gl_Normal;\n"
+    "  vcol = gl_Color.rgb;\n"
     "  gl_Position = ftransform();\n"
     "}\n";
 static const char *fs_pixel =
     "varying vec3 vpos;\n"
     "varying vec3 vnorm;\n"
-    "void main() { gl_FragColor = fxr_light(vpos, normalize(vnorm)); }\n";
+    "varying vec3 vcol;\n"
+    "void main() { gl_FragColor = fxr_light(vpos, normalize(vnorm), vcol); }\n";
 
 static GLuint compile(GLenum type, const char *body, int with_light, char *err, size_t errlen)
 {
@@ -239,9 +248,10 @@ static void face_normal(const fxr_host_mesh *m, uint32_t f, int newell, double n
 }
 
 /* Vertex normals when the mesh has none: the sum of the unit normals of the
-   triangles at each vertex (after the same triangulation as the core; a
-   degenerate triangle adds nothing), normalized.  The core's definition
-   (fxr_normals_vertex, core/src/normals.c, used by the bridge). */
+   polygons at each vertex (Newell's normal, so the result does not depend
+   on how a polygon is cut into triangles; a degenerate polygon adds
+   nothing), normalized.  The definition of docs/scene-format.md, computed
+   here on its own. */
 static double (*vertex_normals(const fxr_host_mesh *m))[3]
 {
     double (*vn)[3] = calloc(m->nverts ? m->nverts : 1, sizeof *vn);
@@ -249,25 +259,12 @@ static double (*vertex_normals(const fxr_host_mesh *m))[3]
         return NULL;
     for (uint32_t f = 0; f < m->nfaces; f++) {
         uint32_t s0 = m->face_start[f], cnt = m->face_start[f + 1] - s0;
-        const uint32_t *ix = m->face_idx + s0;
-        for (uint32_t k = 1; k + 1 < cnt; k++) {
-            /* quads (a,b,c),(c,d,a); others the fan (v0,vk,vk+1) */
-            uint32_t t[3] = {ix[0], ix[k], ix[k + 1]};
-            if (cnt == 4 && k == 2) {
-                t[0] = ix[2]; t[1] = ix[3]; t[2] = ix[0];
-            }
-            const double *p0 = m->pos[t[0]], *p1 = m->pos[t[1]], *p2 = m->pos[t[2]];
-            double e1[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
-            double e2[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
-            double n[3];
-            cross3(e1, e2, n);
-            if (n[0] == 0 && n[1] == 0 && n[2] == 0)
-                continue;
-            normalize3(n);
-            for (int c = 0; c < 3; c++)
-                for (int d = 0; d < 3; d++)
-                    vn[t[c]][d] += n[d];
-        }
+        double n[3];
+        face_normal(m, f, 1, n);
+        normalize3(n);
+        for (uint32_t k = 0; k < cnt; k++)
+            for (int d = 0; d < 3; d++)
+                vn[m->face_idx[s0 + k]][d] += n[d];
     }
     for (uint32_t v = 0; v < m->nverts; v++)
         normalize3(vn[v]);
@@ -278,74 +275,236 @@ static double (*vertex_normals(const fxr_host_mesh *m))[3]
    once before the timed frames, drawn with glDrawArrays. */
 typedef struct {
     GLfloat *pos, *nrm;          /* 3 per vertex */
-    GLubyte *col;                /* 3 per vertex, or NULL */
+    GLubyte *col;                /* 3 per vertex, or NULL (colors material) */
     GLboolean *edge;             /* 1 per vertex: the edge from it is a polygon edge */
-    GLsizei n;                   /* vertices */
+    GLsizei n, cap;              /* vertices, room */
 } tri_arrays;
 
-static void put(tri_arrays *t, const fxr_host_mesh *m, uint32_t v, const double *n, int boundary)
+/* A polygon corner as GLU's tessellator sees it (also the new vertices its
+   combine callback makes). */
+typedef struct tess_vert {
+    GLdouble xyz[3];
+    double n[3];
+    double col[3];
+    struct tess_vert *next;      /* combine pool */
+} tess_vert;
+
+typedef struct {
+    tri_arrays *t;
+    GLboolean edge;              /* GLU's current edge flag */
+    int failed;                  /* GLU error or out of memory */
+    GLenum glu_error;
+    tess_vert *pool;             /* vertices made by the combine callback */
+} tess_ctx;
+
+static int put(tri_arrays *t, const double *p, const double *n, const double *col, int boundary)
 {
+    if (t->n == t->cap) {
+        if (t->cap > 0x3fffffff)
+            return -1;
+        GLsizei cap = t->cap ? 2 * t->cap : 64;
+        GLfloat *np = realloc(t->pos, (size_t)cap * 3 * sizeof *np);
+        if (np) t->pos = np;
+        GLfloat *nn = np ? realloc(t->nrm, (size_t)cap * 3 * sizeof *nn) : NULL;
+        if (nn) t->nrm = nn;
+        GLboolean *ne = nn ? realloc(t->edge, (size_t)cap * sizeof *ne) : NULL;
+        if (ne) t->edge = ne;
+        GLubyte *nc = ne && t->col ? realloc(t->col, (size_t)cap * 3) : NULL;
+        if (nc) t->col = nc;
+        if (!np || !nn || !ne || (t->col && !nc))
+            return -1;
+        t->cap = cap;
+    }
     GLsizei k = t->n++;
     for (int c = 0; c < 3; c++) {
-        t->pos[3 * k + c] = (GLfloat)m->pos[v][c];
+        t->pos[3 * k + c] = (GLfloat)p[c];
         t->nrm[3 * k + c] = (GLfloat)n[c];
         if (t->col)
-            t->col[3 * k + c] = m->color[v][c];
+            t->col[3 * k + c] = (GLubyte)floor(col[c] + 0.5);
     }
     t->edge[k] = boundary ? GL_TRUE : GL_FALSE;
+    return 0;
 }
 
-/* Triangulates exactly as the core does: triangles as they are, quads
-   (a,b,c),(c,d,a), larger polygons as the fan (v0, vk, vk+1).  Edge flags
-   mark the polygon's own edges so line/point modes draw the polygon outline
-   (as GL_POLYGON would), not the triangulation's inner diagonals.
+static void GLAPIENTRY tess_edge(GLboolean flag, void *user) { ((tess_ctx *)user)->edge = flag; }
+static void GLAPIENTRY tess_begin(GLenum type, void *user)
+{
+    /* with an edge-flag callback GLU emits independent triangles only */
+    if (type != GL_TRIANGLES)
+        ((tess_ctx *)user)->failed = 1;
+}
+static void GLAPIENTRY tess_vertex(void *vd, void *user)
+{
+    tess_ctx *c = user;
+    const tess_vert *v = vd;
+    if (put(c->t, v->xyz, v->n, v->col, c->edge))
+        c->failed = 1;
+}
+static void GLAPIENTRY tess_combine(GLdouble xyz[3], void *vd[4], GLfloat w[4], void **out, void *user)
+{
+    tess_ctx *c = user;
+    tess_vert *v = calloc(1, sizeof *v);
+    if (!v) {
+        c->failed = 1;
+        *out = NULL;
+        return;
+    }
+    for (int a = 0; a < 3; a++)
+        v->xyz[a] = xyz[a];
+    for (int i = 0; i < 4; i++) {
+        const tess_vert *s = vd[i];
+        if (!s)
+            continue;
+        for (int a = 0; a < 3; a++) {
+            v->n[a] += w[i] * s->n[a];
+            v->col[a] += w[i] * s->col[a];
+        }
+    }
+    v->next = c->pool;
+    c->pool = v;
+    *out = v;
+}
+static void GLAPIENTRY tess_error(GLenum e, void *user)
+{
+    tess_ctx *c = user;
+    c->failed = 1;
+    c->glu_error = e;
+}
+
+/* Strictly convex in the sense of docs/scene-format.md: every corner turns
+   the same way as the polygon's Newell normal, none is collinear.  Own
+   code, in double, on the scene's coordinates. */
+static int convex(const fxr_host_mesh *m, uint32_t f)
+{
+    uint32_t s0 = m->face_start[f], cnt = m->face_start[f + 1] - s0;
+    const uint32_t *ix = m->face_idx + s0;
+    double n[3];
+    face_normal(m, f, 1, n);
+    for (uint32_t k = 0; k < cnt; k++) {
+        const double *a = m->pos[ix[(k + cnt - 1) % cnt]], *b = m->pos[ix[k]], *c = m->pos[ix[(k + 1) % cnt]];
+        double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2[3] = {c[0] - b[0], c[1] - b[1], c[2] - b[2]}, x[3];
+        cross3(e1, e2, x);
+        if (!(x[0] * n[0] + x[1] * n[1] + x[2] * n[2] > 0))
+            return 0;
+    }
+    return 1;
+}
+
+/* Triangulates on its own, independently of the core, following the
+   contract of docs/scene-format.md: triangles as they are; strictly convex
+   polygons as the fan (v0, v1, v2), (v2, v3, v0), (v3, v4, v0), ... (a quad (a,b,c),
+   (c,d,a)), which fixes how Gouraud colours are interpolated; the others
+   (concave, or with a collinear corner) by GLU's tessellator (gluTess*, odd winding rule, GLU's own plane: a
+   triangulation of the same region, made by a well-known tool, so a wrong
+   one in the core shows as coverage), which keeps the polygon's winding.
+   Edge flags mark the polygon's outline edges (for GLU, its edge-flag
+   callback), so line/point modes draw the polygon outline (as GL_POLYGON
+   would), not the inner diagonals.
    Normals: the face normal at every vertex of the polygon's triangles
    (normals face/newell, and always for flat shading), else vn.
-   Returns 0 or -1 (out of memory / too many vertices). */
-static int build_arrays(tri_arrays *t, const fxr_host_object *o, double (*vn)[3])
+   Colours (colors vertex only): each vertex's own; with flat shading the
+   colour of the polygon's last vertex at all of its vertices (GL_FLAT then
+   takes it from whichever vertex GLU made the provoking one).
+   Returns 0, or -1 with a message in err. */
+static int build_arrays(tri_arrays *t, const fxr_host_object *o, double (*vn)[3], char *err, size_t errlen)
 {
     const fxr_host_mesh *m = &o->mesh;
     int per_face = o->normals != HS_NORMALS_VERTEX;
-    size_t ntri = 0;
+    int colors = o->colors == HS_COLORS_VERTEX && m->color;
+    int flat = o->shading == HS_SHADE_FLAT;
     memset(t, 0, sizeof *t);
-    for (uint32_t f = 0; f < m->nfaces; f++) {
-        uint32_t cnt = m->face_start[f + 1] - m->face_start[f];
-        if (cnt >= 3)
-            ntri += cnt - 2;
+    t->col = colors ? malloc(1) : NULL;    /* grown by put() */
+    if (colors && !t->col) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
     }
-    if (ntri * 3 > 0x7fffffff)
+    GLUtesselator *tess = gluNewTess();
+    if (!tess) {
+        snprintf(err, errlen, "gluNewTess failed");
         return -1;
-    size_t nv = ntri > 0 ? ntri * 3 : 1;
-    t->pos = malloc(nv * 3 * sizeof *t->pos);
-    t->nrm = malloc(nv * 3 * sizeof *t->nrm);
-    t->col = m->color ? malloc(nv * 3) : NULL;
-    t->edge = malloc(nv * sizeof *t->edge);
-    if (!t->pos || !t->nrm || (m->color && !t->col) || !t->edge)
-        return -1;
-    for (uint32_t f = 0; f < m->nfaces; f++) {
+    }
+    tess_ctx c;
+    memset(&c, 0, sizeof c);
+    c.t = t;
+    gluTessCallback(tess, GLU_TESS_BEGIN_DATA, (_GLUfuncptr)tess_begin);
+    gluTessCallback(tess, GLU_TESS_EDGE_FLAG_DATA, (_GLUfuncptr)tess_edge);
+    gluTessCallback(tess, GLU_TESS_VERTEX_DATA, (_GLUfuncptr)tess_vertex);
+    gluTessCallback(tess, GLU_TESS_COMBINE_DATA, (_GLUfuncptr)tess_combine);
+    gluTessCallback(tess, GLU_TESS_ERROR_DATA, (_GLUfuncptr)tess_error);
+    gluTessProperty(tess, GLU_TESS_WINDING_RULE, GLU_TESS_WINDING_ODD);
+    gluTessNormal(tess, 0, 0, 0);     /* GLU finds the plane itself */
+    tess_vert *tv = NULL;
+    uint32_t tv_cap = 0;
+    int rc = 0;
+    for (uint32_t f = 0; f < m->nfaces && !rc; f++) {
         uint32_t s0 = m->face_start[f], cnt = m->face_start[f + 1] - s0;
         const uint32_t *ix = m->face_idx + s0;
         if (cnt < 3)
             continue;
+        if (cnt > tv_cap) {
+            tess_vert *n = realloc(tv, cnt * sizeof *tv);
+            if (!n) {
+                snprintf(err, errlen, "out of memory");
+                rc = -1;
+                break;
+            }
+            tv = n;
+            tv_cap = cnt;
+        }
         double fn[3];
         if (per_face)
             face_normal(m, f, o->normals == HS_NORMALS_NEWELL, fn);
-#define N_(v) (per_face ? fn : vn[v])
-        if (cnt == 4) {
-            uint32_t a = ix[0], b = ix[1], c = ix[2], d = ix[3];
-            put(t, m, a, N_(a), 1); put(t, m, b, N_(b), 1); put(t, m, c, N_(c), 0);
-            put(t, m, c, N_(c), 1); put(t, m, d, N_(d), 1); put(t, m, a, N_(a), 0);
-        } else {
-            for (uint32_t k = 1; k + 1 < cnt; k++) {
-                uint32_t a = ix[0], b = ix[k], c = ix[k + 1];
-                put(t, m, a, N_(a), k == 1);
-                put(t, m, b, N_(b), 1);
-                put(t, m, c, N_(c), k + 1 == cnt - 1);
+        for (uint32_t k = 0; k < cnt; k++) {
+            uint32_t v = ix[k];
+            tess_vert *q = &tv[k];
+            memset(q, 0, sizeof *q);
+            for (int a = 0; a < 3; a++) {
+                q->xyz[a] = m->pos[v][a];
+                q->n[a] = per_face ? fn[a] : vn[v][a];
+                if (colors)
+                    q->col[a] = m->color[flat ? ix[cnt - 1] : v][a];
             }
         }
-#undef N_
+        if (cnt == 3 || convex(m, f)) {
+            for (uint32_t k = 0; k + 2 < cnt && !rc; k++) {
+                /* corners of triangle k, and whether each one's edge to the
+                   next corner is a polygon edge */
+                uint32_t c3[3] = {0, 1, 2};
+                if (k > 0) {
+                    c3[0] = k + 1; c3[1] = k + 2; c3[2] = 0;
+                }
+                for (int j = 0; j < 3 && !rc; j++) {
+                    uint32_t a = c3[j], b = c3[(j + 1) % 3];
+                    int outline = b == (a + 1) % cnt || a == (b + 1) % cnt;
+                    rc = put(t, tv[a].xyz, tv[a].n, tv[a].col, outline);
+                }
+            }
+            if (rc)
+                snprintf(err, errlen, "out of memory");
+            continue;
+        }
+        GLsizei before = t->n;
+        c.edge = GL_TRUE;
+        gluTessBeginPolygon(tess, &c);
+        gluTessBeginContour(tess);
+        for (uint32_t k = 0; k < cnt; k++)
+            gluTessVertex(tess, tv[k].xyz, &tv[k]);
+        gluTessEndContour(tess);
+        gluTessEndPolygon(tess);
+        while (c.pool) {
+            tess_vert *nx = c.pool->next;
+            free(c.pool);
+            c.pool = nx;
+        }
+        if (c.failed || (t->n - before) % 3 != 0) {
+            snprintf(err, errlen, "GLU tessellator failed on face %u (%s)", f,
+                     c.glu_error ? (const char *)gluErrorString(c.glu_error) : "out of memory or not triangles");
+            rc = -1;
+        }
     }
-    return 0;
+    gluDeleteTess(tess);
+    free(tv);
+    return rc;
 }
 
 static void free_arrays(tri_arrays *t)
@@ -475,8 +634,11 @@ static void draw_frame(const fxr_host_scene *s, const gl_state *g)
         glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, sp);
         glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, e);
         glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, (GLfloat)mt->shininess);
-        if (o->mesh.color) {
-            /* per-vertex colours replace the material's ambient and diffuse */
+        int vcol = o->colors == HS_COLORS_VERTEX;
+        if (vcol) {
+            /* `colors vertex`: the vertex colours replace the material's
+               ambient and diffuse (fixed function; the GLSL program reads
+               gl_Color itself, uniform color_material) */
             glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
             glEnable(GL_COLOR_MATERIAL);
         } else {
@@ -492,6 +654,7 @@ static void draw_frame(const fxr_host_scene *s, const gl_state *g)
         if (prog) {
             glUniform1i(glGetUniformLocation(prog, "nlights"), s->nlights);
             glUniform1i(glGetUniformLocation(prog, "phong_model"), mt->model == HS_MODEL_PHONG);
+            glUniform1i(glGetUniformLocation(prog, "color_material"), vcol);
         }
         GLenum mode = o->mode == HS_MODE_LINE ? GL_LINE : o->mode == HS_MODE_POINT ? GL_POINT : GL_FILL;
         glPolygonMode(GL_FRONT_AND_BACK, mode);
@@ -608,11 +771,12 @@ int fxr_ref_osmesa_render(const fxr_host_scene *s, int frames, fxr_ref_image *ou
             vn = vertex_normals(&o->mesh);
             bad = !vn;
         }
+        char why[256] = "out of memory";
         if (!bad)
-            bad = build_arrays(&g.ta[i], o, vn ? vn : o->mesh.normal) != 0;
+            bad = build_arrays(&g.ta[i], o, vn ? vn : o->mesh.normal, why, sizeof why) != 0;
         free(vn);
         if (bad) {
-            snprintf(err, errlen, "out of memory for the vertex arrays of object %d", i + 1);
+            snprintf(err, errlen, "object %d (line %d): %s", i + 1, o->line, why);
             goto done;
         }
     }

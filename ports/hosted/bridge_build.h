@@ -1,9 +1,13 @@
 /* Float scene -> fixed-point core scene (host side of the data flow).
  *
  * fxr_bridge_build converts a parsed fxr_host_scene into a self-contained
- * fxr_scene: triangulated meshes with Q16.16 positions and Q1.14 normals,
- * model matrices composed in fixed point by the core's own functions
- * (M = T * Rn ... R1 * S), materials, power tables and eye-space lights.
+ * fxr_scene: meshes triangulated by the core's own fxr_mesh_triangulate
+ * (with GL edge flags: an edge is on the outline iff it is a polygon edge),
+ * Q16.16 positions in the mesh's own frame (relative to its bounding-box
+ * centre, divided by a power of two to lie in [-1, 1]), Q1.14 normals,
+ * per-vertex colours for `colors vertex`, model matrices composed in double
+ * (M = T * Rn ... R1 * S, times the mesh frame) and rounded once,
+ * materials, power tables and eye-space lights.
  * fxr-render renders it; fxr-bake writes the same data out as C for
  * firmware, so a baked scene renders the same pixels as a loaded one.
  */
@@ -26,12 +30,15 @@ typedef struct {
     fxr_vec3q14 **nrm, **fnrm;
     fxr_index **idx;
     uint8_t **edges;
+    uint8_t **col;                   /* 3 bytes per vertex, or NULL (colors material) */
     uint32_t max_verts, sum_verts;
 } fxr_bridge_scene;
 
-/* Returns 0, or 2 with "FILE:LINE: why" in err when the scene cannot be
-   represented (coordinates outside Q16.16, too many vertices for
-   FXR_INDEX_BITS, too many lights...). */
+/* Returns 0, or 2 with "FILE:LINE: why" in err (LINE that of the directive
+   responsible: size, camera, light, material or object) when the scene
+   cannot be represented: coordinates outside Q16.16, a vertex or point
+   light beyond FXR_EYE_COORD_MAX in eye space, too many vertices for
+   FXR_INDEX_BITS, too many lights... */
 int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *scene_path, char *err, size_t errlen);
 void fxr_bridge_free(fxr_bridge_scene *b);
 

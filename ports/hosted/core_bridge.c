@@ -1,9 +1,18 @@
 /* Host bridge: parsed float scene -> fixed-point fxr_scene -> fxr_render.
  * See bridge_build.h and core_bridge.h.
+ *
+ * Precision: what the file's units must not decide.  Each mesh is stored
+ * relative to the centre of its bounding box and divided by a power of two
+ * so its coordinates lie in [-1, 1] (the "mesh frame"); the object's model
+ * matrix M = T * Rn..R1 * S is composed in double, the mesh frame folded in
+ * (M * Tc * 2^k), and only the product is rounded to Q16.16.  A radius-10000
+ * sphere at scale 0.00015 then has the same numbers in the core as a
+ * radius-1 sphere at scale 1.5 (docs/host-port.md, "Precision").
  */
 #define _POSIX_C_SOURCE 200809L
 #include "core_bridge.h"
 #include "bridge_build.h"
+#include "fxr/mesh.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -12,6 +21,11 @@
 #include <string.h>
 #include <time.h>
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+static int fail(char *err, size_t n, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 static int fail(char *err, size_t n, const char *fmt, ...)
 {
     va_list ap;
@@ -56,120 +70,299 @@ static void unit14(fxr_vec3q14 *o, double x, double y, double z)
     o->x = q14(x); o->y = q14(y); o->z = q14(z);
 }
 
+/* ---- 4x4 matrices in double, laid out as fxr_mat4 (row major, column 3
+   the translation) ---------------------------------------------------- */
+
+typedef struct { double m[16]; } dmat4;
+
+static void dm_identity(dmat4 *a)
+{
+    memset(a, 0, sizeof *a);
+    a->m[0] = a->m[5] = a->m[10] = a->m[15] = 1.0;
+}
+
+static void dm_mul(dmat4 *out, const dmat4 *a, const dmat4 *b)
+{
+    dmat4 r;
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            double s = 0;
+            for (int k = 0; k < 4; k++)
+                s += a->m[4 * i + k] * b->m[4 * k + j];
+            r.m[4 * i + j] = s;
+        }
+    *out = r;
+}
+
+/* out = a * (translate t) * (scale sx, sy, sz) */
+static void dm_post_ts(dmat4 *a, const double t[3], double sx, double sy, double sz)
+{
+    dmat4 b;
+    dm_identity(&b);
+    b.m[0] = sx; b.m[5] = sy; b.m[10] = sz;
+    b.m[3] = t[0]; b.m[7] = t[1]; b.m[11] = t[2];
+    dm_mul(a, a, &b);
+}
+
+static void dm_point(const dmat4 *a, const double p[3], double out[3])
+{
+    for (int i = 0; i < 3; i++)
+        out[i] = a->m[4 * i] * p[0] + a->m[4 * i + 1] * p[1] + a->m[4 * i + 2] * p[2] + a->m[4 * i + 3];
+}
+
+static int dm_q16(fxr_mat4 *out, const dmat4 *a)
+{
+    for (int i = 0; i < 16; i++)
+        if (!q16(a->m[i], &out->m[i]))
+            return 0;
+    return 1;
+}
+
+/* glRotated: angle in degrees about (x, y, z), normalised. */
+static void dm_rotate(dmat4 *r, double deg, double x, double y, double z)
+{
+    double l = sqrt(x * x + y * y + z * z);
+    x /= l; y /= l; z /= l;
+    double a = deg * M_PI / 180.0, c = cos(a), s = sin(a), t = 1.0 - c;
+    dm_identity(r);
+    r->m[0] = x * x * t + c;     r->m[1] = x * y * t - z * s; r->m[2] = x * z * t + y * s;
+    r->m[4] = y * x * t + z * s; r->m[5] = y * y * t + c;     r->m[6] = y * z * t - x * s;
+    r->m[8] = x * z * t - y * s; r->m[9] = y * z * t + x * s; r->m[10] = z * z * t + c;
+}
+
+/* M = T * Rn ... R1 * S (docs/scene-format.md) */
+static void model_matrix(dmat4 *M, const fxr_host_object *o)
+{
+    dmat4 R;
+    dm_identity(M);
+    M->m[0] = o->scale[0]; M->m[5] = o->scale[1]; M->m[10] = o->scale[2];
+    for (int i = 0; i < o->nrot; i++) {
+        dm_rotate(&R, o->rot[i][0], o->rot[i][1], o->rot[i][2], o->rot[i][3]);
+        dm_mul(M, &R, M);
+    }
+    M->m[3] += o->translate[0];
+    M->m[7] += o->translate[1];
+    M->m[11] += o->translate[2];
+}
+
+static void norm3(double v[3])
+{
+    double l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (l > 0) { v[0] /= l; v[1] /= l; v[2] /= l; }
+}
+
+/* gluLookAt in double: what the core's fxr_mat4_look_at computes. */
+static void view_matrix(dmat4 *V, const fxr_host_scene *s)
+{
+    double f[3] = {s->target[0] - s->eye[0], s->target[1] - s->eye[1], s->target[2] - s->eye[2]}, r[3], u[3];
+    norm3(f);
+    r[0] = f[1] * s->up[2] - f[2] * s->up[1];
+    r[1] = f[2] * s->up[0] - f[0] * s->up[2];
+    r[2] = f[0] * s->up[1] - f[1] * s->up[0];
+    norm3(r);
+    u[0] = r[1] * f[2] - r[2] * f[1];
+    u[1] = r[2] * f[0] - r[0] * f[2];
+    u[2] = r[0] * f[1] - r[1] * f[0];
+    dm_identity(V);
+    for (int i = 0; i < 3; i++) {
+        V->m[i] = r[i];
+        V->m[4 + i] = u[i];
+        V->m[8 + i] = -f[i];
+    }
+    V->m[3] = -(r[0] * s->eye[0] + r[1] * s->eye[1] + r[2] * s->eye[2]);
+    V->m[7] = -(u[0] * s->eye[0] + u[1] * s->eye[1] + u[2] * s->eye[2]);
+    V->m[11] = f[0] * s->eye[0] + f[1] * s->eye[1] + f[2] * s->eye[2];
+}
+
+/* ---- meshes ---------------------------------------------------------- */
+
 void fxr_bridge_free(fxr_bridge_scene *b)
 {
     if (b->objects) {
         for (uint32_t i = 0; i < b->scene.nobjects; i++) {
-            free(b->pos[i]); free(b->nrm[i]); free(b->fnrm[i]); free(b->idx[i]); free(b->edges[i]);
+            free(b->pos[i]); free(b->nrm[i]); free(b->fnrm[i]); free(b->idx[i]); free(b->edges[i]); free(b->col[i]);
         }
     }
     free(b->objects); free(b->meshes); free(b->materials); free(b->shininess);
-    free(b->pos); free(b->nrm); free(b->fnrm); free(b->idx); free(b->edges);
+    free(b->pos); free(b->nrm); free(b->fnrm); free(b->idx); free(b->edges); free(b->col);
     memset(b, 0, sizeof *b);
 }
 
-/* Triangle list of a polygon face: quads (a,b,c),(c,d,a) as the notes'
-   table; other polygons as a fan from the first vertex. */
-static uint32_t face_tris(const fxr_host_mesh *m, uint32_t f, uint32_t (*out)[3], uint32_t cap)
-{
-    uint32_t s = m->face_start[f], n = m->face_start[f + 1] - s, k = 0;
-    const uint32_t *v = m->face_idx + s;
-    if (n < 3)
-        return 0;
-    if (n == 4) {
-        if (cap < 2) return 0;
-        out[0][0] = v[0]; out[0][1] = v[1]; out[0][2] = v[2];
-        out[1][0] = v[2]; out[1][1] = v[3]; out[1][2] = v[0];
-        return 2;
-    }
-    for (uint32_t i = 1; i + 1 < n && k < cap; i++, k++) {
-        out[k][0] = v[0]; out[k][1] = v[i]; out[k][2] = v[i + 1];
-    }
-    return k;
-}
-
+/* The polygon's normal (unnormalised): `newell` Newell's sum over its
+   edges; else the cross product of its first two edges, falling back to
+   Newell's when that corner is degenerate (collinear or repeated vertices).
+   The OSMesa reference uses the same definition (docs/scene-format.md). */
 static void face_normal(const fxr_host_mesh *m, uint32_t f, int newell, double n[3])
 {
     uint32_t s = m->face_start[f], c = m->face_start[f + 1] - s;
     const uint32_t *v = m->face_idx + s;
     n[0] = n[1] = n[2] = 0;
-    if (newell) {
-        for (uint32_t i = 0; i < c; i++) {
-            const double *p = m->pos[v[i]], *q = m->pos[v[(i + 1) % c]];
-            n[0] += (p[1] - q[1]) * (p[2] + q[2]);
-            n[1] += (p[2] - q[2]) * (p[0] + q[0]);
-            n[2] += (p[0] - q[0]) * (p[1] + q[1]);
-        }
-    } else if (c >= 3) {
+    if (!newell && c >= 3) {
         const double *p0 = m->pos[v[0]], *p1 = m->pos[v[1]], *p2 = m->pos[v[2]];
         double a[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
         double b[3] = { p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
         n[0] = a[1] * b[2] - a[2] * b[1];
         n[1] = a[2] * b[0] - a[0] * b[2];
         n[2] = a[0] * b[1] - a[1] * b[0];
+        if (n[0] != 0 || n[1] != 0 || n[2] != 0)
+            return;
+    }
+    for (uint32_t i = 0; i < c; i++) {
+        const double *p = m->pos[v[i]], *q = m->pos[v[(i + 1) % c]];
+        n[0] += (p[1] - q[1]) * (p[2] + q[2]);
+        n[1] += (p[2] - q[2]) * (p[0] + q[0]);
+        n[2] += (p[0] - q[0]) * (p[1] + q[1]);
     }
 }
 
-static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *ho, const char *path,
-                      char *err, size_t errlen)
+/* The mesh frame: positions are stored as (p - c) / 2^k, with c the centre
+   of the bounding box (on the Q16.16 grid) and the smallest k that puts
+   every stored coordinate in [-1, 1]. */
+typedef struct { double c[3]; double scale; } mesh_frame;
+
+static void frame_of(const fxr_host_mesh *m, mesh_frame *fr)
+{
+    double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    for (uint32_t v = 0; v < m->nverts; v++)
+        for (int a = 0; a < 3; a++) {
+            double x = m->pos[v][a];
+            if (v == 0 || x < lo[a]) lo[a] = x;
+            if (v == 0 || x > hi[a]) hi[a] = x;
+        }
+    double h = 0;
+    for (int a = 0; a < 3; a++) {
+        fr->c[a] = floor((lo[a] + hi[a]) * 0.5 * 65536.0 + 0.5) / 65536.0;
+        double e = fmax(hi[a] - fr->c[a], fr->c[a] - lo[a]);
+        if (e > h)
+            h = e;
+    }
+    int k = 0;
+    if (h > 0) {
+        double f = frexp(h, &k);      /* h = f 2^k, f in [0.5, 1) */
+        if (f == 0.5)
+            k--;                       /* h is a power of two: h / 2^k = 1 */
+    }
+    fr->scale = ldexp(1.0, k);
+}
+
+/* Whether polygon edge i -> j (local corner numbers of an n-gon) is an edge
+   of the polygon's outline (GL's edge flag), not an inner diagonal. */
+static int outline_edge(uint32_t i, uint32_t j, uint32_t n)
+{
+    return j == (i + 1) % n || i == (j + 1) % n;
+}
+
+static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *ho, const mesh_frame *fr,
+                      const char *path, char *err, size_t errlen)
 {
     const fxr_host_mesh *hm = &ho->mesh;
     fxr_mesh *m = &b->meshes[oi];
-    uint32_t ntris = 0;
+    uint32_t ntris = 0, maxpoly = 3;
     for (uint32_t f = 0; f < hm->nfaces; f++) {
         uint32_t n = hm->face_start[f + 1] - hm->face_start[f];
+        if (n > FXR_MESH_MAX_POLY)
+            return fail(err, errlen, "%s:%d: face %u has %u vertices, more than the %d the core triangulates (FXR_MESH_MAX_POLY)",
+                        path, ho->line, f, n, FXR_MESH_MAX_POLY);
         if (n >= 3)
             ntris += n - 2;
+        if (n > maxpoly)
+            maxpoly = n;
     }
     int smooth = ho->shading != HS_SHADE_FLAT;
     int vertex_normals = smooth && ho->normals == HS_NORMALS_VERTEX;
+    int colors = ho->colors == HS_COLORS_VERTEX;
+    if (colors && !hm->color)
+        return fail(err, errlen, "%s:%d: 'colors vertex' on a mesh without per-vertex colours", path,
+                    ho->colors_line ? ho->colors_line : ho->line);
     /* face normals with smooth shading: every triangle gets its own three
        vertices carrying the face normal (as the GL reference does) */
     int unshare = smooth && !vertex_normals;
-    uint32_t nverts = unshare ? 3 * ntris : hm->nverts;
-    if ((uint64_t)nverts > ((FXR_INDEX_BITS == 16) ? 65535u : 0xFFFFFFFFu))
-        return fail(err, errlen, "%s:%d: %u vertices: more than FXR_INDEX_BITS=%d allows", path, ho->line,
-                    nverts, FXR_INDEX_BITS);
+    /* flat shading takes the colour of a triangle's last (provoking)
+       vertex: a triangle of a larger polygon gets a copy of its last corner
+       carrying the polygon's colour, that of the polygon's last vertex */
+    int flat_colors = !smooth && colors;
+    uint64_t want = fxr_host_core_verts(ho);
+    if (want > FXR_HS_MAX_MESH_VERTS)
+        return fail(err, errlen, "%s:%d: %llu vertices: more than FXR_INDEX_BITS=%d allows", path, ho->line,
+                    (unsigned long long)want, FXR_INDEX_BITS);
+    uint32_t nverts = (uint32_t)want;
+    fxr_vec3 *qpos = calloc(hm->nverts ? hm->nverts : 1, sizeof *qpos);   /* source vertices in the mesh frame */
+    fxr_vec3 *ppos = malloc(maxpoly * sizeof *ppos);
+    uint32_t *pidx = malloc((maxpoly + 1) * sizeof *pidx);
+    fxr_index *ptri = malloc(3 * (maxpoly - 2) * sizeof *ptri);
+    int32_t *scratch = malloc(fxr_mesh_scratch_words(maxpoly) * sizeof *scratch);
     b->pos[oi] = calloc(nverts ? nverts : 1, sizeof(fxr_vec3));
-    b->idx[oi] = calloc(ntris ? 3 * ntris : 1, sizeof(fxr_index));
+    b->idx[oi] = calloc(ntris ? 3 * (size_t)ntris : 1, sizeof(fxr_index));
     b->fnrm[oi] = calloc(ntris ? ntris : 1, sizeof(fxr_vec3q14));
     b->edges[oi] = calloc(ntris ? ntris : 1, 1);
     if (smooth)
         b->nrm[oi] = calloc(nverts ? nverts : 1, sizeof(fxr_vec3q14));
-    if (!b->pos[oi] || !b->idx[oi] || !b->fnrm[oi] || !b->edges[oi] || (smooth && !b->nrm[oi]))
-        return fail(err, errlen, "%s:%d: out of memory", path, ho->line);
-    if (!unshare) {
-        for (uint32_t v = 0; v < hm->nverts; v++)
-            if (!vec3(&b->pos[oi][v], hm->pos[v]))
-                return fail(err, errlen, "%s:%d: vertex %u outside the Q16.16 range", path, ho->line, v);
+    if (colors)
+        b->col[oi] = calloc(nverts ? 3 * (size_t)nverts : 1, 1);
+    int e = 0;
+    if (!qpos || !ppos || !pidx || !ptri || !scratch || !b->pos[oi] || !b->idx[oi] || !b->fnrm[oi] || !b->edges[oi] ||
+        (smooth && !b->nrm[oi]) || (colors && !b->col[oi])) {
+        e = fail(err, errlen, "%s:%d: out of memory", path, ho->line);
+        goto done;
     }
-    uint32_t t = 0;
+    for (uint32_t v = 0; v < hm->nverts; v++) {
+        double p[3];
+        for (int a = 0; a < 3; a++)
+            p[a] = (hm->pos[v][a] - fr->c[a]) / fr->scale;
+        if (!vec3(&qpos[v], p)) {   /* cannot happen: |p| <= 1 */
+            e = fail(err, errlen, "%s:%d: vertex %u outside the Q16.16 range", path, ho->line, v);
+            goto done;
+        }
+    }
+    if (!unshare) {
+        memcpy(b->pos[oi], qpos, hm->nverts * sizeof *qpos);
+        if (colors)
+            memcpy(b->col[oi], hm->color, 3 * (size_t)hm->nverts);
+    }
+    uint32_t t = 0, extra = hm->nverts;
     for (uint32_t f = 0; f < hm->nfaces; f++) {
-        uint32_t tri[64][3];
-        uint32_t n = face_tris(hm, f, tri, 64);
-        if (hm->face_start[f + 1] - hm->face_start[f] > 66)
-            return fail(err, errlen, "%s:%d: face %u has more than 66 vertices", path, ho->line, f);
+        uint32_t s0 = hm->face_start[f], nv = hm->face_start[f + 1] - s0;
+        const uint32_t *fv = hm->face_idx + s0;
+        if (nv < 3)
+            continue;
+        /* the core's own triangulation (fxr_mesh_triangulate: fan when
+           convex, ear clipping when concave) of this polygon, in local
+           corner numbers so each edge is known to be outline or diagonal */
+        uint32_t pt = 0;
+        uint32_t pstart[2] = {0, nv};
+        for (uint32_t k = 0; k < nv; k++) {
+            ppos[k] = qpos[fv[k]];
+            pidx[k] = k;
+        }
+        int r = fxr_mesh_triangulate(ppos, nv, pstart, pidx, 1, ptri, nv - 2, &pt, scratch, fxr_mesh_scratch_words(maxpoly));
+        if (r != FXR_OK || pt != nv - 2) {
+            e = fail(err, errlen, "%s:%d: face %u: the core's triangulation failed (%d)", path, ho->line, f, r);
+            goto done;
+        }
         double fn[3];
         face_normal(hm, f, ho->normals == HS_NORMALS_NEWELL, fn);
-        uint32_t nv = hm->face_start[f + 1] - hm->face_start[f];
-        for (uint32_t k = 0; k < n; k++, t++) {
+        const uint8_t *fcol = colors ? hm->color[fv[nv - 1]] : NULL;
+        for (uint32_t k = 0; k < pt; k++, t++) {
+            uint32_t c3[3] = {ptri[3 * k], ptri[3 * k + 1], ptri[3 * k + 2]};
             unit14(&b->fnrm[oi][t], fn[0], fn[1], fn[2]);
-            /* GL edge flags: which triangle edges are on the polygon's outline */
-            b->edges[oi][t] = (uint8_t)(nv == 3 ? 7u : nv == 4 ? 3u
-                                        : (k == 0 ? 1u : 0u) | 2u | (k + 1 == n ? 4u : 0u));
+            b->edges[oi][t] = (uint8_t)((outline_edge(c3[0], c3[1], nv) ? 1u : 0u) |
+                                        (outline_edge(c3[1], c3[2], nv) ? 2u : 0u) |
+                                        (outline_edge(c3[2], c3[0], nv) ? 4u : 0u));
             for (int c = 0; c < 3; c++) {
-                uint32_t src = tri[k][c];
+                uint32_t src = fv[c3[c]];
+                uint32_t dst = src;
                 if (unshare) {
-                    uint32_t dst = 3 * t + (uint32_t)c;
-                    if (!vec3(&b->pos[oi][dst], hm->pos[src]))
-                        return fail(err, errlen, "%s:%d: vertex %u outside the Q16.16 range", path, ho->line, src);
-                    b->idx[oi][3 * t + c] = (fxr_index)dst;
-                    b->nrm[oi][dst].x = b->fnrm[oi][t].x;
-                    b->nrm[oi][dst].y = b->fnrm[oi][t].y;
-                    b->nrm[oi][dst].z = b->fnrm[oi][t].z;
-                } else {
-                    b->idx[oi][3 * t + c] = (fxr_index)src;
+                    dst = 3 * t + (uint32_t)c;
+                    b->pos[oi][dst] = qpos[src];
+                    b->nrm[oi][dst] = b->fnrm[oi][t];
+                    if (colors)
+                        memcpy(&b->col[oi][3 * (size_t)dst], hm->color[src], 3);
+                } else if (flat_colors && nv > 3 && c == 2) {
+                    dst = extra++;
+                    b->pos[oi][dst] = qpos[src];
+                    memcpy(&b->col[oi][3 * (size_t)dst], fcol, 3);
                 }
+                b->idx[oi][3 * t + c] = (fxr_index)dst;
             }
         }
     }
@@ -177,9 +370,25 @@ static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *h
         for (uint32_t v = 0; v < hm->nverts; v++)
             unit14(&b->nrm[oi][v], hm->normal[v][0], hm->normal[v][1], hm->normal[v][2]);
     } else if (vertex_normals) {
-        /* the core's averaging: unit face normals of the triangles summed */
-        if (fxr_normals_vertex(b->nrm[oi], b->pos[oi], nverts, b->idx[oi], t) < 0)
-            return fail(err, errlen, "%s:%d: vertex normals: bad mesh indices", path, ho->line);
+        /* the sum of the unit normals of the polygons at each vertex
+           (Newell's, so it does not depend on how a polygon is cut into
+           triangles; degenerate polygons add nothing), normalised */
+        double (*vn)[3] = calloc(hm->nverts ? hm->nverts : 1, sizeof *vn);
+        if (!vn) {
+            e = fail(err, errlen, "%s:%d: out of memory", path, ho->line);
+            goto done;
+        }
+        for (uint32_t f = 0; f < hm->nfaces; f++) {
+            double fn[3];
+            face_normal(hm, f, 1, fn);
+            norm3(fn);
+            for (uint32_t k = hm->face_start[f]; k < hm->face_start[f + 1]; k++)
+                for (int a = 0; a < 3; a++)
+                    vn[hm->face_idx[k]][a] += fn[a];
+        }
+        for (uint32_t v = 0; v < hm->nverts; v++)
+            unit14(&b->nrm[oi][v], vn[v][0], vn[v][1], vn[v][2]);
+        free(vn);
     }
     m->positions = b->pos[oi];
     m->normals = smooth ? b->nrm[oi] : NULL;
@@ -188,33 +397,27 @@ static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *h
     m->edge_flags = b->edges[oi];
     m->nverts = nverts;
     m->ntris = t;
+    m->colors = colors ? b->col[oi] : NULL;
     if (nverts > b->max_verts)
         b->max_verts = nverts;
     b->sum_verts += nverts;
-    return 0;
+done:
+    free(qpos); free(ppos); free(pidx); free(ptri); free(scratch);
+    return e;
 }
 
-static int build_model(fxr_mat4 *M, const fxr_host_object *o, const char *path, char *err, size_t errlen)
+/* Largest |eye-space coordinate| of the object's vertices, in double. */
+static double eye_extent(const fxr_host_mesh *m, const dmat4 *MV)
 {
-    fxr_mat4 T, R, tmp;
-    fxr_q16 sx, sy, sz, tx, ty, tz;
-    if (!q16(o->scale[0], &sx) || !q16(o->scale[1], &sy) || !q16(o->scale[2], &sz) ||
-        !q16(o->translate[0], &tx) || !q16(o->translate[1], &ty) || !q16(o->translate[2], &tz))
-        return fail(err, errlen, "%s:%d: transform outside the Q16.16 range", path, o->line);
-    fxr_mat4_scale(M, sx, sy, sz);
-    for (int i = 0; i < o->nrot; i++) {
-        fxr_q16 deg;
-        fxr_vec3 ax;
-        if (!q16(fmod(o->rot[i][0], 360.0), &deg) || !vec3(&ax, &o->rot[i][1]))
-            return fail(err, errlen, "%s:%d: rotation outside the Q16.16 range", path, o->line);
-        fxr_mat4_rotate(&R, fxr_angle_from_deg(deg), &ax);
-        fxr_mat4_mul(&tmp, &R, M);
-        fxr_mat4_copy(M, &tmp);
+    double mx = 0;
+    for (uint32_t v = 0; v < m->nverts; v++) {
+        double e[3];
+        dm_point(MV, m->pos[v], e);
+        for (int a = 0; a < 3; a++)
+            if (!(fabs(e[a]) <= mx))
+                mx = fabs(e[a]);
     }
-    fxr_mat4_translate(&T, tx, ty, tz);
-    fxr_mat4_mul(&tmp, &T, M);
-    fxr_mat4_copy(M, &tmp);
-    return 0;
+    return mx;
 }
 
 int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *path, char *err, size_t errlen)
@@ -222,8 +425,13 @@ int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *p
     memset(b, 0, sizeof *b);
     fxr_scene *fs = &b->scene;
     uint32_t n = (uint32_t)s->nobjects;
+    int cl = s->camera_line;
     if (s->nlights > FXR_MAX_LIGHTS)
-        return fail(err, errlen, "%s: %d lights: the core is built with FXR_MAX_LIGHTS=%d", path, s->nlights, FXR_MAX_LIGHTS);
+        return fail(err, errlen, "%s:%d: %d lights: the core is built with FXR_MAX_LIGHTS=%d", path,
+                    s->lights[FXR_MAX_LIGHTS - 1].line, s->nlights, FXR_MAX_LIGHTS);
+    if (s->width < 1 || s->height < 1 || s->width > FXR_MAX_FB_DIM || s->height > FXR_MAX_FB_DIM)
+        return fail(err, errlen, "%s:%d: size %dx%d: the core draws 1..%d pixels per side (FXR_MAX_FB_DIM)", path,
+                    s->size_line, s->width, s->height, (int)FXR_MAX_FB_DIM);
     b->objects = calloc(n ? n : 1, sizeof *b->objects);
     b->meshes = calloc(n ? n : 1, sizeof *b->meshes);
     b->materials = calloc(n ? n : 1, sizeof *b->materials);
@@ -233,8 +441,10 @@ int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *p
     b->fnrm = calloc(n ? n : 1, sizeof *b->fnrm);
     b->idx = calloc(n ? n : 1, sizeof *b->idx);
     b->edges = calloc(n ? n : 1, sizeof *b->edges);
+    b->col = calloc(n ? n : 1, sizeof *b->col);
     fs->nobjects = n;
-    if (!b->objects || !b->meshes || !b->materials || !b->shininess || !b->pos || !b->nrm || !b->fnrm || !b->idx || !b->edges) {
+    if (!b->objects || !b->meshes || !b->materials || !b->shininess || !b->pos || !b->nrm || !b->fnrm || !b->idx ||
+        !b->edges || !b->col) {
         fxr_bridge_free(b);
         return fail(err, errlen, "%s: out of memory", path);
     }
@@ -245,11 +455,19 @@ int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *p
     fxr_vec3 eye, target, up;
     if (!vec3(&eye, s->eye) || !vec3(&target, s->target) || !vec3(&up, s->up)) {
         fxr_bridge_free(b);
-        return fail(err, errlen, "%s: camera outside the Q16.16 range", path);
+        return fail(err, errlen, "%s:%d: camera outside the Q16.16 range (eye, target and up within +-32767)", path, cl);
     }
+    dmat4 V;
+    view_matrix(&V, s);
+    for (int i = 3; i < 12; i += 4)
+        if (!(fabs(V.m[i]) < 32767.0)) {
+            fxr_bridge_free(b);
+            return fail(err, errlen, "%s:%d: camera: the view matrix's translation %g is outside the Q16.16 range "
+                                     "(the eye is too far from the world origin)", path, cl, V.m[i]);
+        }
     if (!fxr_mat4_look_at(&fs->view, &eye, &target, &up)) {
         fxr_bridge_free(b);
-        return fail(err, errlen, "%s: camera: eye equals target or up is parallel to the view direction", path);
+        return fail(err, errlen, "%s:%d: camera: eye equals target or up is parallel to the view direction", path, cl);
     }
     fxr_q16 zn, zf;
     int okp = q16(s->znear, &zn) && q16(s->zfar, &zf);
@@ -264,7 +482,7 @@ int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *p
     }
     if (!okp) {
         fxr_bridge_free(b);
-        return fail(err, errlen, "%s: camera volume not representable in Q16.16 (near %g far %g)", path, s->znear, s->zfar);
+        return fail(err, errlen, "%s:%d: camera volume not representable in Q16.16 (near %g far %g)", path, cl, s->znear, s->zfar);
     }
     fs->depth_test = (uint8_t)s->depth_enabled;
     fs->depth_func = s->depth_func == HS_DEPTH_LEQUAL ? FXR_DEPTH_LEQUAL : FXR_DEPTH_LESS;
@@ -279,9 +497,23 @@ int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *p
         fxr_light w;
         memset(&w, 0, sizeof w);
         w.type = hl->type == HS_LIGHT_DIRECTIONAL ? FXR_LIGHT_DIRECTIONAL : hl->type == HS_LIGHT_POINT ? FXR_LIGHT_POINT : FXR_LIGHT_SPOT;
-        if (!vec3(&w.position, hl->pos) || !q16(hl->att[0], &w.kc) || !q16(hl->att[1], &w.kl) || !q16(hl->att[2], &w.kq)) {
+        if (!vec3(&w.position, hl->pos)) {
             fxr_bridge_free(b);
-            return fail(err, errlen, "%s: light %d outside the Q16.16 range", path, i + 1);
+            return fail(err, errlen, "%s:%d: light position outside the Q16.16 range (+-32767)", path, hl->line);
+        }
+        if (!q16(hl->att[0], &w.kc) || !q16(hl->att[1], &w.kl) || !q16(hl->att[2], &w.kq)) {
+            fxr_bridge_free(b);
+            return fail(err, errlen, "%s:%d: light attenuation outside the Q16.16 range (at most 32767)", path, hl->line);
+        }
+        if (w.type != FXR_LIGHT_DIRECTIONAL) {
+            double pe[3];
+            dm_point(&V, hl->pos, pe);
+            double mx = fmax(fabs(pe[0]), fmax(fabs(pe[1]), fabs(pe[2])));
+            if (!(mx <= FXR_EYE_COORD_MAX)) {
+                fxr_bridge_free(b);
+                return fail(err, errlen, "%s:%d: light position reaches eye-space coordinate %.6g, beyond the core's "
+                                         "range of +-%d (FXR_EYE_COORD_MAX)", path, hl->line, mx, FXR_EYE_COORD_MAX);
+            }
         }
         unit14(&w.to_light, -hl->dir[0], -hl->dir[1], -hl->dir[2]);
         unit14(&w.spot_dir, hl->dir[0], hl->dir[1], hl->dir[2]);
@@ -291,7 +523,7 @@ int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *p
             fxr_q16 cut, ex;
             if (!q16(hl->cutoff_deg, &cut) || !q16(hl->exponent, &ex) || !fxr_pow_table_build(&b->spot_tables[i], ex)) {
                 fxr_bridge_free(b);
-                return fail(err, errlen, "%s: light %d: spot cutoff/exponent not representable", path, i + 1);
+                return fail(err, errlen, "%s:%d: spot cutoff/exponent not representable", path, hl->line);
             }
             w.spot_cos_cutoff = fxr_q14_from_q16(fxr_cos(fxr_angle_from_deg(cut)));
             w.spot_exp = &b->spot_tables[i];
@@ -305,9 +537,22 @@ int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *p
         const fxr_host_material *hm = &s->materials[ho->material];
         fxr_object *o = &b->objects[i];
         fxr_material *m = &b->materials[i];
-        int e = build_mesh(b, i, ho, path, err, errlen);
-        if (!e)
-            e = build_model(&o->model, ho, path, err, errlen);
+        dmat4 M, MV;
+        mesh_frame fr;
+        model_matrix(&M, ho);
+        dm_mul(&MV, &V, &M);
+        double ext = eye_extent(&ho->mesh, &MV);
+        if (!(ext <= FXR_EYE_COORD_MAX)) {
+            fxr_bridge_free(b);
+            return fail(err, errlen, "%s:%d: object reaches eye-space coordinate %.6g, beyond the core's range of +-%d "
+                                     "(FXR_EYE_COORD_MAX): scale it down or move the camera closer", path, ho->line,
+                        ext, FXR_EYE_COORD_MAX);
+        }
+        frame_of(&ho->mesh, &fr);
+        dm_post_ts(&M, fr.c, fr.scale, fr.scale, fr.scale);
+        int e = build_mesh(b, i, ho, &fr, path, err, errlen);
+        if (!e && !dm_q16(&o->model, &M))
+            e = fail(err, errlen, "%s:%d: transform outside the Q16.16 range", path, ho->line);
         if (e) {
             fxr_bridge_free(b);
             return e;
@@ -319,13 +564,14 @@ int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *p
         fxr_q16 sh;
         if (!q16(hm->shininess, &sh) || !fxr_pow_table_build(&b->shininess[i], sh)) {
             fxr_bridge_free(b);
-            return fail(err, errlen, "%s:%d: shininess %g not supported", path, ho->line, hm->shininess);
+            return fail(err, errlen, "%s:%d: shininess %g not supported", path, hm->line, hm->shininess);
         }
         m->shininess = (m->specular.r | m->specular.g | m->specular.b) ? &b->shininess[i] : NULL;
         o->mesh = &b->meshes[i];
         o->material = m;
         o->shading = ho->shading == HS_SHADE_FLAT ? FXR_SHADING_FLAT : ho->shading == HS_SHADE_PHONG ? FXR_SHADING_PHONG : FXR_SHADING_GOURAUD;
         o->mode = ho->mode == HS_MODE_LINE ? FXR_MODE_LINE : ho->mode == HS_MODE_POINT ? FXR_MODE_POINT : FXR_MODE_FILL;
+        o->colors = ho->colors == HS_COLORS_VERTEX ? FXR_COLORS_VERTEX : FXR_COLORS_MATERIAL;
         if (!q16(ho->offset_factor, &o->offset_factor) || !q16(ho->offset_units, &o->offset_units)) {
             fxr_bridge_free(b);
             return fail(err, errlen, "%s:%d: polygon offset outside the Q16.16 range", path, ho->line);

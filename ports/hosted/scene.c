@@ -33,7 +33,9 @@
 /* Limits beyond which a value is "absurd": they keep every later stage (the
    fixed-point conversion, the allocations) away from overflow, far outside
    any sensible scene. */
-#define HS_MAX_SIZE 8192          /* pixels per side */
+/* Pixels per side: the core's largest framebuffer (FXR_MAX_FB_DIM,
+   fxr/raster.h), through scene.h. */
+#define HS_MAX_SIZE FXR_HS_MAX_SIZE
 #define HS_MAX_COORD 1.0e6        /* |position|, |translate|, near/far, ortho bounds */
 #define HS_MAX_SCALE 1.0e6
 #define HS_MAX_ANGLE 36000.0      /* |rotate degrees| */
@@ -245,6 +247,7 @@ static double len3(const double v[3]) { return sqrt(v[0] * v[0] + v[1] * v[1] + 
 static int d_size(parser *p)
 {
     int r = once(p, &p->line_size, "size");
+    p->s->size_line = p->line;
     if (!r) r = integer(p, "size W", 1, HS_MAX_SIZE, &p->s->width);
     if (!r) r = integer(p, "size H", 1, HS_MAX_SIZE, &p->s->height);
     return r ? r : end_of_line(p, "size W H");
@@ -271,6 +274,7 @@ static int d_camera(parser *p, int ortho)
     int line = p->line;
     int r = once(p, &p->line_camera, "camera");
     s->ortho = ortho;
+    s->camera_line = line;
     if (!r) r = expect(p, "eye", ctx);
     if (!r) r = vec3(p, "eye", HS_MAX_COORD, s->eye);
     if (!r) r = expect(p, "target", ctx);
@@ -359,9 +363,10 @@ static int d_light(parser *p)
     fxr_host_scene *s = p->s;
     static const char *const types[] = {"directional", "point", "spot", NULL};
     if (s->nlights >= FXR_HS_MAX_LIGHTS)
-        return fail(p, p->line, "too many lights (at most %d)", FXR_HS_MAX_LIGHTS);
+        return fail(p, p->line, "too many lights (at most %d: the core's FXR_MAX_LIGHTS)", FXR_HS_MAX_LIGHTS);
     fxr_host_light *L = &s->lights[s->nlights];
     memset(L, 0, sizeof *L);
+    L->line = p->line;
     L->att[0] = 1.0;                    /* GL: constant attenuation 1, others 0 */
     L->cutoff_deg = 180.0;
     int r = choice(p, "light type", types, &L->type);
@@ -453,6 +458,7 @@ static int d_material(parser *p)
     memset(m, 0, sizeof *m);
     memcpy(m->name, name, strlen(name) + 1);
     m->model = HS_MODEL_BLINN;
+    m->line = p->line;
     int r = expect(p, "ambient", "material");
     if (!r) r = color3(p, "material ambient", m->ambient);
     if (!r) r = expect(p, "diffuse", "material");
@@ -534,7 +540,7 @@ static int d_object(parser *p)
 
     /* Options.  Transforms must be written in application order: scale,
        then rotates, then translate (M = T * Rn..R1 * S). */
-    int line_mat = 0, line_sh = 0, line_nm = 0, line_sc = 0, line_tr = 0, line_off = 0, line_mode = 0;
+    int line_mat = 0, line_sh = 0, line_nm = 0, line_sc = 0, line_tr = 0, line_off = 0, line_mode = 0, line_col = 0;
     while (more(p)) {
         const char *k = p->tok[p->at];
         int kl = p->tline[p->at];
@@ -546,6 +552,7 @@ static int d_object(parser *p)
         else if (!strcmp(k, "translate")) seen = &line_tr;
         else if (!strcmp(k, "offset")) seen = &line_off;
         else if (!strcmp(k, "mode")) seen = &line_mode;
+        else if (!strcmp(k, "colors")) seen = &line_col;
         else if (strcmp(k, "rotate") != 0)
             return fail(p, kl, "unknown object option '%s'", k);
         if (seen && *seen)
@@ -611,6 +618,12 @@ static int d_object(parser *p)
         } else if (!strcmp(k, "offset")) {
             r = num_range(p, "offset FACTOR", -HS_MAX_OFFSET, 0, HS_MAX_OFFSET, 0, &o->offset_factor);
             if (!r) r = num_range(p, "offset UNITS", -HS_MAX_OFFSET, 0, HS_MAX_OFFSET, 0, &o->offset_units);
+        } else if (!strcmp(k, "colors")) {
+            static const char *const w[] = {"material", "vertex", NULL};
+            int v;
+            r = choice(p, "colors", w, &v);
+            o->colors = v == 0 ? HS_COLORS_MATERIAL : HS_COLORS_VERTEX;
+            o->colors_line = kl;
         } else {
             static const char *const w[] = {"fill", "line", "point", NULL};
             int v;
@@ -681,6 +694,61 @@ static int tokenize(parser *p, char *from, int line)
     }
 }
 
+uint64_t fxr_host_core_verts(const fxr_host_object *o)
+{
+    const fxr_host_mesh *m = &o->mesh;
+    uint64_t ntris = 0, big_tris = 0;
+    for (uint32_t f = 0; f < m->nfaces; f++) {
+        uint32_t n = m->face_start[f + 1] - m->face_start[f];
+        if (n < 3)
+            continue;
+        ntris += n - 2;
+        if (n > 3)
+            big_tris += n - 2;
+    }
+    int smooth = o->shading != HS_SHADE_FLAT;
+    if (smooth && o->normals != HS_NORMALS_VERTEX)
+        return 3 * ntris;
+    if (!smooth && o->colors == HS_COLORS_VERTEX)
+        return (uint64_t)m->nverts + big_tris;
+    return m->nverts;
+}
+
+/* What the core cannot draw, refused at the object's line (after its mesh
+   exists): polygons larger than the core's triangulator takes, `colors
+   vertex` on a mesh without colours, more vertices than fxr_index holds. */
+static int check_mesh(parser *p, const fxr_host_object *o)
+{
+    const fxr_host_mesh *m = &o->mesh;
+    char what[1100];
+    if (o->shape == HS_SHAPE_PLY)
+        snprintf(what, sizeof what, "'%s'", o->path);
+    else
+        snprintf(what, sizeof what, "the built-in %s", o->shape == HS_SHAPE_CUBE ? "cube" : o->shape == HS_SHAPE_QUAD ? "quad"
+                                                       : o->shape == HS_SHAPE_SPHERE ? "sphere" : "grid");
+    for (uint32_t f = 0; f < m->nfaces; f++) {
+        uint32_t n = m->face_start[f + 1] - m->face_start[f];
+        if (n > FXR_HS_MAX_POLY)
+            return fail(p, o->line, "%s: face %u has %u vertices, more than the %d the core triangulates (FXR_MESH_MAX_POLY)",
+                        what, f, n, FXR_HS_MAX_POLY);
+    }
+    if (o->colors == HS_COLORS_VERTEX && !m->color)
+        return fail(p, o->colors_line, "'colors vertex' needs per-vertex colours, but %s has none%s", what,
+                    o->shape == HS_SHAPE_PLY ? " (no red green blue vertex properties)" : "");
+    uint64_t nv = fxr_host_core_verts(o);
+    if (nv > FXR_HS_MAX_MESH_VERTS) {
+        int smooth = o->shading != HS_SHADE_FLAT;
+        const char *why = smooth && o->normals != HS_NORMALS_VERTEX
+                              ? " (3 per triangle: smooth shading with face normals gives each triangle its own vertices)"
+                          : !smooth && o->colors == HS_COLORS_VERTEX
+                              ? " (its own plus one per triangle of a polygon of more than 3 vertices: flat shading with colors vertex)"
+                              : "";
+        return fail(p, o->line, "%s needs %llu vertices in the core%s, more than the %u a mesh can index (FXR_INDEX_BITS=%d)",
+                    what, (unsigned long long)nv, why, FXR_HS_MAX_MESH_VERTS, FXR_INDEX_BITS);
+    }
+    return 0;
+}
+
 /* Loads or generates o's mesh; *total counts the scene's vertices so far
    (a budget that keeps a scene of many huge spheres from exhausting memory). */
 static int mesh_of(parser *p, fxr_host_object *o, uint32_t *total)
@@ -694,7 +762,7 @@ static int mesh_of(parser *p, fxr_host_object *o, uint32_t *total)
         *total += nv;
         if (fxr_host_shape(&o->mesh, o->shape, a, b))
             return fail(p, o->line, "cannot generate the shape (out of memory)");
-        return 0;
+        return check_mesh(p, o);
     }
     FILE *f = fopen(o->path, "rb");
     if (!f)
@@ -712,7 +780,7 @@ static int mesh_of(parser *p, fxr_host_object *o, uint32_t *total)
     if (o->mesh.nverts > HS_MAX_SCENE_VERTS - *total)
         return fail(p, o->line, "scene too large: more than %u vertices in all meshes", HS_MAX_SCENE_VERTS);
     *total += o->mesh.nverts;
-    return 0;
+    return check_mesh(p, o);
 }
 
 static void release_mesh(fxr_host_mesh *m)

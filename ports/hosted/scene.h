@@ -9,7 +9,16 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#define FXR_HS_MAX_LIGHTS 16
+/* The core's limits (fxr/mesh.h includes render.h, raster.h, shade.h): the
+   parser refuses what the core cannot render, at the line that asks for it,
+   with these values, so the documented limits and the code cannot drift. */
+#include "fxr/mesh.h"
+
+#define FXR_HS_MAX_LIGHTS FXR_MAX_LIGHTS          /* 8 by default */
+#define FXR_HS_MAX_SIZE FXR_MAX_FB_DIM            /* pixels per side: 1638 at 8 subpixel bits */
+#define FXR_HS_MAX_POLY FXR_MESH_MAX_POLY         /* vertices per PLY face: 256 */
+/* Vertices one core mesh may have (fxr_index): 65535 with FXR_INDEX_BITS 16. */
+#define FXR_HS_MAX_MESH_VERTS ((uint32_t)(FXR_INDEX_BITS == 16 ? 65535u : 0xFFFFFFFFu))
 #define FXR_HS_MAX_MATERIALS 64
 #define FXR_HS_MAX_OBJECTS 256
 #define FXR_HS_MAX_ROTATES 16
@@ -35,6 +44,7 @@ enum { HS_MODE_FILL, HS_MODE_LINE, HS_MODE_POINT };
 enum { HS_CULL_OFF, HS_CULL_BACK, HS_CULL_FRONT };
 enum { HS_DEPTH_LESS, HS_DEPTH_LEQUAL };
 enum { HS_MODEL_BLINN, HS_MODEL_PHONG };
+enum { HS_COLORS_MATERIAL, HS_COLORS_VERTEX };
 
 typedef struct {
     int type;
@@ -42,12 +52,14 @@ typedef struct {
     double color[3], ambient[3];
     double cutoff_deg, exponent;     /* spot */
     double att[3];                   /* kc kl kq */
+    int line;                        /* line of the `light` directive, for messages */
 } fxr_host_light;
 
 typedef struct {
     char name[64];
     double ambient[3], diffuse[3], specular[3], shininess;
     int model;
+    int line;                        /* line of the `material` directive */
 } fxr_host_material;
 
 typedef struct {
@@ -63,12 +75,15 @@ typedef struct {
     double rot[FXR_HS_MAX_ROTATES][4];   /* deg, ax, ay, az in file order */
     double translate[3];
     double offset_factor, offset_units;
+    int colors;                      /* HS_COLORS_MATERIAL (default) or HS_COLORS_VERTEX */
+    int colors_line;                 /* line of the `colors` option (0: not given) */
     int line;                        /* line of the `object` keyword, for messages */
     fxr_host_mesh mesh;              /* filled by fxr_host_scene_load (shape generated or PLY read) */
 } fxr_host_object;
 
 typedef struct {
     int width, height;
+    int size_line, camera_line;      /* lines of `size` and the camera, for messages */
     double clear[3];
     int ortho;
     double eye[3], target[3], up[3];
@@ -92,6 +107,15 @@ int fxr_host_scene_load(fxr_host_scene *s, const char *path, char *err, size_t e
 /* Same from a string (path used for messages and relative paths). */
 int fxr_host_scene_parse(fxr_host_scene *s, const char *text, size_t len, const char *path, char *err, size_t errlen);
 void fxr_host_scene_free(fxr_host_scene *s);
+
+/* Vertices the core mesh of object o has once the bridge has built it
+   (docs/scene-format.md, "Limits"): the mesh's own vertices, except that
+   smooth shading with face normals gives every triangle its own three
+   vertices, and flat shading with `colors vertex` gives each triangle of a
+   polygon of more than 3 vertices one extra vertex (its provoking corner,
+   carrying the polygon's colour).  The parser refuses objects above
+   FXR_HS_MAX_MESH_VERTS with this count; the bridge sizes its arrays by it. */
+uint64_t fxr_host_core_verts(const fxr_host_object *o);
 
 /* Built-in shapes, generated in doubles (libm), same topology as the core's
    fixed-point generator in core/src/mesh_shapes.c (docs/scene-format.md). */
