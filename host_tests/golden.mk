@@ -1,11 +1,24 @@
-# Golden tests (core vs OSMesa on every example scene, bounds in
-# host_tests/golden_bounds.txt), the fxr-render command-line contract, and
-# the demo's render table.  docs/host-port.md explains the metrics and bounds.
+# Golden tests (core vs OSMesa on every example scene and on the defect
+# scenes of host_tests/golden/, bounds in host_tests/golden_bounds.txt), the
+# fxr-render command-line contract, the scene limits, and the demo's render
+# table.  docs/host-port.md explains the metrics and bounds;
+# host_tests/golden/README.md what each extra scene checks.
 
 GOLDEN_SCENES := $(sort $(wildcard examples/*.scene))
+# scenes checked in place (their meshes are committed next to them)
+GOLDEN_EXTRA  := $(sort $(wildcard host_tests/golden/*.scene))
+# scenes whose meshes are generated (large files): copied with them to $(GOLDEN_GEN)
+GOLDEN_GEN_SRC := $(sort $(wildcard host_tests/golden/generated/*.scene))
+GOLDEN_GEN    := $(BUILD)/golden-gen
+GOLDEN_GEN_SCENES := $(addprefix $(GOLDEN_GEN)/,$(notdir $(GOLDEN_GEN_SRC)))
 
-test-golden: $(BUILD)/fxr-render
-	@host_tests/golden_check.sh test $(BUILD)/fxr-render host_tests/golden_bounds.txt $(BUILD)/golden $(GOLDEN_SCENES)
+$(GOLDEN_GEN)/.stamp: host_tests/golden/generated/make-meshes.sh $(GOLDEN_GEN_SRC) examples/data/bun_zipper.ply
+	@host_tests/golden/generated/make-meshes.sh $(GOLDEN_GEN)
+	@touch $@
+
+test-golden: $(BUILD)/fxr-render $(GOLDEN_GEN)/.stamp
+	@host_tests/golden_check.sh test $(BUILD)/fxr-render host_tests/golden_bounds.txt $(BUILD)/golden \
+	    $(GOLDEN_SCENES) $(GOLDEN_EXTRA) $(GOLDEN_GEN_SCENES)
 
 demo-render: $(BUILD)/fxr-render
 	@host_tests/golden_check.sh demo $(BUILD)/fxr-render out $(GOLDEN_SCENES)
@@ -13,6 +26,9 @@ demo-render: $(BUILD)/fxr-render
 test-fxr-render-cli: $(BUILD)/fxr-render
 	@host_tests/fxr_render_cli.sh $(BUILD)/fxr-render $(BUILD)/cli-test
 
-.PHONY: test-golden demo-render test-fxr-render-cli
-TEST_TARGETS += test-fxr-render-cli test-golden
+test-scene-limits: $(BUILD)/fxr-render
+	@host_tests/scene_limits.sh $(BUILD)/fxr-render $(BUILD)/scene-limits
+
+.PHONY: test-golden demo-render test-fxr-render-cli test-scene-limits
+TEST_TARGETS += test-fxr-render-cli test-golden test-scene-limits
 DEMO_TARGETS += demo-render

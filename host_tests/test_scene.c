@@ -125,6 +125,17 @@ FXR_TEST(scene_every_keyword)
     FXR_CHECK_EQ_INT("quad normals not given", o->normals_given, 0);
     NEAR("quad translate Z", o->translate[2], -2);
     NEAR("quad default scale", o->scale[0], 1);
+    FXR_CHECK_EQ_INT("quad colors material", o->colors, HS_COLORS_MATERIAL);
+    FXR_CHECK_EQ_INT("quad colors line", o->colors_line, 19);
+    FXR_CHECK_EQ_INT("cube default colors", s->objects[0].colors, HS_COLORS_MATERIAL);
+    FXR_CHECK_EQ_INT("cube colors not given", s->objects[0].colors_line, 0);
+    /* lines of the directives, for the bridge's messages */
+    FXR_CHECK_EQ_INT("size line", s->size_line, 3);
+    FXR_CHECK_EQ_INT("camera line", s->camera_line, 5);
+    FXR_CHECK_EQ_INT("light 0 line", s->lights[0].line, 9);
+    FXR_CHECK_EQ_INT("light 2 line", s->lights[2].line, 11);
+    FXR_CHECK_EQ_INT("material 0 line", s->materials[0].line, 12);
+    FXR_CHECK_EQ_INT("material 1 line", s->materials[1].line, 13);
     fxr_host_scene_free(s);
     free(s);
 }

@@ -66,8 +66,6 @@ static const struct {
     /* out of range */
     {HEAD "clear 1.5 0 0\n", "t.scene:5: clear R 1.5 is out of range [0, 1]"},
     {HEAD "ambient 0 -0.1 0\n", "t.scene:5: ambient G -0.1 is out of range [0, 1]"},
-    {"fxr-scene 1\nsize 0 48\n", "t.scene:2: size W 0 is out of range [1, 8192]"},
-    {"fxr-scene 1\nsize 64 100000\n", "t.scene:2: size H 100000 is out of range [1, 8192]"},
     {"fxr-scene 1\nsize 8 8\ncamera eye 0 0 5 target 0 0 0 up 0 1 0 fovy 180 near 1 far 10\n", "t.scene:3: fovy 180 is out of range (0, 180)"},
     {"fxr-scene 1\nsize 8 8\ncamera eye 0 0 5 target 0 0 0 up 0 1 0 fovy 0 near 1 far 10\n", "t.scene:3: fovy 0 is out of range (0, 180)"},
     {"fxr-scene 1\nsize 8 8\ncamera eye 0 0 5 target 0 0 0 up 0 1 0 fovy 45 near 0 far 10\n", "t.scene:3: near 0 is out of range (0, 1e+06]"},
@@ -90,6 +88,12 @@ static const struct {
     {HEAD "object cube material m translate 1 2 3e7\n", "t.scene:5: translate Z 3e+07 is out of range [-1e+06, 1e+06]"},
     {HEAD "object cube material m offset 1\n", "t.scene:5: missing value for offset UNITS"},
     {HEAD "cull back front\n", "t.scene:5: unexpected 'front' after cull off|back|front"},
+    /* colors material|vertex */
+    {HEAD "object cube material m colors rgb\n", "t.scene:5: bad value 'rgb' for colors (expected material|vertex)"},
+    {HEAD "object cube material m colors vertex colors material\n", "t.scene:5: object option 'colors' given twice (first at line 5)"},
+    {HEAD "object cube material m colors vertex\n", "t.scene:5: 'colors vertex' needs per-vertex colours, but the built-in cube has none"},
+    {HEAD "object host_tests/data/ply/teapot.ply material m \\\n  colors vertex\n",
+     "t.scene:6: 'colors vertex' needs per-vertex colours, but 'host_tests/data/ply/teapot.ply' has none (no red green blue vertex properties)"},
 };
 
 FXR_TEST(scene_error_messages)
@@ -123,13 +127,40 @@ FXR_TEST(scene_error_limits)
         free(t);
         return;
     }
-    /* 17 lights: one too many */
+    int r;
+    char want[256];
+    /* size W H: 1..FXR_MAX_FB_DIM, the core's largest frame (fxr/raster.h) */
+    snprintf(t, 200000, "fxr-scene 1\nsize %d %d\n" CAM, (int)FXR_MAX_FB_DIM, (int)FXR_MAX_FB_DIM);
+    r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+    FXR_CHECK_EQ_INT("size FXR_MAX_FB_DIM x FXR_MAX_FB_DIM", r, 0);
+    fxr_host_scene_free(s);
+    snprintf(t, 200000, "fxr-scene 1\nsize %d 8\n", (int)FXR_MAX_FB_DIM + 1);
+    r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+    snprintf(want, sizeof want, "t.scene:2: size W %d is out of range [1, %d]", (int)FXR_MAX_FB_DIM + 1, (int)FXR_MAX_FB_DIM);
+    FXR_CHECK_EQ_INT("size W FXR_MAX_FB_DIM + 1", r, 2);
+    FXR_CHECK("size W message", strcmp(err, want) == 0);
+    snprintf(t, 200000, "fxr-scene 1\nsize 8 %d\n", (int)FXR_MAX_FB_DIM + 1);
+    r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+    snprintf(want, sizeof want, "t.scene:2: size H %d is out of range [1, %d]", (int)FXR_MAX_FB_DIM + 1, (int)FXR_MAX_FB_DIM);
+    FXR_CHECK_EQ_INT("size H FXR_MAX_FB_DIM + 1", r, 2);
+    FXR_CHECK("size H message", strcmp(err, want) == 0);
+    FXR_CHECK("size 0 message", fxr_host_scene_parse(s, "fxr-scene 1\nsize 0 48\n", 22, "t.scene", err, sizeof err) == 2 &&
+              strncmp(err, "t.scene:2: size W 0 is out of range [1, ", 40) == 0);
+    /* lights: FXR_MAX_LIGHTS accepted, one more refused at its line */
     strcpy(t, HEAD);
-    for (int i = 0; i < 17; i++)
+    for (int i = 0; i < FXR_MAX_LIGHTS; i++)
         strcat(t, "light point pos 0 0 0 color 1 1 1\n");
-    int r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
-    FXR_CHECK_EQ_INT("17 lights", r, 2);
-    FXR_CHECK("17 lights message", strcmp(err, "t.scene:21: too many lights (at most 16)") == 0);
+    r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+    FXR_CHECK_EQ_INT("FXR_MAX_LIGHTS lights", r, 0);
+    FXR_CHECK_EQ_INT("FXR_MAX_LIGHTS lights parsed", s->nlights, FXR_MAX_LIGHTS);
+    fxr_host_scene_free(s);
+    strcat(t, "light point pos 0 0 0 color 1 1 1\n");
+    r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+    snprintf(want, sizeof want, "t.scene:%d: too many lights (at most %d: the core's FXR_MAX_LIGHTS)", 5 + FXR_MAX_LIGHTS, FXR_MAX_LIGHTS);
+    FXR_CHECK_EQ_INT("FXR_MAX_LIGHTS + 1 lights", r, 2);
+    FXR_CHECK("FXR_MAX_LIGHTS + 1 lights message", strcmp(err, want) == 0);
+    if (strcmp(err, want) != 0)
+        printf("  got  %s\n  want %s\n", err, want);
     /* 257 objects */
     strcpy(t, HEAD);
     for (int i = 0; i < 257; i++)
@@ -137,14 +168,23 @@ FXR_TEST(scene_error_limits)
     r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
     FXR_CHECK_EQ_INT("257 objects", r, 2);
     FXR_CHECK("257 objects message", strcmp(err, "t.scene:261: too many objects (at most 256)") == 0);
-    /* five 1024x1024 spheres: over the 4 Mi-vertex scene budget at the 4th */
-    strcpy(t, HEAD);
-    for (int i = 0; i < 5; i++)
-        strcat(t, "object sphere 1024 1024 material m\n");
-    r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
-    FXR_CHECK_EQ_INT("vertex budget", r, 2);
-    FXR_CHECK("vertex budget message", strcmp(err, "t.scene:8: scene too large: more than 4194304 vertices in all meshes") == 0);
-    FXR_CHECK_EQ_INT("vertex budget frees", s->nobjects, 0);
+    /* the 4 Mi-vertex scene budget: with 16-bit indices, 65 spheres of
+       255 x 255 = 65,025 vertices (the 65th crosses it, at its line); with
+       32-bit indices, five 1025 x 1025 ones (the 4th) */
+    {
+        int big = FXR_INDEX_BITS == 16 ? 0 : 1, nobj = big ? 5 : 65, at = big ? 4 : 65;
+        char want[128];
+        strcpy(t, HEAD);
+        for (int i = 0; i < nobj; i++)
+            strcat(t, big ? "object sphere 1024 1024 material m\n" : "object sphere 254 254 material m\n");
+        r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+        FXR_CHECK_EQ_INT("vertex budget", r, 2);
+        snprintf(want, sizeof want, "t.scene:%d: scene too large: more than 4194304 vertices in all meshes", 4 + at);
+        FXR_CHECK("vertex budget message", strcmp(err, want) == 0);
+        if (strcmp(err, want) != 0)
+            printf("  got  %s\n  want %s\n", err, want);
+        FXR_CHECK_EQ_INT("vertex budget frees", s->nobjects, 0);
+    }
     /* a line longer than 64 KiB */
     strcpy(t, HEAD "clear 0 0 0 ");
     size_t n = strlen(t);
