@@ -43,7 +43,8 @@ $(BUILD)/fxr-ref-selftest: $(FXR_REF_SELFTEST_OBJ) $(LIBFXR)
 
 test-ref: $(BUILD)/fxr-ref-selftest
 	$(BUILD)/fxr-ref-selftest host_tests/data/scenes/all_keywords.scene host_tests/data/scenes/nolight.scene \
-	    host_tests/data/scenes/ortho.scene $(wildcard examples/*.scene)
+	    host_tests/data/scenes/ortho.scene $(wildcard examples/*.scene) \
+	    host_tests/golden/colors-modes.scene host_tests/golden/colors-quads.scene host_tests/golden/polygons-line.scene
 
 .PHONY: test-ref
 ALL_TARGETS  += $(BUILD)/fxr-ref-selftest
