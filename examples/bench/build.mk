@@ -10,7 +10,7 @@ BENCH_SRC := ports/host/bench.c ports/fw/crc32.c ports/host/ref_osmesa.c ports/h
 BENCH_OBJ := $(BENCH_SRC:%.c=$(BUILD)/hostport/%.o)
 
 $(BUILD)/fxr-bench: $(BENCH_OBJ) $(LIBFXR)
-	$(CC) -o $@ $(BENCH_OBJ) $(LIBFXR) -lOSMesa -lm
+	$(CC) -o $@ $(BENCH_OBJ) $(LIBFXR) -lOSMesa -lGLU -lm
 
 .PHONY: bench bench-quick
 bench: $(BUILD)/fxr-bench
