@@ -168,22 +168,94 @@ FXR_TEST(scene_error_limits)
     r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
     FXR_CHECK_EQ_INT("257 objects", r, 2);
     FXR_CHECK("257 objects message", strcmp(err, "t.scene:261: too many objects (at most 256)") == 0);
-    /* the 4 Mi-vertex scene budget: with 16-bit indices, 65 spheres of
-       255 x 255 = 65,025 vertices (the 65th crosses it, at its line); with
-       32-bit indices, five 1025 x 1025 ones (the 4th) */
-    {
-        int big = FXR_INDEX_BITS == 16 ? 0 : 1, nobj = big ? 5 : 65, at = big ? 4 : 65;
-        char want[128];
+    /* the 4 Mi-vertex scene budget, at its value and one past it: with
+       16-bit indices 64 grids of 255 x 257 = 65,535 vertices and 16 quads
+       are exactly 4,194,304 vertices, one more quad is refused at its line;
+       with 32-bit indices five 1025 x 1025 spheres (the 4th crosses it) */
+    if (FXR_INDEX_BITS == 16) {
         strcpy(t, HEAD);
-        for (int i = 0; i < nobj; i++)
-            strcat(t, big ? "object sphere 1024 1024 material m\n" : "object sphere 254 254 material m\n");
+        for (int i = 0; i < 64; i++)
+            strcat(t, "object grid 254 256 material m\n");
+        for (int i = 0; i < 16; i++)
+            strcat(t, "object quad material m\n");
+        r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+        FXR_CHECK_EQ_INT("vertex budget: exactly 4194304 vertices", r, 0);
+        if (r)
+            printf("  %s\n", err);
+        fxr_host_scene_free(s);
+        strcat(t, "object quad material m\n");
+        r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+        FXR_CHECK_EQ_INT("vertex budget: one quad more", r, 2);
+        FXR_CHECK("vertex budget message", strcmp(err, "t.scene:85: scene too large: more than 4194304 vertices in all meshes") == 0);
+        if (strcmp(err, "t.scene:85: scene too large: more than 4194304 vertices in all meshes") != 0)
+            printf("  got  %s\n", err);
+        FXR_CHECK_EQ_INT("vertex budget frees", s->nobjects, 0);
+    } else {
+        strcpy(t, HEAD);
+        for (int i = 0; i < 5; i++)
+            strcat(t, "object sphere 1024 1024 material m\n");
         r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
         FXR_CHECK_EQ_INT("vertex budget", r, 2);
-        snprintf(want, sizeof want, "t.scene:%d: scene too large: more than 4194304 vertices in all meshes", 4 + at);
-        FXR_CHECK("vertex budget message", strcmp(err, want) == 0);
-        if (strcmp(err, want) != 0)
-            printf("  got  %s\n  want %s\n", err, want);
+        FXR_CHECK("vertex budget message", strcmp(err, "t.scene:8: scene too large: more than 4194304 vertices in all meshes") == 0);
         FXR_CHECK_EQ_INT("vertex budget frees", s->nobjects, 0);
+    }
+    /* 64 materials, 16 rotates per object, 256 tokens per line, 256 objects:
+       each at its value, then one past it */
+    strcpy(t, "fxr-scene 1\nsize 8 8\n" CAM);
+    for (int i = 0; i < 64; i++)
+        sprintf(t + strlen(t), "material m%d ambient 0 0 0 diffuse 1 1 1 specular 0 0 0 shininess 1\n", i);
+    r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+    FXR_CHECK_EQ_INT("64 materials", r, 0);
+    fxr_host_scene_free(s);
+    strcat(t, "material m64 ambient 0 0 0 diffuse 1 1 1 specular 0 0 0 shininess 1\n");
+    r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+    FXR_CHECK_EQ_INT("65 materials", r, 2);
+    FXR_CHECK("65 materials message", strcmp(err, "t.scene:68: too many materials (at most 64)") == 0);
+    strcpy(t, HEAD "object cube material m");
+    for (int i = 0; i < 16; i++)
+        strcat(t, " rotate 10 0 1 0");
+    strcat(t, "\n");
+    r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+    FXR_CHECK_EQ_INT("16 rotates", r, 0);
+    fxr_host_scene_free(s);
+    strcpy(t + strlen(t) - 1, " rotate 10 0 1 0\n");
+    r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+    FXR_CHECK_EQ_INT("17 rotates", r, 2);
+    FXR_CHECK("17 rotates message", strcmp(err, "t.scene:5: too many rotates (at most 16)") == 0);
+    /* 256 tokens on one (continued) line: "object cube material m" and 84
+       times "offset 0 0" */
+    strcpy(t, HEAD "object cube material m");
+    for (int i = 0; i < 84; i++)
+        strcat(t, " \\\n offset 0 0");   /* 3 tokens each, continued lines */
+    strcat(t, "\n");
+    r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+    /* 4 + 84 * 3 = 256 tokens: the tokenizer takes them (the parser then
+       refuses the repeated 'offset', which shows the line was read) */
+    FXR_CHECK("256 tokens are read", r == 2 && strstr(err, "object option 'offset' given twice") != NULL);
+    strcpy(t + strlen(t) - 1, " x\n");
+    r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+    FXR_CHECK("257 tokens refused", r == 2 && strstr(err, "too many values on one line (at most 256)") != NULL);
+    if (!(r == 2 && strstr(err, "too many values on one line (at most 256)") != NULL))
+        printf("  got  %s\n", err);
+    strcpy(t, HEAD);
+    for (int i = 0; i < 256; i++)
+        strcat(t, "object quad material m\n");
+    r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+    FXR_CHECK_EQ_INT("256 objects", r, 0);
+    fxr_host_scene_free(s);
+    /* a line of 65535 bytes is read, one of 65536 is not */
+    strcpy(t, HEAD "clear 0 0 0");
+    {
+        size_t n0 = strlen(t), body = n0 - strlen(HEAD);
+        memset(t + n0, ' ', 65535 - body);
+        t[strlen(HEAD) + 65535] = '\0';
+        r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+        FXR_CHECK_EQ_INT("65535-byte line", r, 0);
+        fxr_host_scene_free(s);
+        strcat(t, " ");
+        r = fxr_host_scene_parse(s, t, strlen(t), "t.scene", err, sizeof err);
+        FXR_CHECK_EQ_INT("65536-byte line", r, 2);
+        FXR_CHECK("65536-byte line message", strcmp(err, "t.scene:5: line longer than 65536 bytes") == 0);
     }
     /* a line longer than 64 KiB */
     strcpy(t, HEAD "clear 0 0 0 ");
