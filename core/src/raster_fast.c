@@ -42,8 +42,12 @@
 /* Largest bounding box (pixels, both ways) the fast path takes. */
 #define FXR_FAST_MAX_EXTENT 32
 
-/* plane slots: depth, packed red|blue (or luma), green */
-enum { PZ = 0, PRB = 1, PG = 2, NPL = 3 };
+/* plane slots: depth, then the colour planes of the format:
+     RGB565(_BE)   packed red|blue (Q5.11 each), green (Q6.10)
+     RGB888/XRGB   red, green, blue (Q8.16: the 8-bit output needs the finer
+                   steps for the same error as 565's 5 and 6 bits)
+     L8            luma (Q8.16) */
+enum { PZ = 0, P1 = 1, P2 = 2, P3 = 3, NPL = 4 };
 
 /* Rows of a small triangle: the exact span of every row is found first
    (edges only, into a short list), then the planes are evaluated at each
@@ -102,20 +106,21 @@ typedef struct {
 
 #define DEF_ROWS_BODY                                                                   \
     {                                                                                   \
-        uint32_t cz = R->c[PZ], crb = R->c[PRB], cg = R->c[PG];                         \
-        const uint32_t gz = R->gx[PZ], grb = R->gx[PRB], gg = R->gx[PG];                \
+        uint32_t cz = R->c[PZ], c1 = R->c[P1], c2 = R->c[P2], c3 = R->c[P3];            \
+        const uint32_t gz = R->gx[PZ], g1 = R->gx[P1], g2 = R->gx[P2], g3 = R->gx[P3];  \
         uint8_t *crow = R->crow;                                                        \
         uint16_t *drow = R->drow;                                                       \
         uint32_t drawn = 0;                                                             \
-        (void)grb; (void)gg;                                                            \
+        (void)g1; (void)g2; (void)g3; (void)c3;                                         \
         for (int32_t n = 0; n < R->nrows; n++) {                                        \
             int32_t cl = R->l[n], cr = R->r[n];                                         \
             if (cl < cr) {                                                              \
                 uint32_t z = cz + gz * (uint32_t)cl;                                    \
-                uint32_t rb = crb + grb * (uint32_t)cl, g = cg + gg * (uint32_t)cl;     \
+                uint32_t v1 = c1 + g1 * (uint32_t)cl, v2 = c2 + g2 * (uint32_t)cl;      \
+                uint32_t v3 = NC3 ? c3 + g3 * (uint32_t)cl : 0;                         \
                 CT c = CINIT;                                                           \
                 PXT *row = (PXT *)(void *)crow;                                         \
-                (void)rb; (void)g;                                                      \
+                (void)v1; (void)v2; (void)v3;                                           \
                 if (!drow) {                                                            \
                     for (int32_t k = cl; k < cr; k++) { STORE; CSTEP; }                 \
                     drawn += (uint32_t)(cr - cl);                                       \
@@ -125,7 +130,8 @@ typedef struct {
                     SPAN_LOOP(<)                                                        \
                 }                                                                       \
             }                                                                           \
-            cz += R->gy[PZ]; crb += R->gy[PRB]; cg += R->gy[PG];                        \
+            cz += R->gy[PZ]; c1 += R->gy[P1]; c2 += R->gy[P2];                          \
+            if (NC3) c3 += R->gy[P3];                                                   \
             crow += R->stride;                                                          \
             if (drow) drow += R->width;                                                 \
         }                                                                               \
@@ -134,22 +140,24 @@ typedef struct {
 
 #define PX565(rb, g) ((((rb) >> 16) & 0xF800u) | (((g) >> 5) & 0x07E0u) | (((rb) >> 11) & 0x001Fu))
 
-/* colour state: the packed rb and g words (32-bit hosts, and the other formats) */
+/* colour states: two packed words (565), three channels (888) */
 typedef struct { uint32_t rb, g; } rbg;
+typedef struct { uint32_t r, g, b; } rgb3;
 
+#define NC3 0
 #if FXR_FORMATS & (1 << FXR_FMT_RGB565)
 static FXR_NOINLINE uint32_t rows_565(const fast_rows *R)
 #if FXR_FAST_565_64
 #define CT uint64_t
-#define CINIT (((uint64_t)(rb >> 16) << 33) | ((uint64_t)g << 17) | (rb & 0xFFFFu))
+#define CINIT (((uint64_t)(v1 >> 16) << 33) | ((uint64_t)v2 << 17) | (v1 & 0xFFFFu))
 #define CSTEP c += R->gx64
 #define PXT uint16_t
 #define STORE row[k] = PX565_64(c)
 DEF_ROWS_BODY
 #else
 #define CT rbg
-#define CINIT { rb, g }
-#define CSTEP (c.rb += grb, c.g += gg)
+#define CINIT { v1, v2 }
+#define CSTEP (c.rb += g1, c.g += g2)
 #define PXT uint16_t
 #define STORE row[k] = (uint16_t)PX565(c.rb, c.g)
 DEF_ROWS_BODY
@@ -161,22 +169,44 @@ DEF_ROWS_BODY
 #undef STORE
 #endif
 
-#define CT rbg
-#define CINIT { rb, g }
-#define CSTEP (c.rb += grb, c.g += gg)
-
 #if FXR_FORMATS & (1 << FXR_FMT_RGB565_BE)
 static FXR_NOINLINE uint32_t rows_565be(const fast_rows *R)
+#define CT rbg
+#define CINIT { v1, v2 }
+#define CSTEP (c.rb += g1, c.g += g2)
 #define PXT uint8_t
 #define STORE { uint32_t p_ = PX565(c.rb, c.g); row[2 * k] = (uint8_t)(p_ >> 8); row[2 * k + 1] = (uint8_t)p_; }
 DEF_ROWS_BODY
+#undef CT
+#undef CINIT
+#undef CSTEP
 #undef PXT
 #undef STORE
 #endif
+#if FXR_FORMATS & (1 << FXR_FMT_L8)
+static FXR_NOINLINE uint32_t rows_l8(const fast_rows *R)
+#define CT uint32_t
+#define CINIT v1
+#define CSTEP c += g1
+#define PXT uint8_t
+#define STORE row[k] = (uint8_t)(c >> 16)
+DEF_ROWS_BODY
+#undef CT
+#undef CINIT
+#undef CSTEP
+#undef PXT
+#undef STORE
+#endif
+#undef NC3
+
+#define NC3 1
+#define CT rgb3
+#define CINIT { v1, v2, v3 }
+#define CSTEP (c.r += g1, c.g += g2, c.b += g3)
 #if FXR_FORMATS & (1 << FXR_FMT_RGB888)
 static FXR_NOINLINE uint32_t rows_888(const fast_rows *R)
 #define PXT uint8_t
-#define STORE { row[3 * k] = (uint8_t)(c.rb >> 24); row[3 * k + 1] = (uint8_t)(c.g >> 8); row[3 * k + 2] = (uint8_t)(c.rb >> 8); }
+#define STORE { row[3 * k] = (uint8_t)(c.r >> 16); row[3 * k + 1] = (uint8_t)(c.g >> 16); row[3 * k + 2] = (uint8_t)(c.b >> 16); }
 DEF_ROWS_BODY
 #undef PXT
 #undef STORE
@@ -184,15 +214,7 @@ DEF_ROWS_BODY
 #if FXR_FORMATS & (1 << FXR_FMT_XRGB8888)
 static FXR_NOINLINE uint32_t rows_x888(const fast_rows *R)
 #define PXT uint32_t
-#define STORE row[k] = ((c.rb >> 8) & 0x00FF00FFu) | (c.g & 0xFF00u)
-DEF_ROWS_BODY
-#undef PXT
-#undef STORE
-#endif
-#if FXR_FORMATS & (1 << FXR_FMT_L8)
-static FXR_NOINLINE uint32_t rows_l8(const fast_rows *R)
-#define PXT uint8_t
-#define STORE row[k] = (uint8_t)(c.rb >> 8)
+#define STORE row[k] = (c.r & 0xFF0000u) | ((c.g >> 8) & 0xFF00u) | (c.b >> 16)
 DEF_ROWS_BODY
 #undef PXT
 #undef STORE
@@ -200,6 +222,7 @@ DEF_ROWS_BODY
 #undef CT
 #undef CINIT
 #undef CSTEP
+#undef NC3
 
 static uint32_t rows(const fast_rows *R, int fmt)
 {
@@ -364,27 +387,40 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
     PLANE(fxr_vrec_z14(v0), fxr_vrec_z14(v1), fxr_vrec_z14(v2), 30, pc[PZ], pgx[PZ], pgy[PZ]);
     /* depth: the offset and the rounding half folded in */
     pc[PZ] += (uint32_t)st->zoff + (1u << 13);
-    if (gouraud) {
+    int is565 = fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE;
+    pc[P3] = pgx[P3] = pgy[P3] = 0;
+    R.gx64 = 0;
+    if (gouraud && is565) {
         uint32_t cr, gxr, gyr, cb, gxb, gyb;
         PLANE(v0->c[0], v1->c[0], v2->c[0], 24, cr, gxr, gyr);
-        PLANE(v0->c[1], v1->c[1], v2->c[1], 24, pc[PG], pgx[PG], pgy[PG]);
+        PLANE(v0->c[1], v1->c[1], v2->c[1], 24, pc[P2], pgx[P2], pgy[P2]);
         PLANE(v0->c[2], v1->c[2], v2->c[2], 24, cb, gxb, gyb);
-        if (fmt == FXR_FMT_L8) {
-            pc[PRB] = cr; pgx[PRB] = gxr; pgy[PRB] = gyr;
-        } else {
-            pc[PRB] = (cr << 16) + cb; pgx[PRB] = (gxr << 16) + gxb; pgy[PRB] = (gyr << 16) + gyb;
-        }
+        pc[P1] = (cr << 16) + cb; pgx[P1] = (gxr << 16) + gxb; pgy[P1] = (gyr << 16) + gyb;
 #if FXR_FAST_565_64
-        R.gx64 = ((uint64_t)(int64_t)(int32_t)gxr << 33) + ((uint64_t)(int64_t)(int32_t)pgx[PG] << 17) +
+        R.gx64 = ((uint64_t)(int64_t)(int32_t)gxr << 33) + ((uint64_t)(int64_t)(int32_t)pgx[P2] << 17) +
                  (uint64_t)(int64_t)(int32_t)gxb;
 #endif
+    } else if (gouraud) {
+        /* Q8.8 vertex colours, Q8.16 planes */
+        PLANE((int32_t)v0->c[0] << 8, (int32_t)v1->c[0] << 8, (int32_t)v2->c[0] << 8, 28, pc[P1], pgx[P1], pgy[P1]);
+        if (fmt == FXR_FMT_L8) {
+            pc[P2] = pgx[P2] = pgy[P2] = 0;
+        } else {
+            PLANE((int32_t)v0->c[1] << 8, (int32_t)v1->c[1] << 8, (int32_t)v2->c[1] << 8, 28, pc[P2], pgx[P2], pgy[P2]);
+            PLANE((int32_t)v0->c[2] << 8, (int32_t)v1->c[2] << 8, (int32_t)v2->c[2] << 8, 28, pc[P3], pgx[P3], pgy[P3]);
+        }
     } else {
         /* flat: the same planes with zero gradients (the span packs the
            constant colour as it would a Gouraud one) */
-        pc[PRB] = fmt == FXR_FMT_L8 ? st->flat[0] : ((uint32_t)st->flat[0] << 16) + st->flat[2];
-        pc[PG] = st->flat[1];
-        pgx[PRB] = pgy[PRB] = pgx[PG] = pgy[PG] = 0;
-        R.gx64 = 0;
+        if (is565) {
+            pc[P1] = ((uint32_t)st->flat[0] << 16) + st->flat[2];
+            pc[P2] = st->flat[1];
+        } else {
+            pc[P1] = (uint32_t)st->flat[0] << 8;
+            pc[P2] = (uint32_t)st->flat[1] << 8;
+            pc[P3] = (uint32_t)st->flat[2] << 8;
+        }
+        pgx[P1] = pgy[P1] = pgx[P2] = pgy[P2] = 0;
     }
     /* planes at pixel 0 (absolute index) of row j0: C - gx io + gy (j0 - jo) */
     for (int q = 0; q < NPL; q++) {

@@ -182,13 +182,13 @@ static inline void fxr_span_from_c14(int fmt, int32_t r, int32_t g, int32_t b, u
    bytes with 16-bit indices). */
 typedef struct {
     int32_t x, y;           /* window, subpixels */
-    uint32_t zf;            /* bits 31..8: z14 >> 6 (depth with 8 fraction bits); bits 7..0: flags */
+    uint32_t zf;            /* bits 29..0: z14 (depth, 14 fraction bits); bits 31, 30: fxr_render's flags */
     int32_t w;              /* clip w, Q16.16, > 0 */
     uint16_t c[3];          /* colour in the span format (Gouraud) */
     fxr_index tag;          /* fxr_render's direct-mapped cache: the vertex index held */
 } fxr_vrec;
 
-static inline int32_t fxr_vrec_z14(const fxr_vrec *r) { return (int32_t)((r->zf >> 8) << 6); }
+static inline int32_t fxr_vrec_z14(const fxr_vrec *r) { return (int32_t)(r->zf & 0x3FFFFFFFu); }
 
 enum { FXR_FAST_GOURAUD = 0, FXR_FAST_FLAT = 1 };
 

@@ -516,7 +516,7 @@ static int vrec_from(fxr_vrec *f, const fxr_rvert *v, int fmt, int channels)
             ch[k] += 32768;
     }
     f->x = v->x; f->y = v->y; f->w = v->w;
-    f->zf = (uint32_t)((v->z14 + 32) >> 6) << 8;
+    f->zf = (uint32_t)v->z14;
     for (int k = 0; k < 3; k++) {
         int64_t q = ch[k] >> fxr_span_shift(fmt, k);
         if (q < 0 || q > 0xFFFF)

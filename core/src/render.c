@@ -449,21 +449,40 @@ static inline void light3(const draw_ctx *d, const fxr_index *idx, vrec *r0, vre
 
 enum { TRI_SKIP = 0, TRI_DRAW = 1, TRI_CLIP = 2 };
 
+/* Outcode of a record: stored for a vertex that is not projectable, from
+   the window position otherwise (left, right, bottom, top; a projectable
+   vertex is inside near/far). */
+static unsigned rec_outcode(const vtx_prep *P, const vrec *r)
+{
+    if (r->zf & VF_NOPROJ)
+        return (unsigned)r->x;
+    unsigned oc = 0;
+    if (r->x < 0) oc |= FXR_CLIP_LEFT;
+    if (r->x > P->wsub) oc |= FXR_CLIP_RIGHT;
+    if (r->y > P->hsub) oc |= FXR_CLIP_BOTTOM;
+    if (r->y < 0) oc |= FXR_CLIP_TOP;
+    return oc;
+}
+
 /* Reject, cull (counting once per frame: count = 1) and light. */
 static int classify(draw_ctx *d, const fxr_index *idx, vrec *r0, vrec *r1, vrec *r2, int count)
 {
-    unsigned f0 = vrec_flags(r0), f1 = vrec_flags(r1), f2 = vrec_flags(r2);
-    if (f0 & f1 & f2 & VF_OUT)
-        return TRI_SKIP;                               /* trivially outside */
-    if (!((f0 | f1 | f2) & VF_NOPROJ)) {
+    if (!((r0->zf | r1->zf | r2->zf) & VF_NOPROJ)) {
         if (culled(d->s, rec_area2(r0, r1, r2))) {
             if (count)
                 d->stats->triangles_culled++;
             return TRI_SKIP;
         }
+        /* entirely beside the framebuffer: no lighting for it */
+        int32_t w = d->P->wsub, h = d->P->hsub;
+        if ((r0->x < 0 && r1->x < 0 && r2->x < 0) || (r0->x > w && r1->x > w && r2->x > w) ||
+            (r0->y < 0 && r1->y < 0 && r2->y < 0) || (r0->y > h && r1->y > h && r2->y > h))
+            return TRI_SKIP;
         light3(d, idx, r0, r1, r2);
         return TRI_DRAW;
     }
+    if (rec_outcode(d->P, r0) & rec_outcode(d->P, r1) & rec_outcode(d->P, r2))
+        return TRI_SKIP;                               /* trivially outside */
     light3(d, idx, r0, r1, r2);
     return TRI_CLIP;
 }

@@ -258,14 +258,9 @@ void fxr_vtx_position(const vtx_prep *P, const fxr_vec3 *pos, vrec *r)
             int64_t y = (fxr_smul64(yq, (int32_t)rw) + ((int64_t)1 << (P->shy - 1))) >> P->shy;
             int64_t z = (fxr_smul64(zq, (int32_t)rw) + ((int64_t)1 << (P->shz - 1))) >> P->shz;
             if (x >= P->gxlo && x <= P->gxhi && y >= P->gylo && y <= P->gyhi && z >= 0 && z <= FXR_Z14_FAR) {
-                unsigned oc = 0;
-                if (x < 0) oc |= FXR_CLIP_LEFT;
-                if (x > P->wsub) oc |= FXR_CLIP_RIGHT;
-                if (y > P->hsub) oc |= FXR_CLIP_BOTTOM;
-                if (y < 0) oc |= FXR_CLIP_TOP;
                 r->x = (int32_t)x;
                 r->y = (int32_t)y;
-                r->zf = ((uint32_t)(z >> 6) << 8) | oc;
+                r->zf = (uint32_t)z;
                 return;
             }
         }
@@ -273,8 +268,9 @@ void fxr_vtx_position(const vtx_prep *P, const fxr_vec3 *pos, vrec *r)
     /* not projectable: the exact outcode from the clip coordinates */
     fxr_vec4 c;
     fxr_vtx_clip(P, pos, &c);
-    r->x = r->y = 0;
-    r->zf = (fxr_clip_outcode(&c) & VF_OUT) | VF_NOPROJ;
+    r->x = (int32_t)fxr_clip_outcode(&c);
+    r->y = 0;
+    r->zf = VF_NOPROJ;
 }
 
 void fxr_vtx_normal(const vtx_prep *P, const fxr_vec3q14 *n, fxr_vec3q14 *out)

@@ -21,12 +21,12 @@
 #include "shade_internal.h"
 #include "raster_internal.h"
 
-/* vrec flags (low byte of zf) */
-enum {
-    VF_OUT = 0x3F,          /* outcode against the view volume (FXR_CLIP_LEFT..FXR_CLIP_FAR) */
-    VF_NOPROJ = 0x40,       /* outside the guard band, behind the eye or beyond near/far: clip */
-    VF_LIT = 0x80           /* colour (or per-pixel varyings) computed */
-};
+/* vrec flags: the top bits of zf.  A projectable vertex keeps its whole
+   depth (z14, 30 bits) below them; a vertex that is not (VF_NOPROJ) keeps
+   its exact outcode against the view volume in x instead (its window
+   position is never used: the clipper recomputes it). */
+#define VF_NOPROJ 0x40000000u   /* outside the guard band, behind the eye or beyond near/far: clip */
+#define VF_LIT 0x80000000u      /* colour (or per-pixel varyings) computed */
 
 /* One processed vertex (raster_internal.h): window x, y, depth + flags,
    clip w, and the Gouraud colour in the framebuffer's span format (for
@@ -42,7 +42,7 @@ typedef struct {
 } vrec_pp;
 
 static inline int32_t vrec_z14(const vrec *r) { return fxr_vrec_z14(r); }
-static inline unsigned vrec_flags(const vrec *r) { return r->zf & 0xFFu; }
+static inline uint32_t vrec_flags(const vrec *r) { return r->zf & (VF_NOPROJ | VF_LIT); }
 
 typedef struct {
     int32_t m[4][4];

@@ -58,7 +58,7 @@
     it leaves and the instructions it saves are measured in
     docs/error-vs-runtime.md. */
 #ifndef FXR_PERSPECTIVE_MAX_ERROR
-#define FXR_PERSPECTIVE_MAX_ERROR 8
+#define FXR_PERSPECTIVE_MAX_ERROR 2
 #endif
 #if FXR_PERSPECTIVE_MAX_ERROR < 0 || FXR_PERSPECTIVE_MAX_ERROR > 64
 #error "FXR_PERSPECTIVE_MAX_ERROR must be 0..64"
