@@ -13,6 +13,10 @@
  * example built on fxr_render() passes sink->band, sink->band_ready,
  * sink->user and sink->scratch straight into its fxr_target.
  *
+ * In the firmware's second pass (main.c, two-buffer mode) sink->color2 and
+ * sink->buffer_wait are set: bands alternate between two colour buffers and
+ * the port's transfer of a band completes later; the CRC must not change.
+ *
  * Rules: no heap, no libc, no float (the same rules as core/); state lives
  * in static storage of the example's file; the output may depend only on
  * sink->frame (animation) and the core, so every target gives the same CRC.
@@ -32,7 +36,25 @@ typedef struct fxr_band_sink {
     uint32_t scratch_bytes;
     uint32_t frame;           /* frame index, 0 .. frames-1: drives the animation */
     uint32_t pixels;          /* the example adds the pixels it wrote (cost per pixel) */
+    /* Two-buffer mode (fxr_target.color2 / buffer_wait of fxr/render.h):
+       when color2 is set, even bands go to band.color and odd bands to
+       color2, and buffer_wait(user, buffer) must return before the example
+       draws into a buffer; band_ready only starts the buffer's "transfer".
+       NULL, NULL: single-buffer mode. */
+    void *color2;
+    fxr_buffer_wait_fn buffer_wait;
 } fxr_band_sink;
+
+/* For examples with their own band loop: the colour buffer of band n
+   (0, 1, ...) given the first buffer color0, after waiting for it, as
+   fxr_render() does with fxr_target.color2 and buffer_wait. */
+static inline void *fxr_fw_band_buffer(const fxr_band_sink *sink, void *color0, uint32_t n)
+{
+    void *c = (sink->color2 && (n & 1u)) ? sink->color2 : color0;
+    if (sink->buffer_wait)
+        sink->buffer_wait(sink->user, c);
+    return c;
+}
 
 typedef struct {
     const char *name;         /* [a-z0-9_-]+, printed as example=NAME */

@@ -32,11 +32,14 @@ FW_SCENES        ?= cube spheres
 FW_SCENE_SCRATCH ?= 1024
 FW_SCENE_DIR      = $(FW_OUT)/scenes
 fw_scene_size = $(shell awk '$$1=="size"{print $$2, $$3; exit}' ports/fw/scenes/$(1).scene)
+# Objects of a scene (one `object` line each): scene.c's RAM copies of the
+# object records are sized for exactly these (88 bytes each on 32-bit targets).
+fw_scene_objects = $(shell awk '$$1=="object"{n++} END{print n+0}' ports/fw/scenes/$(1).scene)
 define fw_scene
 FW_EXAMPLE_SRCS_$(1) := ports/fw/examples/scene.c $$(FW_SCENE_DIR)/$(1)_scene.c
 FW_EXAMPLE_DEFS_$(1) := -DFW_SCENE=$(1) -DFW_SCENE_W=$(word 1,$(call fw_scene_size,$(1))) \
     -DFW_SCENE_H=$(word 2,$(call fw_scene_size,$(1))) -DFXR_FW_MAX_WIDTH=$(word 1,$(call fw_scene_size,$(1))) \
-    -DFXR_FW_SCRATCH_BYTES=$$(FW_SCENE_SCRATCH)
+    -DFXR_FW_SCRATCH_BYTES=$$(FW_SCENE_SCRATCH) -DFW_SCENE_MAX_OBJECTS=$(call fw_scene_objects,$(1))
 FW_EXAMPLE_CORE_DEFS_$(1) := -I$$(FW_SCENE_DIR) -DFXR_CONFIG_FILE='"$(1)_config.h"'
 FW_EXAMPLE_DEPS_$(1) := $$(FW_SCENE_DIR)/$(1)_config.h
 endef

@@ -58,8 +58,11 @@ static int hud_render(fxr_band_sink *sink)
         fb->format != FXR_FMT_L8)
         return FXR_ERR_ARG;
     hud_frame(sink->frame);
-    for (int32_t y0 = 0; y0 < HUD_H; y0 += fb->height) {
+    void *color0 = fb->color;
+    uint32_t n = 0;
+    for (int32_t y0 = 0; y0 < HUD_H; y0 += fb->height, n++) {
         int32_t rows = HUD_H - y0 < fb->height ? HUD_H - y0 : fb->height;
+        fb->color = fxr_fw_band_buffer(sink, color0, n);
         uint32_t written = 0;
         fb->y0 = y0;
         /* Grid every 20 px on black; counters, not x % 20, so M0 and RV32I
@@ -81,6 +84,7 @@ static int hud_render(fxr_band_sink *sink)
         sink->pixels += written;
         sink->band_ready(sink->user, y0, rows, fb);
     }
+    fb->color = color0;
     return 0;
 }
 

@@ -147,8 +147,11 @@ static int pt_render(fxr_band_sink *sink)
         return FXR_ERR_ARG;
     pt_frame(sink->frame);
 
-    for (int32_t y0 = 0; y0 < PT_H; y0 += fb->height) {
+    void *color0 = fb->color;
+    uint32_t n = 0;
+    for (int32_t y0 = 0; y0 < PT_H; y0 += fb->height, n++) {
         pt_band b;
+        fb->color = fxr_fw_band_buffer(sink, color0, n);
         b.fb = fb;
         b.y0 = y0;
         b.rows = PT_H - y0 < fb->height ? PT_H - y0 : fb->height;
@@ -190,6 +193,7 @@ static int pt_render(fxr_band_sink *sink)
         sink->pixels += b.written;
         sink->band_ready(sink->user, y0, b.rows, fb);
     }
+    fb->color = color0;
     return 0;
 }
 

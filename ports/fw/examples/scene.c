@@ -69,8 +69,8 @@ static int sc_render(fxr_band_sink *sink)
     t.user = sink->user;
     t.scratch = sink->scratch;
     t.scratch_bytes = sink->scratch_bytes;
-    t.color2 = 0;
-    t.buffer_wait = 0;
+    t.color2 = sink->color2;             /* two-buffer mode: the port's second buffer */
+    t.buffer_wait = sink->buffer_wait;
 
     fxr_stats st;
     int rc = fxr_render(&sc_scene, &t, &st);
