@@ -7,7 +7,7 @@
 
 LCD_DIR    := ports/linux-lcd
 LCD_SRC    := $(LCD_DIR)/panel.c $(LCD_DIR)/panel_model.c $(LCD_DIR)/frames.c \
-              $(LCD_DIR)/spidev.c $(LCD_DIR)/lcd_gpio_v1.c $(LCD_DIR)/fxr_lcd.c
+              $(LCD_DIR)/spidev.c $(LCD_DIR)/lcd_gpio_v1.c $(LCD_DIR)/lcd_async.c $(LCD_DIR)/fxr_lcd.c
 # Scene files: the hosted loader and the core bridge (float -> fxr_scene).
 LCD_HOSTED_SRC := ports/hosted/scene.c ports/hosted/shapes_host.c ports/hosted/core_bridge.c \
               ports/hosted/ply_file.c ports/hosted/mesh_host.c
@@ -20,7 +20,8 @@ LCD_VM_DIR := $(BUILD)/lcd-vm
 ALL_TARGETS += $(BUILD)/fxr-lcd
 # The protocol layer, the controller model and the frame sources are plain
 # C: the unit tests link them into build/fxr-tests.
-TEST_SRCS += $(LCD_DIR)/panel.c $(LCD_DIR)/panel_model.c $(LCD_DIR)/frames.c
+TEST_SRCS += $(LCD_DIR)/panel.c $(LCD_DIR)/panel_model.c $(LCD_DIR)/frames.c $(LCD_DIR)/lcd_async.c
+TEST_LIBS += -pthread
 TEST_TARGETS += test-lcd-errors
 ifneq ($(shell command -v qemu-system-x86_64 2>/dev/null),)
 TEST_TARGETS += test-gpio-vm
@@ -45,7 +46,7 @@ $(BUILD)/lcd/ports/hosted/%.o: ports/hosted/%.c $(LCD_HDR) $(CORE_HDR)
 	$(CC) -std=c11 -Wall -Wextra -Werror -O2 -g -Icore/include -Iports/hosted $(CORE_DEFS) -c $< -o $@
 
 $(BUILD)/fxr-lcd: $(LCD_OBJ) $(LIBFXR)
-	$(CC) -o $@ $(LCD_OBJ) $(LIBFXR) $(shell pkg-config --libs libgpiod 2>/dev/null || echo -lgpiod) -lm
+	$(CC) -pthread -o $@ $(LCD_OBJ) $(LIBFXR) $(shell pkg-config --libs libgpiod 2>/dev/null || echo -lgpiod) -lm
 
 test-lcd-protocol: $(BUILD)/fxr-tests
 	ASAN_OPTIONS=detect_leaks=1 $(BUILD)/fxr-tests test_lcd
@@ -57,7 +58,7 @@ test-lcd-errors: $(BUILD)/fxr-lcd
 # Static binaries for the initramfs (no loader or libraries to copy).
 $(LCD_VM_DIR)/fxr-lcd: $(LCD_OBJ) $(LIBFXR)
 	@mkdir -p $(@D)
-	$(CC) -static -o $@ $(LCD_OBJ) $(LIBFXR) -l:libgpiod.a -lm
+	$(CC) -static -pthread -o $@ $(LCD_OBJ) $(LIBFXR) -l:libgpiod.a -lm
 
 $(LCD_VM_DIR)/lcd-vm-check: $(LCD_DIR)/vm/lcd_vm_check.c $(LCD_DIR)/panel.c $(LCD_DIR)/panel_model.c $(LCD_HDR)
 	@mkdir -p $(@D)

@@ -143,8 +143,9 @@ static void cube_band(const cube_pt pts[8], int32_t w, int32_t h, const fxr_fram
         }
 }
 
-int lcd_example_render(int example, uint32_t frame, int32_t width, int32_t height,
-                       fxr_framebuffer *band, fxr_band_fn cb, void *user)
+int lcd_example_render2(int example, uint32_t frame, int32_t width, int32_t height,
+                        fxr_framebuffer *band, void *color2, fxr_buffer_wait_fn wait,
+                        fxr_band_fn cb, void *user)
 {
     cube_pt pts[8];
     if (!band || !band->color || band->format != FXR_FMT_RGB565_BE || band->width != width
@@ -153,8 +154,13 @@ int lcd_example_render(int example, uint32_t frame, int32_t width, int32_t heigh
         return FXR_ERR_ARG;
     if (example == LCD_EXAMPLE_CUBE)
         cube_project(frame, width, height, pts);
-    for (int32_t y0 = 0; y0 < height; y0 += band->height) {
+    void *color0 = band->color;
+    unsigned n = 0;
+    for (int32_t y0 = 0; y0 < height; y0 += band->height, n++) {
         int32_t rows = height - y0 < band->height ? height - y0 : band->height;
+        band->color = (color2 && (n & 1u)) ? color2 : color0;
+        if (wait)
+            wait(user, band->color);
         band->y0 = y0;
         if (example == LCD_EXAMPLE_PATTERN)
             pattern_band(frame, width, height, band, rows);
@@ -163,5 +169,12 @@ int lcd_example_render(int example, uint32_t frame, int32_t width, int32_t heigh
         if (cb)
             cb(user, y0, rows, band);
     }
+    band->color = color0;
     return FXR_OK;
+}
+
+int lcd_example_render(int example, uint32_t frame, int32_t width, int32_t height,
+                       fxr_framebuffer *band, fxr_band_fn cb, void *user)
+{
+    return lcd_example_render2(example, frame, width, height, band, NULL, NULL, cb, user);
 }

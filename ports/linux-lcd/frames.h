@@ -31,6 +31,14 @@ const char *lcd_example_name(int example);
    the band is unusable. */
 int lcd_example_render(int example, uint32_t frame, int32_t width, int32_t height,
                        fxr_framebuffer *band, fxr_band_fn cb, void *user);
+/* The same in two-buffer mode, as fxr_render() does it with
+   fxr_target.color2/buffer_wait: band n is drawn into band->color (n even)
+   or color2 (n odd, same stride and rows), after wait(user, buffer) has
+   returned.  color2 == NULL: lcd_example_render.  band->color is the first
+   buffer again on return. */
+int lcd_example_render2(int example, uint32_t frame, int32_t width, int32_t height,
+                        fxr_framebuffer *band, void *color2, fxr_buffer_wait_fn wait,
+                        fxr_band_fn cb, void *user);
 
 /* Stores one colour in an RGB565_BE band (8-bit channels, truncated to 5:6:5
    like fxr_fb_put without dithering).  Coordinates outside are ignored. */

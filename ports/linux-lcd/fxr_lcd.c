@@ -11,6 +11,7 @@
 
 #include "bridge_build.h"
 #include "frames.h"
+#include "lcd_async.h"
 #include "lcd_gpio.h"
 #include "panel.h"
 #include "panel_model.h"
@@ -25,6 +26,8 @@ typedef struct {
     int spi_mode;
     size_t xfer;
     int band_rows;
+    int buffers;               /* 1: send each band before rendering the next; 2: two band
+                                  buffers, a sender thread sends band n while n + 1 renders */
     long frames;               /* 0 = until SIGINT/SIGTERM */
     int example;               /* LCD_EXAMPLE_*, -1 = scene file */
     const char *scene;
@@ -53,6 +56,9 @@ typedef struct {
     uint32_t crc;              /* CRC-32 of the frame so far (RGB565_BE rows) */
     size_t row_bytes;
     scene_source scene;        /* used when a SCENE file is given */
+    int buffers;               /* 1 or 2 (options.buffers) */
+    void *pixels2;             /* the second band buffer (buffers == 2) */
+    lcd_async async;           /* the sender thread (buffers == 2) */
 } lcd_ctx;
 
 enum { L_DC = 0, L_RESET = 1, L_BL = 2, L_PROBE = 3 };
@@ -104,7 +110,10 @@ static int bus_delay_ms(void *c, uint32_t ms)
     return 0;
 }
 
-/* The band callback (fxr_band_fn) that fxr_render() and the examples call. */
+/* The band callback (fxr_band_fn) that fxr_render() and the examples call.
+   One buffer: the band is sent before it returns.  Two buffers: it is
+   handed to the sender thread (lcd_async.h) and the core renders the next
+   band into the other buffer meanwhile. */
 static void push_band(void *user, int32_t y0, int32_t rows, const fxr_framebuffer *band)
 {
     lcd_ctx *x = user;
@@ -112,8 +121,19 @@ static void push_band(void *user, int32_t y0, int32_t rows, const fxr_framebuffe
         x->crc = lcd_crc32(x->crc, (const uint8_t *)band->color + (size_t)i * (size_t)band->stride, x->row_bytes);
     if (x->err)
         return;
-    x->err = lcd_panel_band(&x->panel, y0, rows, band->color, (size_t)band->stride,
-                            x->dry_run ? (size_t)-1 : x->spi.xfer);
+    if (x->buffers == 2)
+        x->err = lcd_async_submit(&x->async, y0, rows, band->color, (size_t)band->stride);
+    else
+        x->err = lcd_panel_band(&x->panel, y0, rows, band->color, (size_t)band->stride,
+                                x->dry_run ? (size_t)-1 : x->spi.xfer);
+}
+
+/* fxr_buffer_wait_fn: returns once the sender thread no longer reads buf. */
+static void wait_band(void *user, const void *buf)
+{
+    lcd_ctx *x = user;
+    if (x->buffers == 2)
+        lcd_async_wait(&x->async, buf);
 }
 
 static void scene_close(scene_source *ss)
@@ -165,9 +185,11 @@ static int scene_open(scene_source *ss, const char *path, const lcd_panel *p, in
 }
 
 /* One frame from the frame source into the panel, band by band: the
-   example, or fxr_render() of the scene, both calling push_band. */
-static int render_frame(lcd_ctx *x, scene_source *ss, int example, uint32_t frame, fxr_framebuffer *band)
+   example, or fxr_render() of the scene, both calling push_band.  With two
+   buffers every transfer has ended when it returns (frame end). */
+static int render_frame1(lcd_ctx *x, scene_source *ss, int example, uint32_t frame, fxr_framebuffer *band)
 {
+    void *color2 = x->buffers == 2 ? x->pixels2 : NULL;
     if (ss->built) {
         fxr_target t;
         fxr_stats st;
@@ -182,6 +204,8 @@ static int render_frame(lcd_ctx *x, scene_source *ss, int example, uint32_t fram
         t.user = x;
         t.scratch = ss->scratch;
         t.scratch_bytes = ss->scratch_bytes;
+        t.color2 = color2;
+        t.buffer_wait = color2 ? wait_band : NULL;
         int r = fxr_render(&ss->b.scene, &t, &st);
         if (r != FXR_OK) {
             fprintf(stderr, "fxr-lcd: fxr_render failed (%d)\n", r);
@@ -189,11 +213,23 @@ static int render_frame(lcd_ctx *x, scene_source *ss, int example, uint32_t fram
         }
         return x->err;
     }
-    if (lcd_example_render(example, frame, x->panel.width, x->panel.height, band, push_band, x) != FXR_OK) {
+    if (lcd_example_render2(example, frame, x->panel.width, x->panel.height, band, color2,
+                            color2 ? wait_band : NULL, push_band, x) != FXR_OK) {
         fprintf(stderr, "fxr-lcd: frame source rejected the %dx%d band\n", band->width, band->height);
         return -EINVAL;
     }
     return x->err;
+}
+
+static int render_frame(lcd_ctx *x, scene_source *ss, int example, uint32_t frame, fxr_framebuffer *band)
+{
+    int r = render_frame1(x, ss, example, frame, band);
+    if (x->buffers == 2) {            /* the last bands may still be in flight */
+        int e = lcd_async_drain(&x->async);
+        if (e && !x->err) x->err = e;
+        if (!r) r = x->err;
+    }
+    return r;
 }
 
 /* ---- command line ------------------------------------------------------ */
@@ -203,13 +239,16 @@ static void usage(FILE *f)
     fprintf(f,
         "usage: fxr-lcd --spi /dev/spidev0.0 --chip gpiochip0 --dc 24 --reset 25 --bl 18 [--probe 23]\n"
         "               [--panel st7789|ili9341] [--size 240x240] [--rotate 0..3] [--offset X,Y]\n"
-        "               [--speed 32000000] [--mode 0..3] [--xfer 4096] [--band 16] [--frames N] [--crc] [--consumer fxr-lcd]\n"
+        "               [--speed 32000000] [--mode 0..3] [--xfer 4096] [--band 16] [--buffers 1|2] [--frames N] [--crc]\n"
+        "               [--consumer fxr-lcd]\n"
         "               SCENE | --example pattern|cube\n"
         "       fxr-lcd --dry-run [--panel ...] [--size ...] [--frames N] [--crc] SCENE | --example NAME   (no devices)\n"
         "  lines: an offset on the chip or a line name; --chip: name, path, label or number\n"
         "  --size: the panel's portrait size (st7789: 240x240, 240x320; ili9341: 240x320)\n"
         "  --offset: where the glass sits in the controller memory (default per rotation)\n"
         "  --mode: SPI mode (modules without a CS pin usually need 3); --xfer: bytes per transfer\n"
+        "  --buffers 2 (default): two band buffers, band n is sent from a second thread while band n+1\n"
+        "    renders; 1: each band is sent before the next is drawn (same bytes on the bus)\n"
         "  --frames 0 runs until SIGINT/SIGTERM; --crc prints each frame's CRC-32 (RGB565_BE rows)\n");
 }
 
@@ -237,6 +276,7 @@ static int parse_args(int argc, char **argv, options *o)
     o->speed_hz = 32000000;
     o->xfer = 4096;
     o->band_rows = 16;
+    o->buffers = 2;
     o->frames = 100;
     o->example = -1;
     for (int i = 1; i < argc; i++) {
@@ -298,6 +338,10 @@ static int parse_args(int argc, char **argv, options *o)
             NEED_VAL();
             if (parse_long(val, 1, 320, &v)) { fprintf(stderr, "fxr-lcd: --band '%s': 1..320 rows\n", val); return -1; }
             o->band_rows = (int)v;
+        } else if (!strcmp(a, "--buffers")) {
+            NEED_VAL();
+            if (parse_long(val, 1, 2, &v)) { fprintf(stderr, "fxr-lcd: --buffers '%s': 1 or 2 band buffers\n", val); return -1; }
+            o->buffers = (int)v;
         } else if (!strcmp(a, "--frames")) {
             NEED_VAL();
             if (parse_long(val, 0, 1000000000L, &v)) { fprintf(stderr, "fxr-lcd: --frames '%s': 0..1e9\n", val); return -1; }
@@ -334,6 +378,9 @@ static int parse_args(int argc, char **argv, options *o)
 
 static void cleanup(lcd_ctx *x)
 {
+    lcd_async_stop(&x->async);
+    free(x->pixels2);
+    x->pixels2 = NULL;
     scene_close(&x->scene);
     for (int i = 0; i < 4; i++)
         lcd_gpio_release(x->line[i]);
@@ -369,6 +416,7 @@ int main(int argc, char **argv)
     x.spi.fd = -1;
     x.dc_state = -1;
     x.dry_run = o.dry_run;
+    x.buffers = o.buffers;
     bus.ctx = &x;
     bus.write = bus_write;
     bus.set_line = bus_set_line;
@@ -415,7 +463,10 @@ int main(int argc, char **argv)
     }
 
     pixels = calloc((size_t)o.band_rows, (size_t)x.panel.width * 2);
-    if (!pixels) {
+    if (o.buffers == 2)
+        x.pixels2 = calloc((size_t)o.band_rows, (size_t)x.panel.width * 2);
+    if (!pixels || (o.buffers == 2 && !x.pixels2)) {
+        free(pixels);
         fprintf(stderr, "fxr-lcd: out of memory for a %d-row band\n", o.band_rows);
         cleanup(&x);
         return 1;
@@ -435,6 +486,14 @@ int main(int argc, char **argv)
     if (!r) r = lcd_panel_backlight(&x.panel, 1);
     if (r) {
         fprintf(stderr, "fxr-lcd: panel init on %s failed: %s\n", o.spi_path, strerror(-r));
+        free(pixels);
+        cleanup(&x);
+        return 1;
+    }
+    /* From here to cleanup() the sender thread owns the bus while a frame
+       is drawn (init above ran on this thread, before it existed). */
+    if (o.buffers == 2 && (r = lcd_async_start(&x.async, &x.panel, x.dry_run ? (size_t)-1 : x.spi.xfer))) {
+        fprintf(stderr, "fxr-lcd: cannot start the SPI sender thread: %s\n", strerror(r));
         free(pixels);
         cleanup(&x);
         return 1;
@@ -473,11 +532,11 @@ int main(int argc, char **argv)
         double per = (double)(x.panel.cmd_bytes + x.panel.data_bytes - bytes0) / (double)done;
         double dt = t1 - t0;
         printf("fxr-lcd: %s %dx%d rot %d, %s: %ld frames in %.3f s = %.2f frames/s, "
-               "%.0f SPI bytes/frame (%d pixel bytes), %.1f transfers/frame%s\n",
+               "%.0f SPI bytes/frame (%d pixel bytes), %.1f transfers/frame, %d band buffer%s%s\n",
                lcd_panel_type_name(o.panel_type), x.panel.width, x.panel.height, o.rotation,
                o.scene ? o.scene : lcd_example_name(o.example), done, dt, dt > 0 ? (double)done / dt : 0.0, per,
                x.panel.width * x.panel.height * 2, (double)(x.spi.transfers - xfers0) / (double)done,
-               o.dry_run ? " (dry run: no devices)" : "");
+               o.buffers, o.buffers == 2 ? "s" : "", o.dry_run ? " (dry run: no devices)" : "");
     }
     free(pixels);
     cleanup(&x);

@@ -1,5 +1,6 @@
 #!/bin/bash
-# make test-lcd-errors: fxr-lcd's errors that need no hardware.  Every case
+# make test-lcd-errors: fxr-lcd's errors that need no hardware (and that
+# --buffers 1 and 2 give the same frame CRCs in a dry run).  Every case
 # must exit non-zero within 10 s and print the expected message naming the
 # device.  (EINVAL offset, EBUSY line and the spidev cases need a GPIO chip
 # and an SPI device: the VM test runs those against gpio-sim.)
@@ -36,5 +37,17 @@ check 2 "examples/no-such.scene:0: cannot open" --dc 1 --reset 2 --bl 3 examples
 check 1 "no such chip (ENOENT)" --chip $nochip --dc 1 --reset 2 --bl 3 --panel ili9341 --size 240x320 --rotate 1 examples/cube.scene
 check 2 "--speed '5': 1000..125000000 Hz" --speed 5 $L
 check 2 "unknown option '--bogus'" --bogus $L
+check 2 "--buffers '3': 1 or 2 band buffers" --buffers 3 $L
 check 0 "dry run: no devices" --dry-run --example cube --frames 2
+check 0 "1 band buffer (dry run: no devices)" --dry-run --example cube --frames 2 --buffers 1
+check 0 "2 band buffers (dry run: no devices)" --dry-run --panel ili9341 --size 240x320 --rotate 1 examples/cube.scene --frames 2
+# two buffers (sender thread) and one: the same frame CRCs, scene and example
+for src in "--example cube --band 7" "--panel ili9341 --size 240x320 --rotate 1 examples/cube.scene --band 16"; do
+    n=$((n + 1))
+    a=$(timeout 10 "$LCD" --dry-run --crc --frames 3 $src --buffers 1 | grep '^frame ')
+    b=$(timeout 10 "$LCD" --dry-run --crc --frames 3 $src --buffers 2 | grep '^frame ')
+    if [ -z "$a" ] || [ "$a" != "$b" ]; then
+        echo "test-lcd-errors: FAIL: $src: --buffers 2 CRCs '$b' differ from --buffers 1 '$a'"; fails=$((fails + 1))
+    fi
+done
 if [ $fails -eq 0 ]; then echo "test-lcd-errors: PASS ($n cases)"; else echo "test-lcd-errors: FAIL ($fails of $n)"; exit 1; fi

@@ -73,7 +73,7 @@ echo 8192 > $T/buffer_size_kb
 echo mono > $T/trace_clock
 echo 'get == 0' > $T/events/gpio/gpio_value/filter
 echo 1 > $T/events/gpio/gpio_value/enable
-grep -v '^#' /etc/fxr/scenarios | while read name panel size rot ex frames band xfer mode offset; do
+grep -v '^#' /etc/fxr/scenarios | while read name panel size rot ex frames band xfer mode offset buffers; do
     [ -n "$name" ] || continue
     off=""; [ "$offset" = - ] || off="--offset $offset"
     src="--example $ex"; case $ex in *.scene) src=/etc/fxr/$ex ;; esac
@@ -82,7 +82,7 @@ grep -v '^#' /etc/fxr/scenarios | while read name panel size rot ex frames band 
     echo 1 > $T/tracing_on
     timeout 120 fxr-lcd --spi /dev/spidev0.0 --chip $LAB --dc DC --reset 1 --bl BL --probe PROBE \
         --panel $panel --size $size --rotate $rot $src --frames $frames --band $band \
-        --xfer $xfer --mode $mode $off --speed 32000000 --crc > /tmp/out 2>&1
+        --xfer $xfer --mode $mode $off --buffers ${buffers:-2} --speed 32000000 --crc > /tmp/out 2>&1
     rc=$?
     echo 0 > $T/tracing_on
     cat /tmp/out

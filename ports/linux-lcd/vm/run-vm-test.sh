@@ -50,7 +50,7 @@ for t in gpiodetect gpioinfo gpioset gpioget; do
 done
 # scenarios and the host's CRCs for each
 cp "$HERE/scenarios" "$R/etc/fxr/scenarios"
-grep -v '^#' "$HERE/scenarios" | while read -r name panel size rot ex frames band xfer mode offset; do
+grep -v '^#' "$HERE/scenarios" | while read -r name panel size rot ex frames band xfer mode offset buffers; do
     [ -n "$name" ] || continue
     src=(--example "$ex")
     case $ex in *.scene) cp "$ROOT/examples/$ex" "$R/etc/fxr/$ex"; src=("$ROOT/examples/$ex") ;; esac
