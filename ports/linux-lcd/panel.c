@@ -1,46 +1,86 @@
 /* ST7789 / ILI9341 protocol: init sequences, rotation, windows, pixels.
    See panel.h for the conventions; the byte stream is what the datasheets'
-   4-line serial interface (SCL, SDA, CSX, D/CX) expects. */
-#include "panel.h"
+   4-line serial interface (SCL, SDA, CSX, D/CX) expects.
 
-#include <stdio.h>
-#include <string.h>
+   Freestanding C99 (no libc, no OS): the Linux port (fxr-lcd) and the
+   bare-metal template (ports/template) compile this same file, so it
+   formats its few error messages itself and copies nothing with memcpy. */
+#include "panel.h"
 
 const char *lcd_panel_type_name(int type)
 {
     return type == LCD_ST7789 ? "st7789" : type == LCD_ILI9341 ? "ili9341" : "?";
 }
 
+static int same(const char *a, const char *b)
+{
+    while (*a && *a == *b) { a++; b++; }
+    return *a == *b;
+}
+
 int lcd_panel_type_from_name(const char *name)
 {
-    if (strcmp(name, "st7789") == 0) return LCD_ST7789;
-    if (strcmp(name, "ili9341") == 0) return LCD_ILI9341;
+    if (same(name, "st7789")) return LCD_ST7789;
+    if (same(name, "ili9341")) return LCD_ILI9341;
     return -1;
+}
+
+/* A bounded message: text and decimal integers appended, always
+   terminated, silently cut at errlen - 1 (as snprintf would). */
+typedef struct { char *buf; size_t len, cap; } msg;
+
+static void msg_init(msg *m, char *buf, size_t cap)
+{
+    m->buf = buf; m->len = 0; m->cap = cap;
+    if (cap) buf[0] = 0;
+}
+
+static void msg_s(msg *m, const char *s)
+{
+    while (*s) {
+        if (m->len + 1 < m->cap) { m->buf[m->len++] = *s; m->buf[m->len] = 0; }
+        s++;
+    }
+}
+
+static void msg_d(msg *m, int v)
+{
+    char t[12];
+    int i = (int)sizeof t - 1;
+    unsigned u = v < 0 ? 0u - (unsigned)v : (unsigned)v;
+    t[i] = 0;
+    do { t[--i] = (char)('0' + u % 10u); u /= 10u; } while (u);
+    if (v < 0) t[--i] = '-';
+    msg_s(m, t + i);
 }
 
 int lcd_panel_setup(lcd_panel *p, int type, int native_w, int native_h, int rotation,
                     const lcd_bus *bus, char *err, size_t errlen)
 {
     int ok = 0;
+    msg m;
+    msg_init(&m, err, errlen);
     if (type == LCD_ST7789)
         ok = native_w == 240 && (native_h == 240 || native_h == 320);
     else if (type == LCD_ILI9341)
         ok = native_w == 240 && native_h == 320;
     else {
-        snprintf(err, errlen, "unknown panel type %d", type);
+        msg_s(&m, "unknown panel type "); msg_d(&m, type);
         return -1;
     }
     if (!ok) {
-        snprintf(err, errlen, "%s panels are %s, not %dx%d (give the portrait size; "
-                 "--rotate turns it)", lcd_panel_type_name(type),
-                 type == LCD_ST7789 ? "240x240 or 240x320" : "240x320", native_w, native_h);
+        msg_s(&m, lcd_panel_type_name(type)); msg_s(&m, " panels are ");
+        msg_s(&m, type == LCD_ST7789 ? "240x240 or 240x320" : "240x320");
+        msg_s(&m, ", not "); msg_d(&m, native_w); msg_s(&m, "x"); msg_d(&m, native_h);
+        msg_s(&m, " (give the portrait size; --rotate turns it)");
         return -1;
     }
     if (rotation < 0 || rotation > 3) {
-        snprintf(err, errlen, "rotation %d: must be 0..3 quarter turns", rotation);
+        msg_s(&m, "rotation "); msg_d(&m, rotation); msg_s(&m, ": must be 0..3 quarter turns");
         return -1;
     }
-    memset(p, 0, sizeof *p);
+    p->x_off = p->y_off = 0;
+    p->cmd_bytes = p->data_bytes = 0;
     p->type = type;
     p->native_w = native_w;
     p->native_h = native_h;
@@ -74,8 +114,12 @@ int lcd_panel_set_offset(lcd_panel *p, int x_off, int y_off, char *err, size_t e
     /* both controllers: 240 columns x 320 rows, exchanged by MADCTL MV */
     int cols = (p->madctl & LCD_MADCTL_MV) ? 320 : 240, rows = (p->madctl & LCD_MADCTL_MV) ? 240 : 320;
     if (x_off < 0 || y_off < 0 || x_off + p->width > cols || y_off + p->height > rows) {
-        snprintf(err, errlen, "offset %d,%d puts the %dx%d window outside the controller's %dx%d memory",
-                 x_off, y_off, p->width, p->height, cols, rows);
+        msg m;
+        msg_init(&m, err, errlen);
+        msg_s(&m, "offset "); msg_d(&m, x_off); msg_s(&m, ","); msg_d(&m, y_off);
+        msg_s(&m, " puts the "); msg_d(&m, p->width); msg_s(&m, "x"); msg_d(&m, p->height);
+        msg_s(&m, " window outside the controller's "); msg_d(&m, cols); msg_s(&m, "x"); msg_d(&m, rows);
+        msg_s(&m, " memory");
         return -1;
     }
     p->x_off = x_off;
@@ -152,7 +196,8 @@ int lcd_panel_init(lcd_panel *p)
     if ((r = delay(p, LCD_T_RESET_MS))) return r;
     for (size_t i = 0; i < n; i++) {
         uint8_t arg[15];
-        memcpy(arg, seq[i].arg, sizeof arg);
+        for (size_t k = 0; k < sizeof arg; k++)
+            arg[k] = seq[i].arg[k];
         if (seq[i].cmd == LCD_MADCTL)
             arg[0] = p->madctl;
         if ((r = lcd_panel_command(p, seq[i].cmd, arg, seq[i].n))) return r;

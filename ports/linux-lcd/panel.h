@@ -1,6 +1,7 @@
 /* fxr linux-lcd: the panel protocol layer for ST7789 and ILI9341 SPI panels.
  *
- * Plain C99 with no OS calls: everything reaches the wire through an
+ * Freestanding C99 (no libc, no OS calls; ports/template builds it for bare
+ * metal): everything reaches the wire through an
  * lcd_bus (bytes with the DC level, the RESET/BL/PROBE lines, delays), so
  * the same code drives spidev + libgpiod on Linux and a recording bus in the
  * host tests.  Conventions:
