@@ -20,7 +20,16 @@
 #   FXR_INSTALL       install rules (default: ON when this is the top project).
 # Cross builds: pass a toolchain file, e.g.
 #   cmake -DCMAKE_TOOLCHAIN_FILE=cmake/arm-none-eabi.cmake  (Cortex-M0+ by default)
-# docs/integration.md has the Pico SDK, ESP-IDF and Zephyr recipes.
+# docs/integration.md has the Pico SDK, ESP-IDF (ports/esp-idf, idf_component.yml)
+# and Zephyr (zephyr/module.yml) recipes.
+
+# Under ESP-IDF this directory is a component (components/fxr/): its own
+# wrapper, not a CMake project (NOT BUILT HERE; docs/integration.md).
+if(ESP_PLATFORM)
+  include("${CMAKE_CURRENT_LIST_DIR}/ports/esp-idf/component.cmake")
+  return()
+endif()
+
 cmake_minimum_required(VERSION 3.13)
 project(fxr VERSION 0.1.0 LANGUAGES C)
 

@@ -1,0 +1,22 @@
+# fxr as a Zephyr module library -- NOT BUILT HERE (no Zephyr SDK on the
+# machine that tests fxr; docs/integration.md).
+if(CONFIG_FXR)
+  get_filename_component(FXR_ROOT "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
+  file(GLOB FXR_SOURCES CONFIGURE_DEPENDS "${FXR_ROOT}/core/src/*.c")
+  zephyr_library_named(fxr)
+  zephyr_library_sources(${FXR_SOURCES})
+  zephyr_library_include_directories("${FXR_ROOT}/core/src")
+  zephyr_include_directories("${FXR_ROOT}/core/include")
+  zephyr_library_compile_options(-fno-tree-loop-distribute-patterns)
+  if(NOT CONFIG_FXR_CONFIG_FILE STREQUAL "")
+    get_filename_component(_fxr_cfg "${CONFIG_FXR_CONFIG_FILE}" ABSOLUTE BASE_DIR "${APPLICATION_SOURCE_DIR}")
+    if(NOT EXISTS "${_fxr_cfg}")
+      message(FATAL_ERROR "fxr: CONFIG_FXR_CONFIG_FILE '${CONFIG_FXR_CONFIG_FILE}': no such file (resolved to ${_fxr_cfg})")
+    endif()
+    get_filename_component(_fxr_cfg_dir "${_fxr_cfg}" DIRECTORY)
+    get_filename_component(_fxr_cfg_name "${_fxr_cfg}" NAME)
+    # zephyr_* (not zephyr_library_*): the application sees the same options
+    zephyr_include_directories("${_fxr_cfg_dir}")
+    zephyr_compile_definitions("FXR_CONFIG_FILE=\"${_fxr_cfg_name}\"")
+  endif()
+endif()
