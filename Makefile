@@ -52,6 +52,8 @@ help:
 	@echo "make report     docs/error-vs-runtime.md + plot (option sweep)"
 	@echo "make sizes      docs/sizes.md (full vs pruned per-scene M4 builds)"
 	@echo "make test-gpio-vm     the LCD port against gpio-sim in a QEMU VM"
+	@echo "make amalgamate       build/fxr_single.h: the core as one stb-style header"
+	@echo "make test-cmake test-amalgamate test-template   drop-in checks (docs/integration.md)"
 	@echo "make fuzz-ply fuzz-scene fuzz-raster fuzz-clip2d   libFuzzer, FUZZ_SECONDS each"
 
 deps:

@@ -1,7 +1,7 @@
 /* fxr-insn-count: a QEMU TCG plugin counting guest instructions executed
  * inside marked regions.
  *
- *   -plugin fxr-insn-count.so,begin=0xADDR,end=0xADDR[,out=FILE]
+ *   -plugin fxr-insn-count.so,begin=0xADDR,end=0xADDR[,out=FILE][,regions=FILE]
  *
  * begin/end are the addresses of two marker functions (from nm; the Thumb
  * bit is ignored).  Every executed instruction adds 1 to a running total
@@ -14,6 +14,10 @@
  * at [ADDR, ADDR+SIZE) (from nm -S), the instructions executed inside it
  * and its calls (executions of its first instruction), inside the regions
  * only: the per-call cost of libgcc helpers such as __aeabi_lmul.
+ *
+ * regions=FILE also writes every region's own count, one per line in
+ * execution order (the firmware closes a region at each band: per-band
+ * render costs, docs/firmware.md's two-buffer model).
  *
  * At exit it writes to FILE (default: QEMU's log, stderr):
  *   insns-region=N regions=R insns-total=T unbalanced=U
@@ -37,7 +41,10 @@ static uint64_t total;        /* every executed instruction (inline add) */
 static uint64_t region_start, region_sum, regions, unbalanced;
 static int open_region;
 static uint64_t addr_begin, addr_end;
-static const char *out_path;
+static const char *out_path, *regions_path;
+static uint64_t *region_log;          /* regions=FILE: each region's count */
+static size_t region_log_n, region_log_cap;
+static int region_log_failed;
 
 #define FN_MAX 32
 static struct { uint64_t lo, hi, insns, calls; } fns[FN_MAX];
@@ -58,6 +65,16 @@ static void on_end(unsigned int vcpu, void *ud)
     open_region = 0;
     region_sum += total - region_start;
     regions++;
+    if (regions_path && !region_log_failed) {
+        if (region_log_n == region_log_cap) {
+            size_t cap = region_log_cap ? 2 * region_log_cap : 4096;
+            uint64_t *p = realloc(region_log, cap * sizeof *p);
+            if (!p) { region_log_failed = 1; return; }
+            region_log = p;
+            region_log_cap = cap;
+        }
+        region_log[region_log_n++] = total - region_start;
+    }
 }
 
 /* Helper instructions count only inside a region, like the region total. */
@@ -100,6 +117,17 @@ static void on_exit_cb(qemu_plugin_id_t id, void *ud)
     for (int k = 0; k < nfns && len > 0 && (size_t)len < sizeof text; k++)
         len += snprintf(text + len, sizeof text - (size_t)len, "fn=0x%" PRIx64 " insns=%" PRIu64 " calls=%" PRIu64 "\n",
                         fns[k].lo, fns[k].insns, fns[k].calls);
+    if (regions_path) {
+        FILE *f = fopen(regions_path, "w");
+        if (!f || region_log_failed) {
+            fprintf(stderr, "fxr-insn-count: cannot write %s%s\n", regions_path, region_log_failed ? " (out of memory)" : "");
+            if (f) { fclose(f); remove(regions_path); }
+        } else {
+            for (size_t i = 0; i < region_log_n; i++)
+                fprintf(f, "%" PRIu64 "\n", region_log[i]);
+            fclose(f);
+        }
+    }
     if (out_path) {
         FILE *f = fopen(out_path, "w");
         if (f) { fputs(text, f); fclose(f); return; }
@@ -135,6 +163,7 @@ QEMU_PLUGIN_EXPORT int qemu_plugin_install(qemu_plugin_id_t id, const qemu_info_
         if (!strncmp(a, "begin=", 6)) have_b = parse_addr(a + 6, &addr_begin);
         else if (!strncmp(a, "end=", 4)) have_e = parse_addr(a + 4, &addr_end);
         else if (!strncmp(a, "out=", 4)) out_path = a + 4;
+        else if (!strncmp(a, "regions=", 8)) regions_path = a + 8;
         else if (!strncmp(a, "fn=", 3)) {
             char buf[64];
             char *colon;
@@ -152,7 +181,7 @@ QEMU_PLUGIN_EXPORT int qemu_plugin_install(qemu_plugin_id_t id, const qemu_info_
             fns[nfns].hi = lo + size;
             nfns++;
         }
-        else { fprintf(stderr, "fxr-insn-count: unknown argument '%s' (begin=ADDR,end=ADDR[,out=FILE][,fn=ADDR:SIZE...])\n", a); return -1; }
+        else { fprintf(stderr, "fxr-insn-count: unknown argument '%s' (begin=ADDR,end=ADDR[,out=FILE][,regions=FILE][,fn=ADDR:SIZE...])\n", a); return -1; }
     }
     if (!have_b || !have_e || addr_begin == addr_end) {
         fprintf(stderr, "fxr-insn-count: need distinct begin=ADDR and end=ADDR\n");
