@@ -163,7 +163,11 @@ static struct {
 static void fw_dma_complete_oldest(void)
 {
     fw_crc_rows(fw_dma.st, fw_dma.q[0].color, fw_dma.q[0].stride, fw_dma.q[0].rows);
-    fw_dma.q[0] = fw_dma.q[1];
+    /* field by field: a struct copy could become a memcpy call */
+    fw_dma.q[0].color = fw_dma.q[1].color;
+    fw_dma.q[0].y0 = fw_dma.q[1].y0;
+    fw_dma.q[0].rows = fw_dma.q[1].rows;
+    fw_dma.q[0].stride = fw_dma.q[1].stride;
     fw_dma.n--;
 }
 
