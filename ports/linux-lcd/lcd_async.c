@@ -1,6 +1,8 @@
 /* Two-buffer band transfer from a sender thread (lcd_async.h). */
+#define _POSIX_C_SOURCE 200809L
 #include "lcd_async.h"
 
+#include <signal.h>
 #include <string.h>
 
 static void *sender(void *arg)
@@ -39,7 +41,14 @@ int lcd_async_start(lcd_async *a, lcd_panel *p, size_t max_write)
         pthread_mutex_destroy(&a->mu);
         return r;
     }
-    if ((r = pthread_create(&a->thread, NULL, sender, a))) {
+    /* The thread blocks every signal, so SIGINT/SIGTERM reach the main
+       thread (fxr-lcd stops after the frame) and never interrupt a transfer. */
+    sigset_t all, old;
+    sigfillset(&all);
+    pthread_sigmask(SIG_SETMASK, &all, &old);
+    r = pthread_create(&a->thread, NULL, sender, a);
+    pthread_sigmask(SIG_SETMASK, &old, NULL);
+    if (r) {
         pthread_cond_destroy(&a->cv);
         pthread_mutex_destroy(&a->mu);
         return r;
