@@ -62,12 +62,14 @@ static void write_mat4(FILE *f, const fxr_mat4 *m)
 /* What the scene uses, for the pruned configuration. */
 typedef struct {
     int spec, dir, point, spot, lines, flat, gouraud, phong, depth, phong_model, blinn_model, vcolors;
+    int nlights;
     double max_shininess;
 } usage;
 
 static void scan(usage *u, const fxr_bridge_scene *b, const fxr_host_scene *s)
 {
     memset(u, 0, sizeof *u);
+    u->nlights = s->nlights;
     for (int i = 0; i < s->nlights; i++) {
         if (s->lights[i].type == HS_LIGHT_DIRECTIONAL) u->dir = 1;
         if (s->lights[i].type == HS_LIGHT_POINT) u->point = 1;
@@ -106,6 +108,11 @@ static int write_config(FILE *f, const char *name, const usage *u, const char *s
     if (!u->gouraud && !u->phong)
         fprintf(f, "#define FXR_PERSPECTIVE 0   /* flat colours are constant: nothing to correct */\n");
     fprintf(f, "#define FXR_FORMATS (1 << 0)   /* RGB565 only: the firmware band format */\n");
+    fprintf(f, "#define FXR_MAX_LIGHTS %d   /* the scene's lights (each costs ~90 bytes of lighting set-up) */\n",
+            u->nlights > 0 ? u->nlights : 1);
+    int vary = u->phong ? (u->vcolors ? 9 : 6) : 3;
+    fprintf(f, "#define FXR_MAX_VARYINGS %d   /* %s */\n#define FXR_CLIP_MAX_ATTR %d\n", vary,
+            u->phong ? "per-pixel lighting: normal and position" : "colours only", vary);
     return ferror(f);
 }
 

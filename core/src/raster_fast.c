@@ -56,8 +56,15 @@ enum { PZ = 0, P1 = 1, P2 = 2, P3 = 3, NPL = 4 };
    loops with few live values each, instead of one long one. */
 #define FAST_MAX_ROWS (FXR_FAST_MAX_EXTENT + 1)
 
+/* a pixel index inside the framebuffer (16 bits unless a frame can be wider) */
+#if (1L << (29 - 2 * FXR_SUBPIXEL_BITS)) < 32768L * (FXR_GUARD_BAND + 1)   /* FXR_MAX_FB_DIM < 2^15 */
+typedef int16_t fast_px;
+#else
+typedef int32_t fast_px;
+#endif
+
 typedef struct {
-    int32_t l[FAST_MAX_ROWS], r[FAST_MAX_ROWS];   /* span [l, r) per row, clamped */
+    fast_px l[FAST_MAX_ROWS], r[FAST_MAX_ROWS];   /* span [l, r) per row, clamped to the framebuffer */
     int32_t nrows;
     uint32_t c[NPL];            /* plane values at pixel 0 of the first row */
     uint32_t gx[NPL], gy[NPL];  /* per pixel, per row */
@@ -254,8 +261,8 @@ static inline void walk(fast_rows *R, fxr_edge *a, fxr_edge *b, int32_t j, int32
     int32_t bi = b->i, be = b->e, bD = b->D, bsq = b->sq, bsr = b->sr;
     int32_t n = R->nrows;
     for (; j < jend; j++, n++) {
-        R->l[n] = ai < 0 ? 0 : ai;
-        R->r[n] = bi > xmax ? xmax : bi;
+        R->l[n] = (fast_px)(ai < 0 ? 0 : ai > xmax ? xmax : ai);
+        R->r[n] = (fast_px)(bi > xmax ? xmax : bi < 0 ? 0 : bi);
         ae += asr; ai += asq;
         if (ae > aD) { ae -= aD; ai++; }
         be += bsr; bi += bsq;

@@ -23,6 +23,9 @@
 #if FXR_CLIP_MAX_ATTR < FXR_MAX_VARYINGS
 #error "FXR_CLIP_MAX_ATTR must be >= FXR_MAX_VARYINGS (render.c carries up to that many attributes through clipping)"
 #endif
+#if FXR_ENABLE_PERPIXEL && FXR_MAX_VARYINGS < (FXR_ENABLE_VERTEX_COLORS ? 9 : 6)
+#error "per-pixel lighting needs FXR_MAX_VARYINGS >= 6 (9 with FXR_ENABLE_VERTEX_COLORS)"
+#endif
 
 uint32_t fxr_render_scratch_size(uint32_t max_verts)
 {

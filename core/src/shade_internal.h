@@ -15,19 +15,19 @@ typedef struct {
     const fxr_light *l;           /* point/spot: position, attenuation, cone */
     fxr_vec3q14 s;                /* directional: unit vector toward the light */
     int32_t es;                   /* directional: |s|^2 - 1, Q2.28 */
-    uint32_t la[3], lc[3];        /* light ambient, colour: clamped Q1.14 */
+    uint16_t la[3], lc[3];        /* light ambient, colour: clamped Q1.14 (< 2^15) */
     uint32_t ak[3];               /* la * ka, Q2.28 */
     uint32_t dk[3], sk[3];        /* lc * kd, lc * ks, Q2.28 (unrounded) */
-    uint32_t dk14[3], sk14[3];    /* the same rounded to Q1.14 */
-    uint32_t ak14[3];             /* la * ka rounded to Q1.14 (the contribution where n.s <= 0) */
+    uint16_t dk14[3], sk14[3];    /* the same rounded to Q1.14 (< 2^15) */
+    uint16_t ak14[3];             /* la * ka rounded to Q1.14 (the contribution where n.s <= 0) */
 } fxr_shade_light_prep;
 
 enum { SHL_DIR = 0, SHL_POINT = 1, SHL_SPOT = 2 };
 
 typedef struct {
-    uint32_t base[3];             /* global ambient x ka, Q1.14, clamped */
-    uint32_t ga[3];               /* global ambient, clamped (vertex colours) */
-    uint32_t ks[3];               /* material specular, clamped */
+    uint16_t base[3];             /* global ambient x ka, Q1.14, clamped */
+    uint16_t ga[3];               /* global ambient, clamped (vertex colours) */
+    uint16_t ks[3];               /* material specular, clamped */
     const fxr_pow_table *shin;    /* NULL: no specular term */
     uint8_t model;
     uint8_t need_pos;             /* the point p is used (point/spot light, specular) */

@@ -159,9 +159,9 @@ void fxr_shade_prepare(fxr_shade_prep *P, const fxr_lighting *L, const fxr_mater
     for (int c = 0; c < 3; c++) {
         /* Global ambient Ia * ka, Q2.28 -> Q1.14. */
         uint32_t t = ((uint32_t)(ga[c] * ka[c]) + (1u << 13)) >> 14;
-        P->base[c] = t > FXR_Q14_ONE ? FXR_Q14_ONE : t;
-        P->ga[c] = (uint32_t)ga[c];
-        P->ks[c] = (uint32_t)ks[c];
+        P->base[c] = (uint16_t)(t > FXR_Q14_ONE ? FXR_Q14_ONE : t);
+        P->ga[c] = (uint16_t)ga[c];
+        P->ks[c] = (uint16_t)ks[c];
     }
     int nl = L->nlights < 0 ? 0 : L->nlights > FXR_MAX_LIGHTS ? FXR_MAX_LIGHTS : L->nlights;
     P->need_pos = P->shin != NULL && nl > 0;
@@ -205,14 +205,14 @@ void fxr_shade_prepare(fxr_shade_prep *P, const fxr_lighting *L, const fxr_mater
         const int32_t la[3] = { col(lac->r, 32767), col(lac->g, 32767), col(lac->b, 32767) };
         const int32_t lc[3] = { col(lcc->r, 32767), col(lcc->g, 32767), col(lcc->b, 32767) };
         for (int c = 0; c < 3; c++) {
-            q->la[c] = (uint32_t)la[c];
-            q->lc[c] = (uint32_t)lc[c];
+            q->la[c] = (uint16_t)la[c];
+            q->lc[c] = (uint16_t)lc[c];
             q->ak[c] = (uint32_t)(la[c] * ka[c]);
             q->dk[c] = (uint32_t)(lc[c] * kd[c]);     /* Q2.28 light x material, < 2^29 */
             q->sk[c] = (uint32_t)(lc[c] * ks[c]);
-            q->dk14[c] = (q->dk[c] + (1u << 13)) >> 14;
-            q->sk14[c] = (q->sk[c] + (1u << 13)) >> 14;
-            q->ak14[c] = (q->ak[c] + (1u << 13)) >> 14;
+            q->dk14[c] = (uint16_t)((q->dk[c] + (1u << 13)) >> 14);
+            q->sk14[c] = (uint16_t)((q->sk[c] + (1u << 13)) >> 14);
+            q->ak14[c] = (uint16_t)((q->ak[c] + (1u << 13)) >> 14);
         }
         k++;
     }

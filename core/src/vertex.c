@@ -10,22 +10,39 @@
 
 typedef struct { fxr_xf a[4][4]; } xmat;
 
-static void xmat_from_q16(xmat *o, const fxr_mat4 *m)
+/* o = a * b for Q16.16 matrices, in the software float (nothing rounded to
+   Q16.16 in between) */
+static void xmat_mul_q16(xmat *o, const fxr_mat4 *a, const fxr_mat4 *b)
 {
-    for (int i = 0; i < 4; i++)
-        for (int j = 0; j < 4; j++)
-            fxr_xf_set(&o->a[i][j], m->m[4 * i + j], -16);
-}
-
-static void xmat_mul(xmat *o, const xmat *a, const xmat *b)
-{
+    fxr_xf x, y;
     for (int i = 0; i < 4; i++)
         for (int j = 0; j < 4; j++) {
             fxr_xf *s = &o->a[i][j];
-            fxr_xf_mul(s, &a->a[i][0], &b->a[0][j]);
-            for (int k = 1; k < 4; k++)
-                fxr_xf_madd(s, &a->a[i][k], &b->a[k][j]);
+            fxr_xf_set(s, 0, 0);
+            for (int k = 0; k < 4; k++) {
+                fxr_xf_set(&x, a->m[4 * i + k], -16);
+                fxr_xf_set(&y, b->m[4 * k + j], -16);
+                fxr_xf_madd(s, &x, &y);
+            }
         }
+}
+
+/* row i of P * MV: the projection's Q16.16 rows, its depth row from the
+   Q32.32 coefficients (z_c = za z_e + zb) */
+static void proj_row(fxr_xf *out, const fxr_projection *p, int i, const xmat *MV)
+{
+    fxr_xf pe[4];
+    for (int k = 0; k < 4; k++) {
+        if (i == 2)
+            fxr_xf_set(&pe[k], k == 2 ? p->za : k == 3 ? p->zb : 0, -32);
+        else
+            fxr_xf_set(&pe[k], p->m.m[4 * i + k], -16);
+    }
+    for (int j = 0; j < 4; j++) {
+        fxr_xf_set(&out[j], 0, 0);
+        for (int k = 0; k < 4; k++)
+            fxr_xf_madd(&out[j], &pe[k], &MV->a[k][j]);
+    }
 }
 
 /* One row (4 entries) into row-mantissa form: the largest entry in
@@ -68,49 +85,36 @@ static int32_t bitlen32(uint32_t v) { return v ? 32 - fxr_clz32(v) : 0; }
 
 void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int fmt)
 {
-    xmat V, M, MV, Pm, PMV;
-    xmat_from_q16(&V, &s->view);
-    xmat_from_q16(&M, &o->model);
-    xmat_mul(&MV, &V, &M);
-    xmat_from_q16(&Pm, &s->proj.m);
-    /* the depth row from its Q32.32 coefficients: z_c = za z_e + zb */
-    fxr_xf_set(&Pm.a[2][0], 0, 0);
-    fxr_xf_set(&Pm.a[2][1], 0, 0);
-    fxr_xf_set(&Pm.a[2][2], s->proj.za, -32);
-    fxr_xf_set(&Pm.a[2][3], s->proj.zb, -32);
-    xmat_mul(&PMV, &Pm, &MV);
+    /* one 4x4 product at a time on the stack (the M0 build runs in a few
+       KB): MV, then the rows of P * MV as they are needed */
+    xmat MV;
+    xmat_mul_q16(&MV, &s->view, &o->model);
 
     P->o = o;
     P->fmt = (uint8_t)fmt;
-    for (int i = 0; i < 4; i++)
-        row_store(&P->clip, i, PMV.a[i]);
     for (int i = 0; i < 3; i++)
         row_store(&P->eye, i, MV.a[i]);
 
     /* viewport folded in: X = Kx (x + w), Y = Ky (w - y), Z = Kz (z + w) */
     int32_t kx = s->width * (FXR_SUBPIXEL_ONE / 2), ky = s->height * (FXR_SUBPIXEL_ONE / 2);
-    fxr_xf Kx, Ky, Kz, t;
-    fxr_xf_set(&Kx, kx, 0);
-    fxr_xf_set(&Ky, ky, 0);
-    fxr_xf_set(&Kz, 65535, 13);
-    fxr_xf e[4];
-    for (int j = 0; j < 4; j++) {
-        fxr_xf_add(&t, &PMV.a[0][j], &PMV.a[3][j]);
-        fxr_xf_mul(&e[j], &Kx, &t);
+    fxr_xf K[3], t, w[4], r[4], e[4];
+    fxr_xf_set(&K[0], kx, 0);
+    fxr_xf_set(&K[1], ky, 0);
+    fxr_xf_set(&K[2], 65535, 13);
+    proj_row(w, &s->proj, 3, &MV);
+    row_store(&P->clip, 3, w);
+    row_store(&P->win, 3, w);
+    for (int i = 0; i < 3; i++) {
+        proj_row(r, &s->proj, i, &MV);
+        row_store(&P->clip, i, r);
+        for (int j = 0; j < 4; j++) {
+            t.m = i == 1 ? -r[j].m : r[j].m;           /* y is flipped: w - y */
+            t.e = r[j].e;
+            fxr_xf_add(&t, &w[j], &t);
+            fxr_xf_mul(&e[j], &K[i], &t);
+        }
+        row_store(&P->win, i, e);
     }
-    row_store(&P->win, 0, e);
-    for (int j = 0; j < 4; j++) {
-        t.m = -PMV.a[1][j].m; t.e = PMV.a[1][j].e;
-        fxr_xf_add(&t, &PMV.a[3][j], &t);
-        fxr_xf_mul(&e[j], &Ky, &t);
-    }
-    row_store(&P->win, 1, e);
-    for (int j = 0; j < 4; j++) {
-        fxr_xf_add(&t, &PMV.a[2][j], &PMV.a[3][j]);
-        fxr_xf_mul(&e[j], &Kz, &t);
-    }
-    row_store(&P->win, 2, e);
-    row_store(&P->win, 3, PMV.a[3]);
 
     /* |window| bounds of projectable vertices -> shifts (vertex.h) */
     int32_t lx = bitlen32((uint32_t)((FXR_GUARD_BAND + 1) * kx)) + 1;

@@ -25,12 +25,15 @@
 
 /** Attributes carried through homogeneous clipping per vertex (colour,
     normal, eye position, 1/w, ...), int32 in any fixed-point format (they are
-    interpolated linearly, rounded to nearest).  Values 0..64.  Default 12. */
+    interpolated linearly, rounded to nearest).  Values 1..64.  Default 9: what
+    fxr_render carries at most (FXR_MAX_VARYINGS; render.c stops the build
+    when it is smaller).  Each costs 4 bytes per clip vertex: about 100
+    bytes of stack in fxr_clip_triangle. */
 #ifndef FXR_CLIP_MAX_ATTR
-#define FXR_CLIP_MAX_ATTR 12
+#define FXR_CLIP_MAX_ATTR 9
 #endif
-#if FXR_CLIP_MAX_ATTR < 0 || FXR_CLIP_MAX_ATTR > 64
-#error "FXR_CLIP_MAX_ATTR must be 0..64"
+#if FXR_CLIP_MAX_ATTR < 1 || FXR_CLIP_MAX_ATTR > 64
+#error "FXR_CLIP_MAX_ATTR must be 1..64"
 #endif
 
 /* Largest polygon fxr_clip_triangle returns: a triangle cut by the 7 planes

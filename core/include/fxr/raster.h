@@ -109,8 +109,16 @@ void fxr_fb_clear(const fxr_framebuffer *fb, const uint8_t rgb[3], uint16_t dept
    window x in [-(G-1)/2 W, (G+1)/2 W]. */
 #define FXR_MAX_FB_DIM ((int32_t)((2 * (int64_t)FXR_RASTER_COORD_MAX) / ((FXR_GUARD_BAND + 1) * (int64_t)FXR_SUBPIXEL_ONE)))
 
-/* Varyings interpolated across a triangle (window-linear). */
+/** Varyings a triangle vertex carries (fxr_rvert.v): 3 for colours, 6 for
+    per-pixel lighting (normal, position), 9 with vertex colours too.
+    Values 3..9; default 9 (every feature); a per-scene config lowers it
+    (fxr_render checks it against the shading modes compiled in). */
+#ifndef FXR_MAX_VARYINGS
 #define FXR_MAX_VARYINGS 9
+#endif
+#if FXR_MAX_VARYINGS < 3 || FXR_MAX_VARYINGS > 9
+#error "FXR_MAX_VARYINGS must be 3..9"
+#endif
 
 /* A triangle vertex as the rasterizer takes it. */
 typedef struct {
