@@ -484,6 +484,22 @@ int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *p
         fxr_bridge_free(b);
         return fail(err, errlen, "%s:%d: camera volume not representable in Q16.16 (near %g far %g)", path, cl, s->znear, s->zfar);
     }
+    {
+        /* The depth row from the scene's own near and far, computed in double
+           and rounded once into Q32.32 (transform.h): the Q16.16 n and f the
+           core builder saw are not the scene's numbers (near 0.01 is
+           0.0099945 in Q16.16, a 1-LSB depth bias at close range). */
+        double n = s->znear, f = s->zfar, A, B;
+        if (s->ortho) { A = -2.0 / (f - n); B = -(f + n) / (f - n); }
+        else { A = -(f + n) / (f - n); B = -2.0 * f * n / (f - n); }
+        if (!(fabs(A) < 2147483648.0 && fabs(B) < 2147483648.0)) {
+            fxr_bridge_free(b);
+            return fail(err, errlen, "%s:%d: camera: depth range coefficients not representable (near %g far %g)", path, cl,
+                        s->znear, s->zfar);
+        }
+        fs->proj.za = (int64_t)llround(A * 4294967296.0);
+        fs->proj.zb = (int64_t)llround(B * 4294967296.0);
+    }
     fs->depth_test = (uint8_t)s->depth_enabled;
     fs->depth_func = s->depth_func == HS_DEPTH_LEQUAL ? FXR_DEPTH_LEQUAL : FXR_DEPTH_LESS;
     fs->cull = s->cull == HS_CULL_BACK ? FXR_CULL_BACK : s->cull == HS_CULL_FRONT ? FXR_CULL_FRONT : FXR_CULL_OFF;
