@@ -35,12 +35,11 @@
  * differences) is two 32x32->64 products and a shift: no divide.
  */
 #include "raster_internal.h"
+#include "fb_pack.h"
 
 #define S FXR_S
 #define HALF FXR_HALF
 
-/* Largest bounding box (pixels, both ways) the fast path takes. */
-#define FXR_FAST_MAX_EXTENT 32
 
 /* plane slots: depth, then the colour planes of the format:
      RGB565(_BE)   packed red|blue (Q5.11 each), green (Q6.10)
@@ -54,17 +53,8 @@ enum { PZ = 0, P1 = 1, P2 = 2, P3 = 3, NPL = 4 };
    span's first pixel, V = C_row + gx i with C_row stepped by gy (exact mod
    2^32, and clamping a span to the framebuffer costs nothing).  Two short
    loops with few live values each, instead of one long one. */
-#define FAST_MAX_ROWS (FXR_FAST_MAX_EXTENT + 1)
-
-/* a pixel index inside the framebuffer (16 bits unless a frame can be wider) */
-#if (1L << (29 - 2 * FXR_SUBPIXEL_BITS)) < 32768L * (FXR_GUARD_BAND + 1)   /* FXR_MAX_FB_DIM < 2^15 */
-typedef int16_t fast_px;
-#else
-typedef int32_t fast_px;
-#endif
-
 typedef struct {
-    fast_px l[FAST_MAX_ROWS], r[FAST_MAX_ROWS];   /* span [l, r) per row, clamped to the framebuffer */
+    const fxr_fast_px *l, *r;   /* span [l, r) per row, clamped to the framebuffer */
     int32_t nrows;
     uint32_t c[NPL];            /* plane values at pixel 0 of the first row */
     uint32_t gx[NPL], gy[NPL];  /* per pixel, per row */
@@ -253,55 +243,37 @@ static uint32_t rows(const fast_rows *R, int fmt)
     }
 }
 
+/* ---- set-up shared by the fast spans (raster_internal.h) ---- */
+
 /* The spans of rows [j, jend) between edges a (left) and b (right),
-   clamped to [0, xmax); appends to R->l, R->r. */
-static inline void walk(fast_rows *R, fxr_edge *a, fxr_edge *b, int32_t j, int32_t jend, int32_t xmax)
+   clamped to [0, xmax); appends to t->l, t->r. */
+static inline void walk(fxr_fast_tri *t, fxr_edge *a, fxr_edge *b, int32_t j, int32_t jend, int32_t xmax)
 {
     int32_t ai = a->i, ae = a->e, aD = a->D, asq = a->sq, asr = a->sr;
     int32_t bi = b->i, be = b->e, bD = b->D, bsq = b->sq, bsr = b->sr;
-    int32_t n = R->nrows;
+    int32_t n = t->nrows;
     for (; j < jend; j++, n++) {
-        R->l[n] = (fast_px)(ai < 0 ? 0 : ai > xmax ? xmax : ai);
-        R->r[n] = (fast_px)(bi > xmax ? xmax : bi < 0 ? 0 : bi);
+        t->l[n] = (fxr_fast_px)(ai < 0 ? 0 : ai > xmax ? xmax : ai);
+        t->r[n] = (fxr_fast_px)(bi > xmax ? xmax : bi < 0 ? 0 : bi);
         ae += asr; ai += asq;
         if (ae > aD) { ae -= aD; ai++; }
         be += bsr; bi += bsq;
         if (be > bD) { be -= bD; bi++; }
     }
     a->i = ai; a->e = ae; b->i = bi; b->e = be;
-    R->nrows = n;
+    t->nrows = n;
 }
 
 static int32_t bitlen32(uint32_t v) { return v ? 32 - fxr_clz32(v) : 0; }
 static uint32_t uabs32(int32_t v) { return v < 0 ? 0u - (uint32_t)v : (uint32_t)v; }
 
-/* One plane: gradients rounded to integers, and the value at the reference
-   pixel's centre.  False when a gradient reaches 2^lg per pixel (a sliver):
-   depth may rise by up to 2^30 z14 units per pixel (an edge-on face; its
-   covered values stay in [0, 2^30] up to the gradient error |g| 2^-27 per
-   pixel, < 2^8 units over 32 pixels), colours by 2^24 (so a packed field
-   stays inside its 16 bits: error < 1.5 + (0.5 + 2^-3) 33 units). */
-#define PLANE(A0, A1, A2, LG, C, GX, GY)                                                  \
-    do {                                                                                \
-        int32_t d1_ = (A1) - (A0), d2_ = (A2) - (A0);                                   \
-        int64_t x_ = (fxr_smul64(d1_, b1x) + fxr_smul64(d2_, b2x) + half) >> T;         \
-        int64_t y_ = (fxr_smul64(d1_, b1y) + fxr_smul64(d2_, b2y) + half) >> T;         \
-        if ((uint64_t)(x_ + ((int64_t)1 << (LG))) >= ((uint64_t)2 << (LG)) ||           \
-            (uint64_t)(y_ + ((int64_t)1 << (LG))) >= ((uint64_t)2 << (LG)))             \
-            return -1;                                                                  \
-        C = (uint32_t)(int32_t)((int64_t)(A0) +                                         \
-                                ((fxr_smul64((int32_t)x_, ox) + fxr_smul64((int32_t)y_, oy)) >> S)); \
-        GX = (uint32_t)(int32_t)x_;                                                     \
-        GY = (uint32_t)(int32_t)y_;                                                     \
-    } while (0)
-
-int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_fast_state *st,
-                          const fxr_vrec *a, const fxr_vrec *b, const fxr_vrec *c)
+static inline int fast_begin(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t frame_h, const fxr_vrec *a,
+                             const fxr_vrec *b, const fxr_vrec *c)
 {
-    const fxr_vrec *v0 = a, *v1 = b, *v2 = c, *t;
-    if (v1->y < v0->y) { t = v0; v0 = v1; v1 = t; }
-    if (v2->y < v1->y) { t = v1; v1 = v2; v2 = t; }
-    if (v1->y < v0->y) { t = v0; v0 = v1; v1 = t; }
+    const fxr_vrec *v0 = a, *v1 = b, *v2 = c, *q;
+    if (v1->y < v0->y) { q = v0; v0 = v1; v1 = q; }
+    if (v2->y < v1->y) { q = v1; v1 = v2; v2 = q; }
+    if (v1->y < v0->y) { q = v0; v0 = v1; v1 = q; }
     const int32_t ext = FXR_FAST_MAX_EXTENT * FXR_SUBPIXEL_ONE;
     int32_t xl = v0->x < v1->x ? v0->x : v1->x, xh = v0->x < v1->x ? v1->x : v0->x;
     if (v2->x < xl) xl = v2->x;
@@ -312,27 +284,126 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
         return 0;
     if (v2->y - v0->y >= ext || xh - xl >= ext)
         return -1;
-
     /* rows with centres in [y0, y2): j in [ceil((y0 - HALF)/2^S), ceil((y2 - HALF)/2^S)) */
     int32_t jtop = (v0->y - HALF + (1 << S) - 1) >> S;
-    int32_t jmid = (v1->y - HALF + (1 << S) - 1) >> S;
     int32_t jbot = (v2->y - HALF + (1 << S) - 1) >> S;
     int32_t band_lo = fb->y0, band_hi = fb->y0 + fb->height;
     if (band_hi > frame_h) band_hi = frame_h;
     if (band_lo < 0) band_lo = 0;
-    int32_t j0 = jtop > band_lo ? jtop : band_lo;
-    int32_t j1 = jbot < band_hi ? jbot : band_hi;
-    if (j0 >= j1)
+    t->j0 = jtop > band_lo ? jtop : band_lo;
+    t->j1 = jbot < band_hi ? jbot : band_hi;
+    if (t->j0 >= t->j1)
         return 0;
-
+    t->jmid = (v1->y - HALF + (1 << S) - 1) >> S;
     /* reference pixel and coordinates relative to its corner (< 2^14) */
-    int32_t io = xl >> S, jo = v0->y >> S;
-    int32_t xo = io * (1 << S), yo = jo * (1 << S);
-    int32_t X0 = v0->x - xo, Y0 = v0->y - yo, X1 = v1->x - xo, Y1 = v1->y - yo, X2 = v2->x - xo, Y2 = v2->y - yo;
-    int32_t x10 = X1 - X0, y10 = Y1 - Y0, x20 = X2 - X0, y20 = Y2 - Y0;
+    t->io = xl >> S;
+    t->jo = v0->y >> S;
+    int32_t xo = t->io * (1 << S), yo = t->jo * (1 << S);
+    t->v[0] = v0; t->v[1] = v1; t->v[2] = v2;
+    t->X[0] = v0->x - xo; t->Y[0] = v0->y - yo;
+    t->X[1] = v1->x - xo; t->Y[1] = v1->y - yo;
+    t->X[2] = v2->x - xo; t->Y[2] = v2->y - yo;
+    int32_t x10 = t->X[1] - t->X[0], y10 = t->Y[1] - t->Y[0], x20 = t->X[2] - t->X[0], y20 = t->Y[2] - t->Y[0];
     /* area in y-down coordinates: > 0 means the long edge v0-v2 is on the left */
-    int32_t area = x10 * y20 - x20 * y10;
-    if (area == 0)
+    t->area = x10 * y20 - x20 * y10;
+    if (t->area == 0)
+        return 0;
+    return 1;
+}
+
+static inline void fast_bary(fxr_fast_tri *t)
+{
+    int32_t x10 = t->X[1] - t->X[0], y10 = t->Y[1] - t->Y[0], x20 = t->X[2] - t->X[0], y20 = t->Y[2] - t->Y[0];
+    uint32_t aa = uabs32(t->area);
+    int32_t ea = 1 - fxr_clz32(aa);                  /* aa 2^-ea in [2^30, 2^31) */
+    uint32_t am = ea >= 0 ? aa >> ea : aa << -ea;
+    int32_t r = (int32_t)fxr_recip31(am);            /* <= 2^31 - 1 */
+    if (t->area < 0) r = -r;
+    int32_t sb = bitlen32(uabs32(x10) | uabs32(y10) | uabs32(x20) | uabs32(y20));
+    t->b1x = (int32_t)(fxr_smul64(y20, r) >> sb);
+    t->b2x = (int32_t)(fxr_smul64(-y10, r) >> sb);
+    t->b1y = (int32_t)(fxr_smul64(-x20, r) >> sb);
+    t->b2y = (int32_t)(fxr_smul64(x10, r) >> sb);
+    t->T = 61 + ea - sb - S;
+    t->half = (int64_t)1 << (t->T - 1);
+    /* from vertex 0 to the centre of pixel 0 of row j0, subpixels */
+    t->ox = HALF - t->v[0]->x;
+    t->oy = t->j0 * (1 << S) + HALF - t->v[0]->y;
+}
+
+static inline int fast_plane(const fxr_fast_tri *t, int lg, int32_t a0, int32_t a1, int32_t a2, uint32_t *c,
+                             uint32_t *gx, uint32_t *gy)
+{
+    int32_t d1 = a1 - a0, d2 = a2 - a0;
+    int64_t x = (fxr_smul64(d1, t->b1x) + fxr_smul64(d2, t->b2x) + t->half) >> t->T;
+    int64_t y = (fxr_smul64(d1, t->b1y) + fxr_smul64(d2, t->b2y) + t->half) >> t->T;
+    if ((uint64_t)(x + ((int64_t)1 << lg)) >= ((uint64_t)2 << lg) || (uint64_t)(y + ((int64_t)1 << lg)) >= ((uint64_t)2 << lg))
+        return 0;
+    /* V(i, j) = a0 + floor((gx (xc - x0) + gy (yc - y0)) / 2^S) at pixel 0 of
+       row j0: |gx|, |gy| < 2^30 and the offsets < 2^21, so the sum fits */
+    *c = (uint32_t)(int32_t)((int64_t)a0 + ((fxr_smul64((int32_t)x, t->ox) + fxr_smul64((int32_t)y, t->oy)) >> S));
+    *gx = (uint32_t)(int32_t)x;
+    *gy = (uint32_t)(int32_t)y;
+    return 1;
+}
+
+static inline void fast_spans(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t frame_w)
+{
+    int32_t jr0 = t->j0 - t->jo, io = t->io;
+    int32_t xmax = frame_w < fb->width ? frame_w : fb->width;
+    const int32_t *X = t->X, *Y = t->Y;
+    fxr_edge longe, shorte;
+    int long_left = t->area > 0;
+    int upper = t->j0 < t->jmid;
+    fxr_edge_init32(&longe, X[0], Y[0], X[2], Y[2], jr0);
+    longe.i += io;
+    if (upper) fxr_edge_init32(&shorte, X[0], Y[0], X[1], Y[1], jr0);
+    else fxr_edge_init32(&shorte, X[1], Y[1], X[2], Y[2], jr0);
+    shorte.i += io;
+    t->nrows = 0;
+    fxr_edge *le = long_left ? &longe : &shorte, *re = long_left ? &shorte : &longe;
+    if (upper) {
+        int32_t jm = t->jmid < t->j1 ? t->jmid : t->j1;
+        walk(t, le, re, t->j0, jm, xmax);
+        if (t->jmid < t->j1) {
+            fxr_edge_init32(&shorte, X[1], Y[1], X[2], Y[2], t->jmid - t->jo);
+            shorte.i += io;
+            walk(t, le, re, t->jmid, t->j1, xmax);
+        }
+    } else {
+        walk(t, le, re, t->j0, t->j1, xmax);
+    }
+}
+
+/* the same for the other fast spans (raster_phong.c, textures) */
+int fxr_fast_begin(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t frame_h, const fxr_vrec *a,
+                   const fxr_vrec *b, const fxr_vrec *c)
+{
+    return fast_begin(t, fb, frame_h, a, b, c);
+}
+void fxr_fast_bary(fxr_fast_tri *t) { fast_bary(t); }
+int fxr_fast_plane(const fxr_fast_tri *t, int lg, int32_t a0, int32_t a1, int32_t a2, uint32_t *c, uint32_t *gx,
+                   uint32_t *gy)
+{
+    return fast_plane(t, lg, a0, a1, a2, c, gx, gy);
+}
+void fxr_fast_spans(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t frame_w) { fast_spans(t, fb, frame_w); }
+
+/* ---- the Gouraud / flat fast path ---- */
+
+int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_fast_state *st,
+                          const fxr_vrec *a, const fxr_vrec *b, const fxr_vrec *c)
+{
+    fxr_fast_tri T;
+    int go = fast_begin(&T, fb, frame_h, a, b, c);
+    if (go <= 0)
+        return go;
+    const fxr_vrec *v0 = T.v[0], *v1 = T.v[1], *v2 = T.v[2];
+    /* entirely beside the framebuffer: nothing to draw */
+    int32_t xl = v0->x < v1->x ? v0->x : v1->x, xh = v0->x < v1->x ? v1->x : v0->x;
+    if (v2->x < xl) xl = v2->x;
+    if (v2->x > xh) xh = v2->x;
+    if (xh < 0 || xl >= (frame_w < fb->width ? frame_w : fb->width) * FXR_SUBPIXEL_ONE)
         return 0;
 
     int gouraud = st->colour == FXR_FAST_GOURAUD;
@@ -372,36 +443,25 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
         if ((int64_t)zl + st->zoff < (1 << 13) || (int64_t)zh + st->zoff > FXR_Z14_FAR - (1 << 13))
             return -1;
     }
-
-    /* barycentric gradients from one reciprocal of |A| */
-    uint32_t aa = uabs32(area);
-    int32_t ea = 1 - fxr_clz32(aa);                  /* aa 2^-ea in [2^30, 2^31) */
-    uint32_t am = ea >= 0 ? aa >> ea : aa << -ea;
-    int32_t r = (int32_t)fxr_recip31(am);            /* <= 2^31 - 1 */
-    if (area < 0) r = -r;
-    int32_t sb = bitlen32(uabs32(x10) | uabs32(y10) | uabs32(x20) | uabs32(y20));
-    int32_t b1x = (int32_t)(fxr_smul64(y20, r) >> sb);
-    int32_t b2x = (int32_t)(fxr_smul64(-y10, r) >> sb);
-    int32_t b1y = (int32_t)(fxr_smul64(-x20, r) >> sb);
-    int32_t b2y = (int32_t)(fxr_smul64(x10, r) >> sb);
-    int32_t T = 61 + ea - sb - S;
-    int64_t half = (int64_t)1 << (T - 1);
-    int32_t ox = HALF - X0, oy = HALF - Y0;
+    fast_bary(&T);
 
     fast_rows R;
-    uint32_t pc[NPL], pgx[NPL], pgy[NPL];
+    uint32_t *pc = R.c, *pgx = R.gx, *pgy = R.gy;
     int leq = st->depth_func == FXR_DEPTH_LEQUAL;
-    PLANE(fxr_vrec_z14(v0), fxr_vrec_z14(v1), fxr_vrec_z14(v2), 30, pc[PZ], pgx[PZ], pgy[PZ]);
+    if (!fast_plane(&T, 30, fxr_vrec_z14(v0), fxr_vrec_z14(v1), fxr_vrec_z14(v2), &pc[PZ], &pgx[PZ], &pgy[PZ]))
+        return -1;
     /* depth: the offset and the rounding half folded in */
     pc[PZ] += (uint32_t)st->zoff + (1u << 13);
     int is565 = fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE;
     pc[P3] = pgx[P3] = pgy[P3] = 0;
     R.gx64 = 0;
     if (gouraud && is565) {
+        /* red and blue packed in one word (their fields never carry) */
         uint32_t cr, gxr, gyr, cb, gxb, gyb;
-        PLANE(v0->c[0], v1->c[0], v2->c[0], 24, cr, gxr, gyr);
-        PLANE(v0->c[1], v1->c[1], v2->c[1], 24, pc[P2], pgx[P2], pgy[P2]);
-        PLANE(v0->c[2], v1->c[2], v2->c[2], 24, cb, gxb, gyb);
+        if (!fast_plane(&T, 24, v0->c[0], v1->c[0], v2->c[0], &cr, &gxr, &gyr) ||
+            !fast_plane(&T, 24, v0->c[1], v1->c[1], v2->c[1], &pc[P2], &pgx[P2], &pgy[P2]) ||
+            !fast_plane(&T, 24, v0->c[2], v1->c[2], v2->c[2], &cb, &gxb, &gyb))
+            return -1;
         pc[P1] = (cr << 16) + cb; pgx[P1] = (gxr << 16) + gxb; pgy[P1] = (gyr << 16) + gyb;
 #if FXR_FAST_565_64
         R.gx64 = ((uint64_t)(int64_t)(int32_t)gxr << 33) + ((uint64_t)(int64_t)(int32_t)pgx[P2] << 17) +
@@ -409,12 +469,16 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
 #endif
     } else if (gouraud) {
         /* Q8.8 vertex colours, Q8.16 planes */
-        PLANE((int32_t)v0->c[0] << 8, (int32_t)v1->c[0] << 8, (int32_t)v2->c[0] << 8, 28, pc[P1], pgx[P1], pgy[P1]);
+        if (!fast_plane(&T, 28, (int32_t)v0->c[0] << 8, (int32_t)v1->c[0] << 8, (int32_t)v2->c[0] << 8, &pc[P1],
+                            &pgx[P1], &pgy[P1]))
+            return -1;
         if (fmt == FXR_FMT_L8) {
             pc[P2] = pgx[P2] = pgy[P2] = 0;
-        } else {
-            PLANE((int32_t)v0->c[1] << 8, (int32_t)v1->c[1] << 8, (int32_t)v2->c[1] << 8, 28, pc[P2], pgx[P2], pgy[P2]);
-            PLANE((int32_t)v0->c[2] << 8, (int32_t)v1->c[2] << 8, (int32_t)v2->c[2] << 8, 28, pc[P3], pgx[P3], pgy[P3]);
+        } else if (!fast_plane(&T, 28, (int32_t)v0->c[1] << 8, (int32_t)v1->c[1] << 8, (int32_t)v2->c[1] << 8,
+                                   &pc[P2], &pgx[P2], &pgy[P2]) ||
+                   !fast_plane(&T, 28, (int32_t)v0->c[2] << 8, (int32_t)v1->c[2] << 8, (int32_t)v2->c[2] << 8,
+                                   &pc[P3], &pgx[P3], &pgy[P3])) {
+            return -1;
         }
     } else {
         /* flat: the same planes with zero gradients (the span packs the
@@ -429,42 +493,200 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
         }
         pgx[P1] = pgy[P1] = pgx[P2] = pgy[P2] = 0;
     }
-    /* planes at pixel 0 (absolute index) of row j0: C - gx io + gy (j0 - jo) */
-    for (int q = 0; q < NPL; q++) {
-        R.c[q] = pc[q] - pgx[q] * (uint32_t)io + pgy[q] * (uint32_t)(j0 - jo);
-        R.gx[q] = pgx[q];
-        R.gy[q] = pgy[q];
-    }
 
-    /* edges, in absolute pixel indices, walked into the span list */
-    int32_t jr0 = j0 - jo;
-    int32_t xmax = frame_w < fb->width ? frame_w : fb->width;
-    fxr_edge longe, shorte;
-    int long_left = area > 0;
-    int upper = j0 < jmid;
-    fxr_edge_init32(&longe, X0, Y0, X2, Y2, jr0);
-    longe.i += io;
-    if (upper) fxr_edge_init32(&shorte, X0, Y0, X1, Y1, jr0);
-    else fxr_edge_init32(&shorte, X1, Y1, X2, Y2, jr0);
-    shorte.i += io;
-    R.nrows = 0;
-    fxr_edge *le = long_left ? &longe : &shorte, *re = long_left ? &shorte : &longe;
-    if (upper) {
-        int32_t jm = jmid < j1 ? jmid : j1;
-        walk(&R, le, re, j0, jm, xmax);
-        if (jmid < j1) {
-            fxr_edge_init32(&shorte, X1, Y1, X2, Y2, jmid - jo);
-            shorte.i += io;
-            walk(&R, le, re, jmid, j1, xmax);
-        }
-    } else {
-        walk(&R, le, re, j0, j1, xmax);
-    }
-
+    fast_spans(&T, fb, frame_w);
+    R.l = T.l;
+    R.r = T.r;
+    R.nrows = T.nrows;
     R.stride = fb->stride;
     R.width = fb->width;
     R.leq = leq;
-    R.crow = (uint8_t *)fb->color + (size_t)(j0 - fb->y0) * (size_t)fb->stride;
-    R.drow = FXR_ENABLE_DEPTH && st->depth_test && fb->depth ? fb->depth + (size_t)(j0 - fb->y0) * (size_t)fb->width : NULL;
+    R.crow = (uint8_t *)fb->color + (size_t)(T.j0 - fb->y0) * (size_t)fb->stride;
+    R.drow = FXR_ENABLE_DEPTH && st->depth_test && fb->depth ? fb->depth + (size_t)(T.j0 - fb->y0) * (size_t)fb->width : NULL;
     return (int32_t)rows(&R, fmt);
 }
+
+/* ---- per-pixel lighting (fxr_fast_phong) ---- */
+
+#if FXR_ENABLE_PERPIXEL
+/* varyings: normal x, y, z (Q1.14 << 8), eye position x, y, z (shifted so
+   |p| < 2^15, << 7), vertex colour r, g, b (Q1.14 << 8) */
+enum { QN = 0, QP = 3, QC = 6, NQ = 9 };
+
+/* round(65536 / k), k = 1..32: the per-pixel step of a span of k + 1 pixels */
+static const uint16_t fast_rstep[FXR_FAST_MAX_ROWS] = {
+    0, 65535, 32768, 21845, 16384, 13107, 10923, 9362, 8192, 7282, 6554, 5958, 5461, 5041, 4681, 4369, 4096,
+    3855, 3641, 3449, 3277, 3121, 2979, 2849, 2731, 2621, 2521, 2427, 2341, 2260, 2185, 2114, 2048
+};
+
+typedef struct {
+    uint32_t cz, gz, gzy;                       /* depth plane */
+    uint32_t c[NQ], gx[NQ], gy[NQ];             /* affine varyings (w constant enough) */
+    /* perspective: U = b1 q1, V = b2 q2, Q = sum b_i q_i (q_i = w_min / w_i,
+       Q0.30) as planes; a varying is a0 + (b1 d1 + b2 d2) with b = U / Q */
+    int persp;
+    uint32_t pc[3], pgx[3], pgy[3];
+    int32_t a0[NQ], d1[NQ], d2[NQ];
+} phong_planes;
+
+/* the varyings at pixel (i, row n) exactly (perspective) */
+static void phong_eval(const phong_planes *Q, const uint32_t *rowc, int32_t i, int32_t *out)
+{
+    int64_t U = (int32_t)(rowc[0] + Q->pgx[0] * (uint32_t)i), V = (int32_t)(rowc[1] + Q->pgx[1] * (uint32_t)i);
+    int64_t W = (int32_t)(rowc[2] + Q->pgx[2] * (uint32_t)i);
+    if (W < 1) W = 1;                      /* a centre on an edge: rounding */
+    if (U < 0) U = 0;
+    if (V < 0) V = 0;
+    if (U > W) U = W;
+    if (V > W - U) V = W - U;
+    /* W = m 2^e, m in [2^30, 2^31): b = U 2^30 / W = (U r) >> (31 + e), r ~ 2^61 / m */
+    int32_t e = 1 - fxr_clz32((uint32_t)W);
+    uint32_t m = e >= 0 ? (uint32_t)W >> e : (uint32_t)W << -e;
+    int32_t r = (int32_t)fxr_recip31(m);
+    int32_t b1 = (int32_t)(fxr_smul64((int32_t)U, r) >> (31 + e)), b2 = (int32_t)(fxr_smul64((int32_t)V, r) >> (31 + e));
+    for (int q = 0; q < NQ; q++)
+        out[q] = Q->a0[q] + (int32_t)((fxr_smul64(b1, Q->d1[q]) + fxr_smul64(b2, Q->d2[q])) >> 30);
+}
+
+static uint32_t phong_rows(const fxr_fast_tri *T, const phong_planes *Q, const fxr_framebuffer *fb,
+                           const fxr_phong_state *st)
+{
+    uint32_t cz = Q->cz, c[NQ], pc[3];
+    for (int q = 0; q < NQ; q++)
+        c[q] = Q->c[q];
+    for (int q = 0; q < 3; q++)
+        pc[q] = Q->pc[q];
+    uint8_t *crow = (uint8_t *)fb->color + (size_t)(T->j0 - fb->y0) * (size_t)fb->stride;
+    uint16_t *drow = FXR_ENABLE_DEPTH && st->depth_test && fb->depth
+                   ? fb->depth + (size_t)(T->j0 - fb->y0) * (size_t)fb->width : NULL;
+    int leq = st->depth_func == FXR_DEPTH_LEQUAL, fmt = fb->format;
+    const int spec = st->sp->shin != NULL, vcol = st->vcol;
+    uint32_t drawn = 0;
+    for (int32_t n = 0; n < T->nrows; n++) {
+        int32_t cl = T->l[n], cr = T->r[n];
+        if (cl < cr) {
+            int32_t v[NQ], g[NQ];
+            if (Q->persp) {
+                /* exact at the span's two ends, linear between */
+                int32_t ve[NQ];
+                phong_eval(Q, pc, cl, v);
+                int32_t steps = cr - 1 - cl;
+                if (steps > 0) {
+                    phong_eval(Q, pc, cr - 1, ve);
+                    for (int q = 0; q < NQ; q++)
+                        g[q] = (int32_t)((fxr_smul64(ve[q] - v[q], fast_rstep[steps]) + 32768) >> 16);
+                } else {
+                    for (int q = 0; q < NQ; q++)
+                        g[q] = 0;
+                }
+            } else {
+                for (int q = 0; q < NQ; q++) {
+                    v[q] = (int32_t)(c[q] + Q->gx[q] * (uint32_t)cl);
+                    g[q] = (int32_t)Q->gx[q];
+                }
+            }
+            uint32_t z = cz + Q->gz * (uint32_t)cl;
+            for (int32_t k = cl; k < cr; k++) {
+                int32_t dd = (int32_t)z >> 14;
+                if (!drow || (leq ? dd <= (int32_t)drow[k] : dd < (int32_t)drow[k])) {
+                    fxr_vec3q14 nu, vu;
+                    fxr_rgb14 col, kad;
+                    fxr_unit14_fast(v[QN] >> 8, v[QN + 1] >> 8, v[QN + 2] >> 8, &nu);
+                    if (spec)
+                        fxr_unit14_fast(-(v[QP] >> 7), -(v[QP + 1] >> 7), -(v[QP + 2] >> 7), &vu);
+                    else
+                        vu.x = vu.y = vu.z = 0;
+                    kad.r = v[QC] >> 8; kad.g = v[QC + 1] >> 8; kad.b = v[QC + 2] >> 8;
+                    fxr_shade_eval_dir(st->sp, &nu, &vu, vcol ? &kad : NULL, &col);
+                    if (drow)
+                        drow[k] = (uint16_t)dd;
+                    int32_t r8 = (col.r * 255 + 8192) >> 14, g8 = (col.g * 255 + 8192) >> 14, b8 = (col.b * 255 + 8192) >> 14;
+                    fxr_pack_px(fmt, crow, k, 0, r8, g8, b8);
+                    drawn++;
+                }
+                z += Q->gz;
+                for (int q = 0; q < NQ; q++)
+                    v[q] += g[q];
+            }
+        }
+        cz += Q->gzy;
+        for (int q = 0; q < NQ; q++)
+            c[q] += Q->gy[q];
+        for (int q = 0; q < 3; q++)
+            pc[q] += Q->pgy[q];
+        crow += fb->stride;
+        if (drow)
+            drow += fb->width;
+    }
+    return drawn;
+}
+
+int32_t fxr_fast_phong(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_phong_state *st,
+                       const fxr_vrec_pp *a, const fxr_vrec_pp *b, const fxr_vrec_pp *c)
+{
+    if (!st->sp->alldir || FXR_DITHER)
+        return -1;
+    fxr_fast_tri T;
+    int go = fast_begin(&T, fb, frame_h, &a->v, &b->v, &c->v);
+    if (go <= 0)
+        return go;
+    /* the records behind the sorted vertices */
+    const fxr_vrec_pp *p[3];
+    for (int k = 0; k < 3; k++)
+        p[k] = T.v[k] == &a->v ? a : T.v[k] == &b->v ? b : c;
+    /* the eye position at a common scale with |p| < 2^15 (the normalisation
+       of the view vector needs only its direction) */
+    uint32_t pm = 0;
+    for (int k = 0; k < 3; k++)
+        for (int q = 0; q < 3; q++)
+            pm |= uabs32(p[k]->p[q]);
+    int32_t ps = bitlen32(pm) - 15;
+    if (ps < 0) ps = 0;
+    int32_t a3[3][NQ];
+    for (int k = 0; k < 3; k++)
+        for (int q = 0; q < 3; q++) {
+            a3[k][QN + q] = p[k]->n[q] * 256;
+            a3[k][QP + q] = (p[k]->p[q] >> ps) * 128;
+            a3[k][QC + q] = st->vcol ? p[k]->v.c[q] * 256 : 0;
+        }
+    fast_bary(&T);
+    phong_planes Q;
+    uint32_t zy;
+    if (!fast_plane(&T, 30, fxr_vrec_z14(&p[0]->v), fxr_vrec_z14(&p[1]->v), fxr_vrec_z14(&p[2]->v), &Q.cz, &Q.gz, &zy))
+        return -1;
+    Q.cz += 1u << 13;
+    Q.gzy = zy;
+    int32_t wlo = p[0]->v.w, whi = wlo;
+    for (int k = 1; k < 3; k++) {
+        if (p[k]->v.w < wlo) wlo = p[k]->v.w;
+        if (p[k]->v.w > whi) whi = p[k]->v.w;
+    }
+    /* window-linear where w is (nearly) constant: error below 2^-8 of a
+       varying's change; else perspective-correct at every span's ends */
+    Q.persp = FXR_PERSPECTIVE && ((int64_t)whi - wlo) * 1024 >= (int64_t)wlo;
+    if (Q.persp) {
+        if (wlo < 1) wlo = 1;
+        int32_t q3[3];
+        for (int k = 0; k < 3; k++)
+            q3[k] = (int32_t)(((int64_t)wlo << 30) / p[k]->v.w);        /* Q0.30, <= 2^30 */
+        if (!fast_plane(&T, 30, 0, q3[1], 0, &Q.pc[0], &Q.pgx[0], &Q.pgy[0]) ||
+            !fast_plane(&T, 30, 0, 0, q3[2], &Q.pc[1], &Q.pgx[1], &Q.pgy[1]) ||
+            !fast_plane(&T, 30, q3[0], q3[1], q3[2], &Q.pc[2], &Q.pgx[2], &Q.pgy[2]))
+            return -1;
+        for (int q = 0; q < NQ; q++) {
+            Q.a0[q] = a3[0][q];
+            Q.d1[q] = a3[1][q] - a3[0][q];
+            Q.d2[q] = a3[2][q] - a3[0][q];
+            Q.c[q] = Q.gx[q] = Q.gy[q] = 0;
+        }
+    } else {
+        for (int q = 0; q < NQ; q++)
+            if (!fast_plane(&T, 28, a3[0][q], a3[1][q], a3[2][q], &Q.c[q], &Q.gx[q], &Q.gy[q]))
+                return -1;
+        for (int q = 0; q < 3; q++)
+            Q.pc[q] = Q.pgx[q] = Q.pgy[q] = 0;
+    }
+    fast_spans(&T, fb, frame_w);
+    return (int32_t)phong_rows(&T, &Q, fb, st);
+}
+#endif

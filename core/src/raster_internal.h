@@ -9,7 +9,8 @@
 #ifndef FXR_RASTER_INTERNAL_H
 #define FXR_RASTER_INTERNAL_H
 #include "fxr/raster.h"
-#include "fxr/shade.h"   /* fxr_index */
+#include "fxr/render.h"  /* fxr_index, the FXR_ENABLE_* options */
+#include "shade_internal.h"
 #include "xmath.h"
 
 #define FXR_S FXR_SUBPIXEL_BITS
@@ -190,6 +191,15 @@ typedef struct {
 
 static inline int32_t fxr_vrec_z14(const fxr_vrec *r) { return (int32_t)(r->zf & 0x3FFFFFFFu); }
 
+/* Per-pixel lighting adds the eye-space normal and position (c holds the
+   vertex colour, Q1.14, when the object has vertex colours). */
+typedef struct {
+    fxr_vrec v;
+    int16_t n[3];           /* unit eye normal, Q1.14 */
+    int16_t pad;
+    int32_t p[3];           /* eye position, Q16.16 */
+} fxr_vrec_pp;
+
 enum { FXR_FAST_GOURAUD = 0, FXR_FAST_FLAT = 1 };
 
 typedef struct {
@@ -200,6 +210,44 @@ typedef struct {
     int32_t zoff;           /* polygon offset, z14 (0: none) */
 } fxr_fast_state;
 
+/* Largest bounding box (pixels, both ways) the fast path takes. */
+#define FXR_FAST_MAX_EXTENT 32
+#define FXR_FAST_MAX_ROWS (FXR_FAST_MAX_EXTENT + 1)
+/* a pixel index inside the framebuffer (16 bits unless a frame can be wider) */
+#if (1L << (29 - 2 * FXR_SUBPIXEL_BITS)) < 32768L * (FXR_GUARD_BAND + 1)   /* FXR_MAX_FB_DIM < 2^15 */
+typedef int16_t fxr_fast_px;
+#else
+typedef int32_t fxr_fast_px;
+#endif
+
+/* A small triangle being set up (raster_fast.c), shared by the fast spans
+   (Gouraud/flat here, per-pixel lighting in raster_phong.c):
+   fxr_fast_begin sorts, rejects and finds the rows; fxr_fast_bary forms the
+   barycentric gradients from one reciprocal of the area; fxr_fast_plane
+   makes the plane of one attribute (its value at pixel 0 of row j0, exact
+   mod 2^32, and its gradients); fxr_fast_spans walks the edges into the
+   span list [l, r) of each row j0 .. j1 - 1. */
+typedef struct {
+    const fxr_vrec *v[3];               /* the vertices sorted top to bottom */
+    int32_t X[3], Y[3];                 /* relative to the reference pixel's corner, < 2^14 */
+    int32_t io, jo, j0, j1, jmid;       /* reference pixel; rows [j0, j1) in the band; middle row */
+    int32_t area;                       /* y-down, > 0: the long edge v0-v2 is on the left */
+    int32_t b1x, b2x, b1y, b2y, T, ox, oy;
+    int64_t half;
+    int32_t nrows;
+    fxr_fast_px l[FXR_FAST_MAX_ROWS], r[FXR_FAST_MAX_ROWS];
+} fxr_fast_tri;
+
+/* 1: go on; 0: nothing to draw (outside the band, zero area, beyond
+   FXR_RASTER_COORD_MAX); -1: too large for the fast path */
+int fxr_fast_begin(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t frame_h, const fxr_vrec *a,
+                   const fxr_vrec *b, const fxr_vrec *c);
+void fxr_fast_bary(fxr_fast_tri *t);
+/* false when a gradient reaches 2^lg per pixel (a sliver: general path) */
+int fxr_fast_plane(const fxr_fast_tri *t, int lg, int32_t a0, int32_t a1, int32_t a2, uint32_t *c, uint32_t *gx,
+                   uint32_t *gy);
+void fxr_fast_spans(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t frame_w);
+
 /* Draws the triangle and returns the pixels written, or -1 when it is not
    for the fast path (larger than FXR_FAST_MAX_EXTENT pixels, a sliver whose
    planes would need more than 32 bits, colours that need perspective
@@ -207,6 +255,19 @@ typedef struct {
    uses the general path. */
 int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_fast_state *st,
                           const fxr_vrec *a, const fxr_vrec *b, const fxr_vrec *c);
+
+/* Per-pixel lighting in the fast path: directional lights only (the prep's
+   alldir), the normal and the eye position interpolated and normalised at
+   every pixel (fxr_unit14_fast), the light equation of
+   fxr_shade_eval_dir.  Returns -1 where the general path is needed (as
+   fxr_fast_triangle, and where the varyings need perspective correction). */
+typedef struct {
+    uint8_t depth_test, depth_func;
+    uint8_t vcol;                  /* vertex colours: c is the ambient = diffuse colour */
+    const fxr_shade_prep *sp;
+} fxr_phong_state;
+int32_t fxr_fast_phong(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_phong_state *st,
+                       const fxr_vrec_pp *a, const fxr_vrec_pp *b, const fxr_vrec_pp *c);
 
 /* The general path with the varyings either as fxr_raster_triangle takes
    them (channels 0: Q8.16 colours, or the callback's varyings) or already

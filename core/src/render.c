@@ -372,6 +372,22 @@ static void draw_recs(draw_ctx *d, const vrec *r0, const vrec *r1, const vrec *r
             return;
         }
     }
+#if FXR_ENABLE_PERPIXEL
+    if (o->mode == FXR_MODE_FILL && d->nvary > 3 && !d->st.offset_on) {
+        fxr_phong_state ps;
+        ps.depth_test = d->s->depth_test;
+        ps.depth_func = d->s->depth_func;
+        ps.vcol = d->P->vcol;
+        ps.sp = &d->P->sp;
+        int32_t n = fxr_fast_phong(d->fb, d->s->width, d->s->height, &ps, (const vrec_pp *)(const void *)r0,
+                                   (const vrec_pp *)(const void *)r1, (const vrec_pp *)(const void *)r2);
+        if (n >= 0) {
+            d->stats->triangles_drawn++;
+            d->stats->pixels_drawn += (uint32_t)n;
+            return;
+        }
+    }
+#endif
     fxr_rvert a, b, c;
     to_rvert(&a, r0); to_rvert(&b, r1); to_rvert(&c, r2);
     if (flat) {

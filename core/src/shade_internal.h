@@ -32,6 +32,7 @@ typedef struct {
     uint8_t model;
     uint8_t need_pos;             /* the point p is used (point/spot light, specular) */
     uint8_t simple;               /* only directional lights, no specular: the short path */
+    uint8_t alldir;               /* only directional lights (fxr_shade_eval_dir applies) */
     int nl;
     fxr_shade_light_prep lp[FXR_MAX_LIGHTS];
 } fxr_shade_prep;
@@ -41,5 +42,17 @@ void fxr_shade_prepare(fxr_shade_prep *P, const fxr_lighting *L, const fxr_mater
    GL_AMBIENT_AND_DIFFUSE, Q1.14) replacing the material's. */
 void fxr_shade_eval(const fxr_shade_prep *P, const fxr_vec3 *p, const fxr_vec3q14 *n, const fxr_rgb14 *kad,
                     fxr_rgb14 *out);
+
+/* A vector with |x|, |y|, |z| < 2^15 (any common scale), normalised to
+   Q1.14 in 32-bit arithmetic: the rsqrt seed table and one Newton step,
+   relative error < 2^-14 (the callers correct lengths as fxr_shade_eval
+   does).  Zero gives zero. */
+void fxr_unit14_fast(int32_t x, int32_t y, int32_t z, fxr_vec3q14 *o);
+/* The light equation for a prep with only directional lights (alldir), the
+   unit normal n and the unit view vector v given (per-pixel lighting: the
+   caller interpolates and normalises them); Blinn's h is normalised with
+   fxr_unit14_fast.  Otherwise the arithmetic of fxr_shade_eval. */
+void fxr_shade_eval_dir(const fxr_shade_prep *P, const fxr_vec3q14 *n, const fxr_vec3q14 *v, const fxr_rgb14 *kad,
+                        fxr_rgb14 *out);
 
 #endif

@@ -21,6 +21,8 @@
  */
 #include "fxr/shade.h"
 #include "shade_internal.h"
+#include "fixed_tables.h"
+#include "xmath.h"
 
 #define Q28_ONE ((int32_t)1 << 28)
 
@@ -217,10 +219,11 @@ void fxr_shade_prepare(fxr_shade_prep *P, const fxr_lighting *L, const fxr_mater
         k++;
     }
     P->nl = k;
-    P->simple = P->shin == NULL;
+    P->alldir = 1;
     for (int li = 0; li < k; li++)
         if (P->lp[li].kind != SHL_DIR)
-            P->simple = 0;
+            P->alldir = 0;
+    P->simple = P->shin == NULL && P->alldir;
 }
 
 void fxr_shade_eval(const fxr_shade_prep *P, const fxr_vec3 *p, const fxr_vec3q14 *n, const fxr_rgb14 *kad,
@@ -487,4 +490,89 @@ const char *fxr_light_check(const fxr_light *l)
     if (l->type != FXR_LIGHT_DIRECTIONAL && (l->kc < 0 || l->kl < 0 || l->kq < 0))
         return "negative attenuation coefficient";
     return NULL;
+}
+
+void fxr_unit14_fast(int32_t x, int32_t y, int32_t z, fxr_vec3q14 *o)
+{
+    uint32_t m = (uint32_t)(x * x) + (uint32_t)(y * y) + (uint32_t)(z * z);   /* < 3 * 2^30 */
+    if (m == 0) {
+        o->x = o->y = o->z = 0;
+        return;
+    }
+    int k = fxr_clz32(m) & ~1;                     /* even: m 2^k in [2^30, 2^32) */
+    uint32_t mm = m << k;                          /* M = mm / 2^30 in [1, 4), Q2.30 */
+    uint32_t r = fxr_rsqrt_seed[(mm >> 25) - 32u]; /* ~2^30 / sqrt(M) */
+    /* one Newton step: r (3 - M r^2) / 2 */
+    uint32_t t = (uint32_t)(fxr_umul64(mm, r) >> 30);
+    uint32_t u = (uint32_t)(fxr_umul64(t, r) >> 30);
+    r = (uint32_t)(fxr_umul64(r, 3u * (1u << 30) - u) >> 31);
+    /* c 2^14 / sqrt(m) = c r 2^(k/2 - 31) */
+    int sh = 31 - k / 2;
+    int64_t half = (int64_t)1 << (sh - 1);
+    o->x = (fxr_q14)((fxr_smul64(x, (int32_t)r) + half) >> sh);
+    o->y = (fxr_q14)((fxr_smul64(y, (int32_t)r) + half) >> sh);
+    o->z = (fxr_q14)((fxr_smul64(z, (int32_t)r) + half) >> sh);
+}
+
+void fxr_shade_eval_dir(const fxr_shade_prep *P, const fxr_vec3q14 *n, const fxr_vec3q14 *v, const fxr_rgb14 *kad,
+                        fxr_rgb14 *out)
+{
+    uint32_t acc[3];
+    int32_t kv[3] = { 0, 0, 0 };
+    if (kad) {
+        kv[0] = col(kad->r, FXR_Q14_ONE); kv[1] = col(kad->g, FXR_Q14_ONE); kv[2] = col(kad->b, FXR_Q14_ONE);
+        for (int c = 0; c < 3; c++) {
+            uint32_t t = ((uint32_t)((int32_t)P->ga[c] * kv[c]) + (1u << 13)) >> 14;
+            acc[c] = t > FXR_Q14_ONE ? FXR_Q14_ONE : t;
+        }
+    } else {
+        acc[0] = P->base[0]; acc[1] = P->base[1]; acc[2] = P->base[2];
+    }
+#if FXR_ENABLE_SPECULAR
+    const int spec_on = P->shin != NULL;
+    const int32_t ev = spec_on ? len_err(v) : 0;
+    const int32_t nv = spec_on ? dot14(n, v) : 0;
+#else
+    (void)v;
+#endif
+    for (int li = 0; li < P->nl; li++) {
+        const fxr_shade_light_prep *q = &P->lp[li];
+        const fxr_vec3q14 *s = &q->s;
+        const int32_t es = q->es;
+        const int32_t ns = dot14(n, s);
+        const int32_t nsc = unitfix(ns, es);
+        uint32_t dfac = 0, sfac = 0;
+        if (nsc > 0) {
+            dfac = (uint32_t)(nsc + (1 << 13)) >> 14;
+            if (dfac > 32767) dfac = 32767;
+#if FXR_ENABLE_SPECULAR
+            if (spec_on) {
+                int32_t x;
+                if (P->model == FXR_MODEL_PHONG) {
+                    int32_t a1 = ns > (3 << 27) ? (3 << 27) : ns;
+                    int32_t b1 = nv > (3 << 27) ? (3 << 27) : nv < -(3 << 27) ? -(3 << 27) : nv;
+                    x = unitfix(2 * mul28(a1, b1) - dot14(s, v), es + ev);
+                } else {
+                    fxr_vec3q14 h;
+                    fxr_unit14_fast(s->x + v->x, s->y + v->y, s->z + v->z, &h);
+                    x = (h.x | h.y | h.z) ? unitfix(dot14(n, &h), len_err(&h)) : 0;
+                }
+                sfac = (uint32_t)fxr_pow_lookup28(P->shin, x);
+            }
+#endif
+        }
+        for (int c = 0; c < 3; c++) {
+            uint32_t ak = q->ak[c], dk14 = q->dk14[c];
+            if (kad) {
+                ak = (uint32_t)((int32_t)q->la[c] * kv[c]);
+                dk14 = ((uint32_t)((int32_t)q->lc[c] * kv[c]) + (1u << 13)) >> 14;
+            }
+            acc[c] += (ak + dfac * dk14 + sfac * q->sk14[c] + (1u << 13)) >> 14;
+            if (acc[c] > FXR_Q14_ONE)
+                acc[c] = FXR_Q14_ONE;
+        }
+    }
+    out->r = (fxr_q14)acc[0];
+    out->g = (fxr_q14)acc[1];
+    out->b = (fxr_q14)acc[2];
 }

@@ -33,13 +33,7 @@
    per-pixel shading: the vertex colour, Q1.14). */
 typedef fxr_vrec vrec;
 
-/* Per-pixel shading adds the eye-space normal and position. */
-typedef struct {
-    vrec v;
-    int16_t n[3];           /* unit eye normal, Q1.14 */
-    int16_t pad;
-    int32_t p[3];           /* eye position, Q16.16 */
-} vrec_pp;
+typedef fxr_vrec_pp vrec_pp;
 
 static inline int32_t vrec_z14(const vrec *r) { return fxr_vrec_z14(r); }
 static inline uint32_t vrec_flags(const vrec *r) { return r->zf & (VF_NOPROJ | VF_LIT); }
