@@ -20,6 +20,13 @@ test-golden: $(BUILD)/fxr-render $(GOLDEN_GEN)/.stamp
 	@host_tests/golden_check.sh test $(BUILD)/fxr-render host_tests/golden_bounds.txt $(BUILD)/golden \
 	    $(GOLDEN_SCENES) $(GOLDEN_EXTRA) $(GOLDEN_GEN_SCENES)
 
+# The same scenes and bounds with every mesh in the core's compact form
+# (int16 positions and normals, fxr-render --compact): its error against
+# OSMesa stays within what the full form is held to.
+test-golden-compact: $(BUILD)/fxr-render $(GOLDEN_GEN)/.stamp
+	@GOLDEN_FLAGS=--compact host_tests/golden_check.sh test $(BUILD)/fxr-render host_tests/golden_bounds.txt \
+	    $(BUILD)/golden-compact $(GOLDEN_SCENES) $(GOLDEN_EXTRA) $(GOLDEN_GEN_SCENES)
+
 demo-render: $(BUILD)/fxr-render
 	@host_tests/golden_check.sh demo $(BUILD)/fxr-render out $(GOLDEN_SCENES)
 
@@ -29,6 +36,6 @@ test-fxr-render-cli: $(BUILD)/fxr-render
 test-scene-limits: $(BUILD)/fxr-render
 	@host_tests/scene_limits.sh $(BUILD)/fxr-render $(BUILD)/scene-limits
 
-.PHONY: test-golden demo-render test-fxr-render-cli test-scene-limits
-TEST_TARGETS += test-fxr-render-cli test-golden test-scene-limits
+.PHONY: test-golden test-golden-compact demo-render test-fxr-render-cli test-scene-limits
+TEST_TARGETS += test-fxr-render-cli test-golden test-golden-compact test-scene-limits
 DEMO_TARGETS += demo-render

@@ -7,7 +7,10 @@
 #   golden_check.sh demo FXR_RENDER OUTDIR SCENE...          write OUTDIR/<scene>{,-ref,-diff}.png
 #                                                           and print the summary table
 # Exit 0 when every scene passes (test) / renders (demo), 1 otherwise.
+# GOLDEN_FLAGS: extra fxr-render options (test-golden-compact: --compact,
+# the same bounds with the meshes in the core's compact form).
 set -u
+flags=${GOLDEN_FLAGS:-}
 mode=$1; render=$2; shift 2
 if [ "$mode" = test ]; then bounds=$1; shift; fi
 out=$1; shift
@@ -31,7 +34,8 @@ fi
 for sc in "$@"; do
   name=$(basename "$sc" .scene)
   errf="$out/.$name.err"
-  json=$("$render" "$sc" --ref osmesa --json --frames 3 -o "$out/$name.png" --ref-out "$out/$name-ref.png" \
+  # shellcheck disable=SC2086
+  json=$("$render" "$sc" $flags --ref osmesa --json --frames 3 -o "$out/$name.png" --ref-out "$out/$name-ref.png" \
          --diff-out "$out/$name-diff.png" --depth-out "$out/$name-depth.png" 2>"$errf")
   rc=$?
   if [ $rc -ne 0 ]; then
@@ -46,7 +50,10 @@ for sc in "$@"; do
       "$(printf '%.0f/%.2f' "$dmax" "$dmean")" "$cms" "$rms"
     continue
   fi
-  line=$(grep -E "^$name[[:space:]]" "$bounds" | head -1)
+  # a line NAME+compact (GOLDEN_FLAGS=--compact) overrides NAME's
+  line=
+  if [ -n "$flags" ]; then line=$(grep -E "^$name\+${flags#--}[[:space:]]" "$bounds" | head -1); fi
+  [ -n "$line" ] || line=$(grep -E "^$name[[:space:]]" "$bounds" | head -1)
   if [ -z "$line" ]; then
     echo "golden: FAIL $name: no bounds line in $bounds (add: $name MIN_PSNR MAX_COV_PCT MAX_DEPTH_LSB MAX_DEPTH_MEAN_LSB MAX_DEPTH_P99_LSB)"
     fails=$((fails + 1)); continue
@@ -66,7 +73,7 @@ EOF
       printf "%s  PSNR %.2f >= %s %s | coverage %.4f%% <= %s%% %s | depth max %d <= %s %s | mean %.3f <= %s %s | p99 %d <= %s %s\n",
         f ? "pass" : "FAIL", p, bp, v(p >= bp), c, bc, v(c <= bc), d, bd, v(d <= bd), m, bm, v(m <= bm), q, bq, v(q <= bq)
     }')
-  echo "golden: $name: $verdict"
+  echo "golden${flags:+ ($flags)}: $name: $verdict"
   case "$verdict" in FAIL*) fails=$((fails + 1)) ;; esac
 done
 

@@ -352,3 +352,86 @@ FXR_TEST(render_vertex_colors)
     ts.obj[0].colors = 2;
     FXR_CHECK_EQ_INT("unknown colour source", render_bands(&ts.scene, 16, 2000, &b, NULL), FXR_ERR_ARG);
 }
+
+/* Full frame, RGB565, into px (w*h). */
+static int render_frame(const fxr_scene *sc, uint16_t *px)
+{
+    int w = sc->width, h = sc->height;
+    uint16_t *depth = malloc((size_t)w * (size_t)h * 2);
+    uint32_t sb = fxr_render_scratch_bytes(sc, h);
+    void *scratch = malloc(sb ? sb : 1);
+    fxr_target t;
+    memset(&t, 0, sizeof t);
+    t.band.color = px; t.band.depth = depth; t.band.width = w; t.band.height = h;
+    t.band.stride = w * 2; t.band.format = FXR_FMT_RGB565;
+    t.scratch = scratch; t.scratch_bytes = sb;
+    int r = fxr_render(sc, &t, NULL);
+    free(depth); free(scratch);
+    return r;
+}
+
+/* Compact meshes (fxr_mesh.positions16 / normals16 / face_normals16):
+   - lossless form (offset 0, step 2^-16: the int16 numbers are the Q16.16
+     positions) renders exactly the bytes of the full form, in every shading
+     mode, beside a full-form mesh in the same scene;
+   - with an offset and coarser steps, the frame matches the full form of the
+     same (reconstructed) positions but for a few edge pixels (the offset is
+     folded into the matrices, rounded differently);
+   - a step out of range, or no positions in either form, is FXR_ERR_ARG. */
+FXR_TEST(render_compact_meshes)
+{
+    static test_scene ts;
+    static int16_t p16[3 * 33 * 17], n16[3 * 33 * 17];
+    static uint16_t a[160 * 120], b[160 * 120];
+    build_scene(&ts, 160, 120);
+    fxr_mesh *m = &ts.sph.mesh;
+    for (uint32_t v = 0; v < m->nverts; v++) {
+        fxr_vec3 *p = &ts.sph.pos[v];
+        /* 3/8 of the unit sphere: every coordinate within int16 */
+        p->x = p->x * 3 / 8; p->y = p->y * 3 / 8; p->z = p->z * 3 / 8;
+        p16[3 * v] = (int16_t)p->x; p16[3 * v + 1] = (int16_t)p->y; p16[3 * v + 2] = (int16_t)p->z;
+        n16[3 * v] = (int16_t)ts.sph.nrm[v].x; n16[3 * v + 1] = (int16_t)ts.sph.nrm[v].y;
+        n16[3 * v + 2] = (int16_t)ts.sph.nrm[v].z;
+    }
+    FXR_CHECK_EQ_INT("full form", render_frame(&ts.scene, a), FXR_OK);
+    m->positions = NULL; m->normals = NULL;
+    m->positions16 = p16; m->normals16 = n16;
+    m->pos_exp[0] = m->pos_exp[1] = m->pos_exp[2] = -16;
+    FXR_CHECK_EQ_INT("lossless compact form", render_frame(&ts.scene, b), FXR_OK);
+    int same = !memcmp(a, b, sizeof a);
+    FXR_CHECK("lossless compact form renders the full form's bytes (flat, Gouraud, per-pixel)", same);
+
+    /* offset (0.25, -0.125, 0.5), steps 2^-15, 2^-14, 2^-13 */
+    const int32_t off[3] = { 16384, -8192, 32768 };
+    const int exps[3] = { -15, -14, -13 };
+    for (uint32_t v = 0; v < m->nverts; v++)
+        for (int k = 0; k < 3; k++) {
+            int32_t *c = k == 0 ? &ts.sph.pos[v].x : k == 1 ? &ts.sph.pos[v].y : &ts.sph.pos[v].z;
+            int sh = exps[k] + 16;
+            int32_t q = (int32_t)floor((*c - off[k]) / (double)(1 << sh) + 0.5);
+            p16[3 * v + k] = (int16_t)q;
+            *c = off[k] + q * (1 << sh);      /* the position the compact form stands for */
+        }
+    m->pos_offset.x = off[0]; m->pos_offset.y = off[1]; m->pos_offset.z = off[2];
+    for (int k = 0; k < 3; k++)
+        m->pos_exp[k] = (int8_t)exps[k];
+    FXR_CHECK_EQ_INT("compact form with offset and steps", render_frame(&ts.scene, b), FXR_OK);
+    m->positions = ts.sph.pos; m->normals = ts.sph.nrm;
+    FXR_CHECK_EQ_INT("full form of the same positions", render_frame(&ts.scene, a), FXR_OK);
+    int diff = 0;
+    for (int i = 0; i < 160 * 120; i++)
+        diff += a[i] != b[i];
+    FXR_CHECK_LE("pixels differing between the compact form and the full form of its positions", diff, 10);
+    printf("compact form vs full form of its positions: %d of %d pixels differ\n", diff, 160 * 120);
+
+    m->positions = NULL; m->normals = NULL;
+    m->pos_exp[1] = 31;
+    FXR_CHECK_EQ_INT("position step 2^31", render_frame(&ts.scene, b), FXR_ERR_ARG);
+    m->pos_exp[1] = -31;
+    FXR_CHECK_EQ_INT("position step 2^-31", render_frame(&ts.scene, b), FXR_ERR_ARG);
+    m->pos_exp[1] = -14;
+    m->positions16 = NULL;
+    FXR_CHECK_EQ_INT("no positions in either form", render_frame(&ts.scene, b), FXR_ERR_ARG);
+    m->positions16 = p16; m->normals16 = NULL;
+    FXR_CHECK_EQ_INT("smooth shading without normals in either form", render_frame(&ts.scene, b), FXR_ERR_ARG);
+}

@@ -146,7 +146,7 @@ static void vsource_cache(vsource *src, uint8_t *mem, uint32_t bytes, const vtx_
 
 static void process(const vtx_prep *P, uint32_t i, vrec *r)
 {
-    fxr_vtx_position(P, &P->o->mesh->positions[i], r);
+    fxr_vtx_position(P, i, r);
     r->tag = (fxr_index)i;
 }
 
@@ -284,21 +284,23 @@ static void flat_colour(const draw_ctx *d, uint32_t t, const fxr_index *idx, uin
     fxr_vec3q14 n;
     fxr_vec3 e;
     fxr_rgb14 col, kad;
-    if (m->face_normals) {
-        fxr_vtx_normal(P, &m->face_normals[t], &n);
+    if (m->face_normals || m->face_normals16) {
+        fxr_vec3q14 fnm;
+        fxr_mesh_face_normal(m, t, &fnm);
+        fxr_vtx_normal(P, &fnm, &n);
     } else {
         /* cross product in eye space: no normal matrix needed */
         fxr_vec3 p0, p1, p2, e1, e2, cr;
-        fxr_vtx_eye(P, &m->positions[idx[0]], &p0);
-        fxr_vtx_eye(P, &m->positions[idx[1]], &p1);
-        fxr_vtx_eye(P, &m->positions[idx[2]], &p2);
+        fxr_vtx_eye(P, idx[0], &p0);
+        fxr_vtx_eye(P, idx[1], &p1);
+        fxr_vtx_eye(P, idx[2], &p2);
         fxr_vec3_sub(&e1, &p1, &p0);
         fxr_vec3_sub(&e2, &p2, &p0);
         fxr_vec3_cross(&cr, &e1, &e2);
         fxr_vec3_normalize_q14(&n, &cr);
     }
     if (P->sp.need_pos)
-        fxr_vtx_eye(P, &m->positions[idx[2]], &e);
+        fxr_vtx_eye(P, idx[2], &e);
     else
         e.x = e.y = e.z = 0;
     const fxr_rgb14 *kp = NULL;
@@ -407,12 +409,11 @@ static void draw_recs(draw_ctx *d, const vrec *r0, const vrec *r1, const vrec *r
 static void draw_clipped(draw_ctx *d, const fxr_index *idx, const vrec **rs, const uint16_t *flat)
 {
     const vtx_prep *P = d->P;
-    const fxr_mesh *m = P->o->mesh;
     int nv = d->nvary;
     fxr_clip_vert in[3], out[FXR_CLIP_MAX_VERTS];
     unsigned planes = 0;
     for (int k = 0; k < 3; k++) {
-        fxr_vtx_clip(P, &m->positions[idx[k]], &in[k].pos);
+        fxr_vtx_clip(P, idx[k], &in[k].pos);
         planes |= fxr_clip_outcode_guard(&in[k].pos);
         if (flat) {
             flat_vary(d, flat, in[k].attr);
@@ -588,6 +589,14 @@ static int object_in_band(const vsource *src, uint32_t n, const draw_ctx *d)
 
 /* ---- checks --------------------------------------------------------- */
 
+static int exps_ok(const fxr_mesh *m)
+{
+    for (int a = 0; a < 3; a++)
+        if (m->pos_exp[a] < -30 || m->pos_exp[a] > 30)
+            return 0;
+    return 1;
+}
+
 static int check_scene(const fxr_scene *s, const fxr_target *t)
 {
     if (!s || !t)
@@ -627,14 +636,15 @@ static int check_scene(const fxr_scene *s, const fxr_target *t)
     for (uint32_t i = 0; i < s->nobjects; i++) {
         const fxr_object *o = &s->objects[i];
         if (!o->mesh || !o->material || o->shading > FXR_SHADING_PHONG || o->mode > FXR_MODE_POINT ||
-            (o->mesh->ntris && (!o->mesh->indices || !o->mesh->positions)))
+            (o->mesh->ntris && (!o->mesh->indices || (!o->mesh->positions && !o->mesh->positions16))) ||
+            (!o->mesh->positions && !exps_ok(o->mesh)))
             return FXR_ERR_ARG;
         if ((o->shading == FXR_SHADING_FLAT && !FXR_ENABLE_FLAT) ||
             (o->shading == FXR_SHADING_GOURAUD && !FXR_ENABLE_GOURAUD) ||
             (o->shading == FXR_SHADING_PHONG && !FXR_ENABLE_PERPIXEL))
             return FXR_ERR_FORMAT;            /* shading mode compiled out */
         /* smooth shading needs vertex normals: never fall back to flat */
-        if (o->shading != FXR_SHADING_FLAT && !o->mesh->normals)
+        if (o->shading != FXR_SHADING_FLAT && !o->mesh->normals && !o->mesh->normals16)
             return FXR_ERR_ARG;
         if (o->colors > FXR_COLORS_VERTEX || (o->colors == FXR_COLORS_VERTEX && !o->mesh->colors))
             return FXR_ERR_ARG;

@@ -67,6 +67,24 @@ static inline int64_t row_acc(const vtx_rows *r, int i, const fxr_vec3 *p)
          + (int64_t)((uint64_t)(int64_t)r->m[i][3] << 16);
 }
 
+/* The same for a compact position, fed in as the raw Q16.16 number p16
+   (value p16 2^-16; the object's rows carry the 2^(pos_exp[j] + 16)), so its
+   columns keep the full mantissa beside the translation: 32 x 16 products
+   (two 16 x 16 on the M0). */
+static inline int64_t row_acc16(const vtx_rows *r, int i, const int16_t *p)
+{
+    return fxr_smul32x16(r->m[i][0], p[0]) + fxr_smul32x16(r->m[i][1], p[1]) + fxr_smul32x16(r->m[i][2], p[2])
+         + (int64_t)((uint64_t)(int64_t)r->m[i][3] << 16);
+}
+
+static inline int64_t vacc(const vtx_prep *P, const vtx_rows *r, int i, uint32_t v)
+{
+    const fxr_mesh *m = P->o->mesh;
+    if (P->compact)
+        return row_acc16(r, i, &m->positions16[3 * (size_t)v]);
+    return row_acc(r, i, &m->positions[v]);
+}
+
 /* acc * 2^-s rounded, saturated to int32 */
 static int32_t acc_to32(int64_t acc, int32_t s)
 {
@@ -89,11 +107,33 @@ void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int f
        KB): MV, then the rows of P * MV as they are needed */
     xmat MV;
     xmat_mul_q16(&MV, &s->view, &o->model);
+    P->compact = (uint8_t)(o->mesh->positions == NULL);
+    xmat MVc;
+    const xmat *MP = &MV;             /* the matrix positions go through */
+    if (P->compact) {
+        /* p = offset + diag(2^e) p16 with p16 fed in as raw Q16.16
+           (value p16 2^-16): MV T(offset) S(2^(e + 16)) */
+        const fxr_mesh *m = o->mesh;
+        fxr_xf off[3];
+        fxr_xf_set(&off[0], m->pos_offset.x, -16);
+        fxr_xf_set(&off[1], m->pos_offset.y, -16);
+        fxr_xf_set(&off[2], m->pos_offset.z, -16);
+        for (int i = 0; i < 4; i++) {
+            for (int j = 0; j < 3; j++) {
+                MVc.a[i][j].m = MV.a[i][j].m;
+                MVc.a[i][j].e = MV.a[i][j].m ? MV.a[i][j].e + m->pos_exp[j] + 16 : 0;
+            }
+            MVc.a[i][3].m = MV.a[i][3].m; MVc.a[i][3].e = MV.a[i][3].e;
+            for (int k = 0; k < 3; k++)
+                fxr_xf_madd(&MVc.a[i][3], &MV.a[i][k], &off[k]);
+        }
+        MP = &MVc;
+    }
 
     P->o = o;
     P->fmt = (uint8_t)fmt;
     for (int i = 0; i < 3; i++)
-        row_store(&P->eye, i, MV.a[i]);
+        row_store(&P->eye, i, MP->a[i]);
 
     /* viewport folded in: X = Kx (x + w), Y = Ky (w - y), Z = Kz (z + w) */
     int32_t kx = s->width * (FXR_SUBPIXEL_ONE / 2), ky = s->height * (FXR_SUBPIXEL_ONE / 2);
@@ -101,11 +141,11 @@ void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int f
     fxr_xf_set(&K[0], kx, 0);
     fxr_xf_set(&K[1], ky, 0);
     fxr_xf_set(&K[2], 65535, 13);
-    proj_row(w, &s->proj, 3, &MV);
+    proj_row(w, &s->proj, 3, MP);
     row_store(&P->clip, 3, w);
     row_store(&P->win, 3, w);
     for (int i = 0; i < 3; i++) {
-        proj_row(r, &s->proj, i, &MV);
+        proj_row(r, &s->proj, i, MP);
         row_store(&P->clip, i, r);
         for (int j = 0; j < 4; j++) {
             t.m = i == 1 ? -r[j].m : r[j].m;           /* y is flipped: w - y */
@@ -230,24 +270,24 @@ static inline int fit31(int64_t acc, int32_t s, int32_t *out)
     return 1;
 }
 
-void fxr_vtx_clip(const vtx_prep *P, const fxr_vec3 *pos, fxr_vec4 *clip)
+void fxr_vtx_clip(const vtx_prep *P, uint32_t v, fxr_vec4 *clip)
 {
-    clip->x = acc_to32(row_acc(&P->clip, 0, pos), P->clip.f[0]);
-    clip->y = acc_to32(row_acc(&P->clip, 1, pos), P->clip.f[1]);
-    clip->z = acc_to32(row_acc(&P->clip, 2, pos), P->clip.f[2]);
-    clip->w = acc_to32(row_acc(&P->clip, 3, pos), P->clip.f[3]);
+    clip->x = acc_to32(vacc(P, &P->clip, 0, v), P->clip.f[0]);
+    clip->y = acc_to32(vacc(P, &P->clip, 1, v), P->clip.f[1]);
+    clip->z = acc_to32(vacc(P, &P->clip, 2, v), P->clip.f[2]);
+    clip->w = acc_to32(vacc(P, &P->clip, 3, v), P->clip.f[3]);
 }
 
-void fxr_vtx_eye(const vtx_prep *P, const fxr_vec3 *pos, fxr_vec3 *eye)
+void fxr_vtx_eye(const vtx_prep *P, uint32_t v, fxr_vec3 *eye)
 {
-    eye->x = acc_to32(row_acc(&P->eye, 0, pos), P->eye.f[0]);
-    eye->y = acc_to32(row_acc(&P->eye, 1, pos), P->eye.f[1]);
-    eye->z = acc_to32(row_acc(&P->eye, 2, pos), P->eye.f[2]);
+    eye->x = acc_to32(vacc(P, &P->eye, 0, v), P->eye.f[0]);
+    eye->y = acc_to32(vacc(P, &P->eye, 1, v), P->eye.f[1]);
+    eye->z = acc_to32(vacc(P, &P->eye, 2, v), P->eye.f[2]);
 }
 
-void fxr_vtx_position(const vtx_prep *P, const fxr_vec3 *pos, vrec *r)
+void fxr_vtx_position(const vtx_prep *P, uint32_t v, vrec *r)
 {
-    int64_t aw = row_acc(&P->win, 3, pos);
+    int64_t aw = vacc(P, &P->win, 3, v);
     r->w = acc_to32(aw, P->win.f[3]);
     if (aw > 0) {
         int32_t ew = 33 - fxr_clz64((uint64_t)aw);          /* wm = aw 2^-ew in [2^30, 2^31) */
@@ -256,8 +296,8 @@ void fxr_vtx_position(const vtx_prep *P, const fxr_vec3 *pos, vrec *r)
         if (rw > (uint32_t)INT32_MAX)
             rw = (uint32_t)INT32_MAX;
         int32_t xq, yq, zq;
-        if (fit31(row_acc(&P->win, 0, pos), ew + P->cx, &xq) && fit31(row_acc(&P->win, 1, pos), ew + P->cy, &yq) &&
-            fit31(row_acc(&P->win, 2, pos), ew + P->cz, &zq)) {
+        if (fit31(vacc(P, &P->win, 0, v), ew + P->cx, &xq) && fit31(vacc(P, &P->win, 1, v), ew + P->cy, &yq) &&
+            fit31(vacc(P, &P->win, 2, v), ew + P->cz, &zq)) {
             int64_t x = (fxr_smul64(xq, (int32_t)rw) + ((int64_t)1 << (P->shx - 1))) >> P->shx;
             int64_t y = (fxr_smul64(yq, (int32_t)rw) + ((int64_t)1 << (P->shy - 1))) >> P->shy;
             int64_t z = (fxr_smul64(zq, (int32_t)rw) + ((int64_t)1 << (P->shz - 1))) >> P->shz;
@@ -271,7 +311,7 @@ void fxr_vtx_position(const vtx_prep *P, const fxr_vec3 *pos, vrec *r)
     }
     /* not projectable: the exact outcode from the clip coordinates */
     fxr_vec4 c;
-    fxr_vtx_clip(P, pos, &c);
+    fxr_vtx_clip(P, v, &c);
     r->x = (int32_t)fxr_clip_outcode(&c);
     r->y = 0;
     r->zf = VF_NOPROJ;
@@ -302,12 +342,13 @@ static inline fxr_q14 c8_to_q14(uint8_t c) { return (fxr_q14)(((uint32_t)c * 164
 void fxr_vtx_light(const vtx_prep *P, uint32_t i, vrec *r)
 {
     const fxr_mesh *m = P->o->mesh;
-    fxr_vec3q14 n;
+    fxr_vec3q14 n, n0;
     fxr_vec3 e;
     fxr_rgb14 kad, col;
-    fxr_vtx_normal(P, &m->normals[i], &n);
+    fxr_mesh_normal(m, i, &n0);
+    fxr_vtx_normal(P, &n0, &n);
     if (P->need_eye)
-        fxr_vtx_eye(P, &m->positions[i], &e);
+        fxr_vtx_eye(P, i, &e);
     else
         e.x = e.y = e.z = 0;
     const fxr_rgb14 *kp = NULL;

@@ -58,19 +58,40 @@ typedef struct {
     uint8_t vcol;                     /* vertex colours */
     uint8_t shading;                  /* FXR_SHADING_* */
     uint8_t fmt;                      /* framebuffer format (the span format of colours) */
+    uint8_t compact;                  /* the mesh's positions are int16 (fxr_mesh.positions16) */
     uint32_t rec_bytes;               /* bytes of one cached vertex of this object */
     fxr_shade_prep sp;
 } vtx_prep;
 
 void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int fmt);
-/* Transform + project vertex `pos` into r (x, y, zf, w; colour not lit). */
-void fxr_vtx_position(const vtx_prep *P, const fxr_vec3 *pos, vrec *r);
+/* Transform + project vertex i of the object into r (x, y, zf, w; colour
+   not lit). */
+void fxr_vtx_position(const vtx_prep *P, uint32_t i, vrec *r);
 /* Light vertex i of the object into r (Gouraud colour or per-pixel varyings) and set VF_LIT. */
 void fxr_vtx_light(const vtx_prep *P, uint32_t i, vrec *r);
-/* Eye position (Q16.16, saturated) and clip coordinates (Q16.16) of a point. */
-void fxr_vtx_eye(const vtx_prep *P, const fxr_vec3 *pos, fxr_vec3 *eye);
-void fxr_vtx_clip(const vtx_prep *P, const fxr_vec3 *pos, fxr_vec4 *clip);
+/* Eye position (Q16.16, saturated) and clip coordinates (Q16.16) of vertex i. */
+void fxr_vtx_eye(const vtx_prep *P, uint32_t i, fxr_vec3 *eye);
+void fxr_vtx_clip(const vtx_prep *P, uint32_t i, fxr_vec4 *clip);
 /* Object-space normal -> unit eye-space normal, Q1.14. */
 void fxr_vtx_normal(const vtx_prep *P, const fxr_vec3q14 *n, fxr_vec3q14 *out);
+/* A mesh's vertex normal i and face normal t in either form. */
+static inline void fxr_mesh_normal(const fxr_mesh *m, uint32_t i, fxr_vec3q14 *n)
+{
+    if (m->normals) {
+        n->x = m->normals[i].x; n->y = m->normals[i].y; n->z = m->normals[i].z;
+    } else {
+        const int16_t *q = &m->normals16[3 * (size_t)i];
+        n->x = q[0]; n->y = q[1]; n->z = q[2];
+    }
+}
+static inline void fxr_mesh_face_normal(const fxr_mesh *m, uint32_t t, fxr_vec3q14 *n)
+{
+    if (m->face_normals) {
+        n->x = m->face_normals[t].x; n->y = m->face_normals[t].y; n->z = m->face_normals[t].z;
+    } else {
+        const int16_t *q = &m->face_normals16[3 * (size_t)t];
+        n->x = q[0]; n->y = q[1]; n->z = q[2];
+    }
+}
 
 #endif

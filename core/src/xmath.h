@@ -47,6 +47,20 @@ static inline int64_t fxr_smul64(int32_t a, int32_t b)
 #endif
 }
 
+/* a (32-bit) times b (16-bit), exact: two 16 x 16 products where there is
+   no 32x32->64 multiply */
+static inline int64_t fxr_smul32x16(int32_t a, int16_t b)
+{
+#if FXR_NO_MUL64
+    int32_t ah = a >> 16;                       /* floor */
+    uint32_t al = (uint32_t)a & 0xFFFFu;
+    int32_t lo = (int32_t)al * b;               /* |.| < 2^31 */
+    return (int64_t)((uint64_t)(int64_t)(ah * b) << 16) + lo;
+#else
+    return (int64_t)a * b;
+#endif
+}
+
 static inline int fxr_clz64(uint64_t v)
 {
     return (v >> 32) ? fxr_clz32((uint32_t)(v >> 32)) : 32 + fxr_clz32((uint32_t)v);

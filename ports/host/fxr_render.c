@@ -3,7 +3,10 @@
  *
  *   fxr-render SCENE [-o OUT.png] [--depth-out DEPTH.png] [--format rgb565|rgb888]
  *              [--ref osmesa] [--ref-out REF.png] [--diff-out DIFF.png] [--json]
- *              [--frames N] [--tol LEVELS] [--ref-depth-out REFDEPTH.png]
+ *              [--frames N] [--tol LEVELS] [--ref-depth-out REFDEPTH.png] [--compact]
+ *
+ * --compact renders the meshes in the core's compact form (int16 positions
+ * and normals, fxr_mesh.positions16), as fxr-bake --compact bakes them.
  *
  * Exit 0 ok; 2 bad input (one message naming the file and line); 1 any other
  * failure.  Files are written only after everything succeeded, each to a
@@ -32,7 +35,7 @@ static void usage(void)
     fprintf(stderr,
             "usage: fxr-render SCENE [-o OUT.png] [--depth-out DEPTH.png] [--format rgb565|rgb888]\n"
             "                  [--ref osmesa] [--ref-out REF.png] [--diff-out DIFF.png] [--json]\n"
-            "                  [--frames N] [--tol LEVELS] [--ref-depth-out REFDEPTH.png]\n");
+            "                  [--frames N] [--tol LEVELS] [--ref-depth-out REFDEPTH.png] [--compact]\n");
 }
 
 /* Prints s as a JSON string literal. */
@@ -83,7 +86,7 @@ int main(int argc, char **argv)
 {
     const char *scene_path = NULL, *out_path = NULL, *depth_path = NULL, *ref_name = NULL;
     const char *ref_out = NULL, *diff_out = NULL, *ref_depth_out = NULL;
-    int format = 0, json = 0, frames = 1, tol = 2;
+    int format = 0, json = 0, frames = 1, tol = 2, compact = 0;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -114,6 +117,9 @@ int main(int argc, char **argv)
         } else if (!strcmp(a, "--json")) {
             takes = 0;
             json = 1;
+        } else if (!strcmp(a, "--compact")) {
+            takes = 0;
+            compact = 1;
         } else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
             usage();
             return 0;
@@ -161,6 +167,7 @@ int main(int argc, char **argv)
         free(s);
         return rc;
     }
+    s->compact = compact;
     int w = s->width, h = s->height;
     size_t npx = (size_t)w * (size_t)h;
     uint8_t *rgb = malloc(npx * 3), *ref_rgb = NULL, *diff = NULL;

@@ -31,6 +31,7 @@ typedef struct {
     fxr_index **idx;
     uint8_t **edges;
     uint8_t **col;                   /* 3 bytes per vertex, or NULL (colors material) */
+    int16_t **c16;                   /* compact form (s->compact): positions, normals, face normals */
     uint32_t max_verts, sum_verts;
 } fxr_bridge_scene;
 
@@ -40,6 +41,16 @@ typedef struct {
    light beyond FXR_EYE_COORD_MAX in eye space, too many vertices for
    FXR_INDEX_BITS, too many lights... */
 int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *scene_path, char *err, size_t errlen);
+/* Puts mesh m (Q16.16 positions, Q1.14 normals) in the core's compact form,
+   writing c16 (3 nverts positions, then 3 nverts normals if m has them,
+   then 3 ntris face normals if it has them): offset the bounding box's
+   centre, per axis the step 2^pos_exp the smallest power of two that fits
+   every coordinate in int16.  Normals are exact; a position moves by at
+   most half a step.  Returns the largest step in Q16.16 units (1 when
+   lossless). */
+uint32_t fxr_bridge_compact_mesh(fxr_mesh *m, int16_t *c16);
+/* int16 count fxr_bridge_compact_mesh writes for m */
+size_t fxr_bridge_compact_size(const fxr_mesh *m);
 void fxr_bridge_free(fxr_bridge_scene *b);
 
 #endif

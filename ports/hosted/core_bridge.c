@@ -181,8 +181,11 @@ void fxr_bridge_free(fxr_bridge_scene *b)
     if (b->objects) {
         for (uint32_t i = 0; i < b->scene.nobjects; i++) {
             free(b->pos[i]); free(b->nrm[i]); free(b->fnrm[i]); free(b->idx[i]); free(b->edges[i]); free(b->col[i]);
+            if (b->c16)
+                free(b->c16[i]);
         }
     }
+    free(b->c16);
     free(b->objects); free(b->meshes); free(b->materials); free(b->shininess);
     free(b->pos); free(b->nrm); free(b->fnrm); free(b->idx); free(b->edges); free(b->col);
     memset(b, 0, sizeof *b);
@@ -406,6 +409,84 @@ done:
     return e;
 }
 
+size_t fxr_bridge_compact_size(const fxr_mesh *m)
+{
+    return 3 * ((size_t)m->nverts * (1u + (m->normals != NULL)) + (size_t)m->ntris * (m->face_normals != NULL));
+}
+
+uint32_t fxr_bridge_compact_mesh(fxr_mesh *m, int16_t *c16)
+{
+    int64_t lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0}, off[3] = {0, 0, 0};
+    const fxr_vec3 *p = m->positions;
+    for (uint32_t v = 0; v < m->nverts; v++) {
+        int32_t c[3] = { p[v].x, p[v].y, p[v].z };
+        for (int a = 0; a < 3; a++) {
+            if (v == 0 || c[a] < lo[a]) lo[a] = c[a];
+            if (v == 0 || c[a] > hi[a]) hi[a] = c[a];
+        }
+    }
+    /* per axis, the smallest shift k with every (c - off) / 2^k, rounded,
+       in int16 (clamping the extremes of a box exactly 2^16 steps wide, as
+       the bridge's [-1, 1] frame makes them, to use one step less was
+       measured worse: every cube corner moves) */
+    int k[3];
+    uint32_t step = 1;
+    for (int a = 0; a < 3; a++) {
+        off[a] = lo[a] + ((hi[a] - lo[a]) >> 1);
+        for (k[a] = 0;; k[a]++) {
+            int64_t r = (int64_t)1 << k[a] >> 1;
+            if (((lo[a] - off[a] + r) >> k[a]) >= -32768 && ((hi[a] - off[a] + r) >> k[a]) <= 32767)
+                break;
+        }
+        if (((uint32_t)1 << k[a]) > step)
+            step = (uint32_t)1 << k[a];
+    }
+    int16_t *q = c16;
+    for (uint32_t v = 0; v < m->nverts; v++) {
+        int64_t c[3] = { p[v].x, p[v].y, p[v].z };
+        for (int a = 0; a < 3; a++)
+            *q++ = (int16_t)((c[a] - off[a] + ((int64_t)1 << k[a] >> 1)) >> k[a]);
+    }
+    m->positions16 = c16;
+    m->pos_offset.x = (int32_t)off[0];
+    m->pos_offset.y = (int32_t)off[1];
+    m->pos_offset.z = (int32_t)off[2];
+    for (int a = 0; a < 3; a++)
+        m->pos_exp[a] = (int8_t)(k[a] - 16);
+    m->positions = NULL;
+    if (m->normals) {
+        m->normals16 = q;
+        for (uint32_t v = 0; v < m->nverts; v++) {
+            *q++ = (int16_t)m->normals[v].x; *q++ = (int16_t)m->normals[v].y; *q++ = (int16_t)m->normals[v].z;
+        }
+        m->normals = NULL;
+    }
+    if (m->face_normals) {
+        m->face_normals16 = q;
+        for (uint32_t t = 0; t < m->ntris; t++) {
+            *q++ = (int16_t)m->face_normals[t].x; *q++ = (int16_t)m->face_normals[t].y;
+            *q++ = (int16_t)m->face_normals[t].z;
+        }
+        m->face_normals = NULL;
+    }
+    return step;
+}
+
+static int compact_all(fxr_bridge_scene *b)
+{
+    b->c16 = calloc(b->scene.nobjects ? b->scene.nobjects : 1, sizeof *b->c16);
+    if (!b->c16)
+        return 1;
+    for (uint32_t i = 0; i < b->scene.nobjects; i++) {
+        fxr_mesh *m = &b->meshes[i];
+        size_t n = fxr_bridge_compact_size(m);
+        if (!(b->c16[i] = malloc(n ? n * sizeof(int16_t) : 1)))
+            return 1;
+        fxr_bridge_compact_mesh(m, b->c16[i]);
+    }
+    return 0;
+}
+
 /* Largest |eye-space coordinate| of the object's vertices, in double. */
 static double eye_extent(const fxr_host_mesh *m, const dmat4 *MV)
 {
@@ -594,6 +675,10 @@ int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *p
         }
     }
     fs->objects = b->objects;
+    if (s->compact && compact_all(b)) {
+        fxr_bridge_free(b);
+        return fail(err, errlen, "%s: out of memory", path);
+    }
     return 0;
 }
 

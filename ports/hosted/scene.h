@@ -98,6 +98,10 @@ typedef struct {
     fxr_host_material materials[FXR_HS_MAX_MATERIALS];
     int nobjects;
     fxr_host_object objects[FXR_HS_MAX_OBJECTS];
+    /* Not from the file: set by the caller (fxr-render --compact, fxr-bake
+       --compact) for meshes in the core's compact form (int16 positions
+       with a per-mesh offset and power-of-two step, int16 normals). */
+    int compact;
 } fxr_host_scene;
 
 /* Parses a scene file and loads/generates every object's mesh.  Returns 0,

@@ -2,7 +2,8 @@
    the CRC-32 of the frame.  Built twice by tools/bake.mk: with the full core
    and with the scene's pruned config; the two lines must be equal.  With
    -DFXR_BAKE_COMPARE (full build only) it also loads the scene file through
-   the hosted loader and the bridge and checks that the loaded scene renders
+   the hosted loader and the bridge (in compact form with --compact, for a
+   scene fxr-bake --compact wrote) and checks that the loaded scene renders
    the same bytes as the baked one. */
 #include "fxr/render.h"
 #include "../../ports/fw/fw.h"   /* fxr_fw_crc32: the firmware's frame CRC */
@@ -58,11 +59,16 @@ int main(int argc, char **argv)
     }
     printf("crc=0x%08x\n", crc);
 #ifdef FXR_BAKE_COMPARE
-    if (argc < 2) { fprintf(stderr, "usage: frame_crc SCENE\n"); return 2; }
+    if (argc < 2 || (argc == 3 && strcmp(argv[2], "--compact")) || argc > 3) {
+        fprintf(stderr, "usage: frame_crc SCENE [--compact]\n");
+        return 2;
+    }
     static fxr_host_scene hs;
     char err[512];
     fxr_bridge_scene b;
-    if (fxr_host_scene_load(&hs, argv[1], err, sizeof err) || fxr_bridge_build(&b, &hs, argv[1], err, sizeof err)) {
+    int lr = fxr_host_scene_load(&hs, argv[1], err, sizeof err);
+    hs.compact = argc == 3;     /* as fxr-bake --compact baked it */
+    if (lr || fxr_bridge_build(&b, &hs, argv[1], err, sizeof err)) {
         fprintf(stderr, "%s\n", err);
         return 2;
     }

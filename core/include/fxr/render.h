@@ -60,6 +60,19 @@ typedef struct {
     uint32_t nverts, ntris;
     const uint8_t *colors;          /* per-vertex R, G, B bytes (3 per vertex, 0..255), or NULL;
                                        used by objects with colors == FXR_COLORS_VERTEX */
+    /* Compact form (flash on small parts; fxr-bake --compact writes it).
+       With positions NULL, vertex i is at
+         (pos_offset.x + 2^pos_exp[0] p16[3i], pos_offset.y + 2^pos_exp[1] p16[3i+1],
+          pos_offset.z + 2^pos_exp[2] p16[3i+2])
+       in object space (p16 = positions16); with normals (face_normals)
+       NULL, normals16 (face_normals16) hold them as int16 Q1.14 triples.
+       6 bytes a position or normal instead of 12; the offset and steps are
+       folded into the object's matrices, so a vertex costs no more. */
+    const int16_t *positions16;
+    fxr_vec3 pos_offset;            /* Q16.16 */
+    int8_t pos_exp[3];              /* -30..30 each */
+    const int16_t *normals16;
+    const int16_t *face_normals16;
 } fxr_mesh;
 
 enum { FXR_SHADING_FLAT = 0, FXR_SHADING_GOURAUD = 1, FXR_SHADING_PHONG = 2 };
