@@ -393,6 +393,18 @@ FXR_TEST(render_compact_meshes)
         n16[3 * v] = (int16_t)ts.sph.nrm[v].x; n16[3 * v + 1] = (int16_t)ts.sph.nrm[v].y;
         n16[3 * v + 2] = (int16_t)ts.sph.nrm[v].z;
     }
+#if FXR_MESH_FORMS != 3
+    /* one form compiled out (FXR_MESH_FORMS): a mesh in it is refused */
+    if (!(FXR_MESH_FORMS & 1)) {
+        FXR_CHECK_EQ_INT("full form compiled out", render_frame(&ts.scene, a), FXR_ERR_FORMAT);
+        return;
+    }
+    m->positions = NULL; m->normals = NULL;
+    m->positions16 = p16; m->normals16 = n16;
+    m->pos_exp[0] = m->pos_exp[1] = m->pos_exp[2] = -16;
+    FXR_CHECK_EQ_INT("compact form compiled out", render_frame(&ts.scene, a), FXR_ERR_FORMAT);
+    return;
+#endif
     FXR_CHECK_EQ_INT("full form", render_frame(&ts.scene, a), FXR_OK);
     m->positions = NULL; m->normals = NULL;
     m->positions16 = p16; m->normals16 = n16;

@@ -75,7 +75,7 @@ static void write_mat4(FILE *f, const fxr_mat4 *m)
 
 /* What the scene uses, for the pruned configuration. */
 typedef struct {
-    int spec, dir, point, spot, lines, flat, gouraud, phong, depth, phong_model, blinn_model, vcolors;
+    int spec, dir, point, spot, lines, flat, gouraud, phong, depth, phong_model, blinn_model, vcolors, compact;
     int nlights;
     double max_shininess;
 } usage;
@@ -105,6 +105,7 @@ static void scan(usage *u, const fxr_bridge_scene *b, const fxr_host_scene *s)
         if (o->colors == FXR_COLORS_VERTEX) u->vcolors = 1;
     }
     u->depth = b->scene.depth_test;
+    u->compact = s->compact;
 }
 
 static int write_config(FILE *f, const char *name, const usage *u, const char *scene)
@@ -119,6 +120,8 @@ static int write_config(FILE *f, const char *name, const usage *u, const char *s
             u->flat, u->gouraud, u->phong);
     fprintf(f, "#define FXR_ENABLE_DEPTH %d\n", u->depth);
     fprintf(f, "#define FXR_ENABLE_VERTEX_COLORS %d   /* an object has `colors vertex` */\n", u->vcolors);
+    fprintf(f, "#define FXR_MESH_FORMS %d   /* %s meshes (fxr-bake%s) */\n", u->compact ? 2 : 1,
+            u->compact ? "compact" : "full", u->compact ? " --compact" : "");
     if (!u->gouraud && !u->phong)
         fprintf(f, "#define FXR_PERSPECTIVE 0   /* flat colours are constant: nothing to correct */\n");
     fprintf(f, "#define FXR_FORMATS (1 << 0)   /* RGB565 only: the firmware band format */\n");

@@ -597,6 +597,18 @@ static int exps_ok(const fxr_mesh *m)
     return 1;
 }
 
+/* Every array the core will read is in a form it is built for
+   (FXR_MESH_FORMS): full positions / normals / face normals, or int16. */
+static int forms_ok(const fxr_mesh *m)
+{
+    if (!(FXR_MESH_FORMS & 1) && (m->positions || m->normals || m->face_normals))
+        return 0;
+    if (!(FXR_MESH_FORMS & 2) && ((!m->positions && m->positions16) || (!m->normals && m->normals16) ||
+                                  (!m->face_normals && m->face_normals16)))
+        return 0;
+    return 1;
+}
+
 static int check_scene(const fxr_scene *s, const fxr_target *t)
 {
     if (!s || !t)
@@ -639,6 +651,8 @@ static int check_scene(const fxr_scene *s, const fxr_target *t)
             (o->mesh->ntris && (!o->mesh->indices || (!o->mesh->positions && !o->mesh->positions16))) ||
             (!o->mesh->positions && !exps_ok(o->mesh)))
             return FXR_ERR_ARG;
+        if (!forms_ok(o->mesh))
+            return FXR_ERR_FORMAT;            /* mesh form compiled out */
         if ((o->shading == FXR_SHADING_FLAT && !FXR_ENABLE_FLAT) ||
             (o->shading == FXR_SHADING_GOURAUD && !FXR_ENABLE_GOURAUD) ||
             (o->shading == FXR_SHADING_PHONG && !FXR_ENABLE_PERPIXEL))

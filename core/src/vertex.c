@@ -80,7 +80,7 @@ static inline int64_t row_acc16(const vtx_rows *r, int i, const int16_t *p)
 static inline int64_t vacc(const vtx_prep *P, const vtx_rows *r, int i, uint32_t v)
 {
     const fxr_mesh *m = P->o->mesh;
-    if (P->compact)
+    if (FXR_MESH_FORMS == 2 || (FXR_MESH_FORMS == 3 && P->compact))
         return row_acc16(r, i, &m->positions16[3 * (size_t)v]);
     return row_acc(r, i, &m->positions[v]);
 }
@@ -285,9 +285,19 @@ void fxr_vtx_eye(const vtx_prep *P, uint32_t v, fxr_vec3 *eye)
     eye->z = acc_to32(vacc(P, &P->eye, 2, v), P->eye.f[2]);
 }
 
-void fxr_vtx_position(const vtx_prep *P, uint32_t v, vrec *r)
+/* The window position of vertex v; `compact` a constant in each caller, so
+   the full and the compact form each get their own straight-line code. */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline void position(const vtx_prep *P, uint32_t v, vrec *r, int compact)
 {
-    int64_t aw = vacc(P, &P->win, 3, v);
+    const fxr_mesh *m = P->o->mesh;
+    const fxr_vec3 *p = compact ? NULL : &m->positions[v];
+    const int16_t *p16 = compact ? &m->positions16[3 * (size_t)v] : NULL;
+#define ACC(i) (compact ? row_acc16(&P->win, i, p16) : row_acc(&P->win, i, p))
+
+    int64_t aw = ACC(3);
     r->w = acc_to32(aw, P->win.f[3]);
     if (aw > 0) {
         int32_t ew = 33 - fxr_clz64((uint64_t)aw);          /* wm = aw 2^-ew in [2^30, 2^31) */
@@ -296,8 +306,8 @@ void fxr_vtx_position(const vtx_prep *P, uint32_t v, vrec *r)
         if (rw > (uint32_t)INT32_MAX)
             rw = (uint32_t)INT32_MAX;
         int32_t xq, yq, zq;
-        if (fit31(vacc(P, &P->win, 0, v), ew + P->cx, &xq) && fit31(vacc(P, &P->win, 1, v), ew + P->cy, &yq) &&
-            fit31(vacc(P, &P->win, 2, v), ew + P->cz, &zq)) {
+        if (fit31(ACC(0), ew + P->cx, &xq) && fit31(ACC(1), ew + P->cy, &yq) &&
+            fit31(ACC(2), ew + P->cz, &zq)) {
             int64_t x = (fxr_smul64(xq, (int32_t)rw) + ((int64_t)1 << (P->shx - 1))) >> P->shx;
             int64_t y = (fxr_smul64(yq, (int32_t)rw) + ((int64_t)1 << (P->shy - 1))) >> P->shy;
             int64_t z = (fxr_smul64(zq, (int32_t)rw) + ((int64_t)1 << (P->shz - 1))) >> P->shz;
@@ -315,7 +325,22 @@ void fxr_vtx_position(const vtx_prep *P, uint32_t v, vrec *r)
     r->x = (int32_t)fxr_clip_outcode(&c);
     r->y = 0;
     r->zf = VF_NOPROJ;
+#undef ACC
 }
+
+void fxr_vtx_position(const vtx_prep *P, uint32_t v, vrec *r)
+{
+#if FXR_MESH_FORMS == 3
+    if (P->compact)
+        position(P, v, r, 1);
+    else
+        position(P, v, r, 0);
+#else
+    (void)vacc;
+    position(P, v, r, FXR_MESH_FORMS == 2);
+#endif
+}
+
 
 void fxr_vtx_normal(const vtx_prep *P, const fxr_vec3q14 *n, fxr_vec3q14 *out)
 {

@@ -77,7 +77,7 @@ void fxr_vtx_normal(const vtx_prep *P, const fxr_vec3q14 *n, fxr_vec3q14 *out);
 /* A mesh's vertex normal i and face normal t in either form. */
 static inline void fxr_mesh_normal(const fxr_mesh *m, uint32_t i, fxr_vec3q14 *n)
 {
-    if (m->normals) {
+    if (FXR_MESH_FORMS == 1 || (FXR_MESH_FORMS == 3 && m->normals)) {
         n->x = m->normals[i].x; n->y = m->normals[i].y; n->z = m->normals[i].z;
     } else {
         const int16_t *q = &m->normals16[3 * (size_t)i];
@@ -86,7 +86,7 @@ static inline void fxr_mesh_normal(const fxr_mesh *m, uint32_t i, fxr_vec3q14 *n
 }
 static inline void fxr_mesh_face_normal(const fxr_mesh *m, uint32_t t, fxr_vec3q14 *n)
 {
-    if (m->face_normals) {
+    if (FXR_MESH_FORMS == 1 || (FXR_MESH_FORMS == 3 && m->face_normals)) {
         n->x = m->face_normals[t].x; n->y = m->face_normals[t].y; n->z = m->face_normals[t].z;
     } else {
         const int16_t *q = &m->face_normals16[3 * (size_t)t];

@@ -35,6 +35,16 @@
 #ifndef FXR_ENABLE_VERTEX_COLORS
 #define FXR_ENABLE_VERTEX_COLORS 1
 #endif
+/** Mesh forms the core reads (fxr_mesh): bit 0 full (32-bit positions and
+    normals), bit 1 compact (int16, positions16); default both.  A mesh in a
+    form compiled out makes fxr_render return FXR_ERR_FORMAT; fxr-bake keeps
+    the one its scene uses. */
+#ifndef FXR_MESH_FORMS
+#define FXR_MESH_FORMS 3
+#endif
+#if FXR_MESH_FORMS < 1 || FXR_MESH_FORMS > 3
+#error "FXR_MESH_FORMS: 1 (full), 2 (compact) or 3 (both)"
+#endif
 
 /* Largest |eye-space coordinate| (units, not raw) of any vertex the core
    renders within the error bounds of docs/: eye-space positions are Q16.16
