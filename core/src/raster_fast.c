@@ -347,6 +347,45 @@ static inline int fast_plane(const fxr_fast_tri *t, int lg, int32_t a0, int32_t 
     return 1;
 }
 
+/* RGB565 colour planes (values and differences < 2^16: Q5.11 red / blue,
+   Q6.10 green) in 32-bit arithmetic, for the parts without a 32x32->64
+   multiply (the M0+: six fewer 64-bit products per plane) and the same on
+   every target:
+     gx = (d1 B1x + d2 B2x + half) >> Tb,  B = b >> u to 14 bits, d halved,
+     c  = a0 + gx (ox >> S) + gy (oy >> S) + ((gx (ox & M) + gy (oy & M)) >> S)
+   (the last the exact floor split of (gx ox + gy oy) / 2^S).  |d| < 2^16
+   and |B| < 2^14 keep every product and sum inside 31 bits, and |gx|,
+   |gy| < 2^22 (else: the 64-bit plane) keep gx (ox & M) < 2^30.  A value
+   is off the exact-gradient plane by at most the triangle's colour range
+   times 2^-13 plus half a unit per pixel stepped (< 24 units of the 2^11
+   a level has): the packed fields keep their 1024-unit margins. */
+static inline int fast_bary16(fxr_fast_tri *t)
+{
+    uint32_t m = uabs32(t->b1x) | uabs32(t->b2x) | uabs32(t->b1y) | uabs32(t->b2y);
+    int32_t u = bitlen32(m) - 14;
+    if (u < 0) u = 0;
+    t->B1x = t->b1x >> u; t->B2x = t->b2x >> u; t->B1y = t->b1y >> u; t->B2y = t->b2y >> u;
+    t->Tb = t->T - u - 1;
+    return t->Tb >= 1 && t->Tb <= 31;
+}
+
+static inline int fast_plane16(const fxr_fast_tri *t, int32_t a0, int32_t a1, int32_t a2, uint32_t *c, uint32_t *gx,
+                               uint32_t *gy)
+{
+    int32_t d1 = (a1 - a0) >> 1, d2 = (a2 - a0) >> 1;
+    int32_t h = (int32_t)1 << (t->Tb - 1);
+    int32_t x = (d1 * t->B1x + d2 * t->B2x + h) >> t->Tb;
+    int32_t y = (d1 * t->B1y + d2 * t->B2y + h) >> t->Tb;
+    const int32_t lim = (int32_t)1 << 22;
+    if (x <= -lim || x >= lim || y <= -lim || y >= lim)
+        return 0;
+    const int32_t M = (1 << S) - 1;
+    *c = (uint32_t)(a0 + x * (t->ox >> S) + y * (t->oy >> S) + ((x * (t->ox & M) + y * (t->oy & M)) >> S));
+    *gx = (uint32_t)x;
+    *gy = (uint32_t)y;
+    return 1;
+}
+
 static inline void fast_spans(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t frame_w)
 {
     int32_t jr0 = t->j0 - t->jo, io = t->io;
@@ -458,9 +497,9 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
     if (gouraud && is565) {
         /* red and blue packed in one word (their fields never carry) */
         uint32_t cr, gxr, gyr, cb, gxb, gyb;
-        if (!fast_plane(&T, 24, v0->c[0], v1->c[0], v2->c[0], &cr, &gxr, &gyr) ||
-            !fast_plane(&T, 24, v0->c[1], v1->c[1], v2->c[1], &pc[P2], &pgx[P2], &pgy[P2]) ||
-            !fast_plane(&T, 24, v0->c[2], v1->c[2], v2->c[2], &cb, &gxb, &gyb))
+        if (!fast_bary16(&T) || !fast_plane16(&T, v0->c[0], v1->c[0], v2->c[0], &cr, &gxr, &gyr) ||
+            !fast_plane16(&T, v0->c[1], v1->c[1], v2->c[1], &pc[P2], &pgx[P2], &pgy[P2]) ||
+            !fast_plane16(&T, v0->c[2], v1->c[2], v2->c[2], &cb, &gxb, &gyb))
             return -1;
         pc[P1] = (cr << 16) + cb; pgx[P1] = (gxr << 16) + gxb; pgy[P1] = (gyr << 16) + gyb;
 #if FXR_FAST_565_64

@@ -233,6 +233,7 @@ typedef struct {
     int32_t io, jo, j0, j1, jmid;       /* reference pixel; rows [j0, j1) in the band; middle row */
     int32_t area;                       /* y-down, > 0: the long edge v0-v2 is on the left */
     int32_t b1x, b2x, b1y, b2y, T, ox, oy;
+    int32_t B1x, B2x, B1y, B2y, Tb;     /* the same to 14 bits (RGB565 colour planes) */
     int64_t half;
     int32_t nrows;
     fxr_fast_px l[FXR_FAST_MAX_ROWS], r[FXR_FAST_MAX_ROWS];
