@@ -428,6 +428,126 @@ int fxr_fast_plane(const fxr_fast_tri *t, int lg, int32_t a0, int32_t a1, int32_
 }
 void fxr_fast_spans(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t frame_w) { fast_spans(t, fb, frame_w); }
 
+/* ---- perspective-correct barycentrics (Gouraud and per-pixel) ---- */
+
+/* U = b1 q1, V = b2 q2, W = sum b_i q_i (q_i = w_min / w_i, Q0.30) are
+   planes; at pixel i of a row whose plane values at pixel 0 are rowc,
+   the perspective-correct barycentrics are b = U / W, V / W (Q0.30). */
+static void persp_b(const uint32_t *rowc, const uint32_t *pgx, int32_t i, int32_t *b1, int32_t *b2)
+{
+    int64_t U = (int32_t)(rowc[0] + pgx[0] * (uint32_t)i), V = (int32_t)(rowc[1] + pgx[1] * (uint32_t)i);
+    int64_t W = (int32_t)(rowc[2] + pgx[2] * (uint32_t)i);
+    if (W < 1) W = 1;                      /* a centre on an edge: rounding */
+    if (U < 0) U = 0;
+    if (V < 0) V = 0;
+    if (U > W) U = W;
+    if (V > W - U) V = W - U;
+    /* W = m 2^e, m in [2^30, 2^31): b = U 2^30 / W = (U r) >> (31 + e), r ~ 2^61 / m */
+    int32_t e = 1 - fxr_clz32((uint32_t)W);
+    uint32_t m = e >= 0 ? (uint32_t)W >> e : (uint32_t)W << -e;
+    int32_t r = (int32_t)fxr_recip31(m);
+    *b1 = (int32_t)(fxr_smul64((int32_t)U, r) >> (31 + e));
+    *b2 = (int32_t)(fxr_smul64((int32_t)V, r) >> (31 + e));
+}
+
+/* The U, V, W planes of a triangle (fast_bary done); 0 when one does not
+   fit (general path). */
+static int persp_planes(const fxr_fast_tri *T, int32_t w0, int32_t w1, int32_t w2, uint32_t *pc, uint32_t *pgx,
+                        uint32_t *pgy)
+{
+    int32_t wlo = w0;
+    if (w1 < wlo) wlo = w1;
+    if (w2 < wlo) wlo = w2;
+    if (wlo < 1 || w1 < 1 || w2 < 1)
+        return 0;
+    int32_t q0 = (int32_t)(((int64_t)wlo << 30) / w0), q1 = (int32_t)(((int64_t)wlo << 30) / w1);
+    int32_t q2 = (int32_t)(((int64_t)wlo << 30) / w2);                 /* Q0.30, <= 2^30 */
+    return fast_plane(T, 30, 0, q1, 0, &pc[0], &pgx[0], &pgy[0]) && fast_plane(T, 30, 0, 0, q2, &pc[1], &pgx[1], &pgy[1]) &&
+           fast_plane(T, 30, q0, q1, q2, &pc[2], &pgx[2], &pgy[2]);
+}
+
+/* round(65536 / k), k = 1..32: the per-pixel step of a span of k + 1 pixels */
+static const uint16_t fast_rstep[FXR_FAST_MAX_ROWS] = {
+    0, 65535, 32768, 21845, 16384, 13107, 10923, 9362, 8192, 7282, 6554, 5958, 5461, 5041, 4681, 4369, 4096,
+    3855, 3641, 3449, 3277, 3121, 2979, 2849, 2731, 2621, 2521, 2427, 2341, 2260, 2185, 2114, 2048
+};
+
+/* Gouraud colours that need perspective correction (fxr_persp_colour):
+   exact at both ends of every span, linear between (the colour planes of
+   the vertices a0 + b1 d1 + b2 d2 in the span format, RGB888 / L8 in
+   Q8.16), stored per format; depth is the affine plane R->c/gx/gy[PZ]. */
+typedef struct {
+    uint32_t pc[3], pgx[3], pgy[3];
+    int32_t a0[3], d1[3], d2[3];
+} persp_gouraud;
+
+static FXR_NOINLINE uint32_t rows_persp(const fast_rows *R, const persp_gouraud *G, int fmt)
+{
+    uint32_t cz = R->c[PZ], pc[3] = { G->pc[0], G->pc[1], G->pc[2] };
+    const uint32_t gz = R->gx[PZ];
+    uint8_t *crow = R->crow;
+    uint16_t *drow = R->drow;
+    uint32_t drawn = 0;
+    for (int32_t n = 0; n < R->nrows; n++) {
+        int32_t cl = R->l[n], cr = R->r[n];
+        if (cl < cr) {
+            int32_t v[3], g[3] = { 0, 0, 0 }, b1, b2;
+            persp_b(pc, G->pgx, cl, &b1, &b2);
+            for (int k = 0; k < 3; k++)
+                v[k] = G->a0[k] + (int32_t)((fxr_smul64(b1, G->d1[k]) + fxr_smul64(b2, G->d2[k])) >> 30);
+            int32_t steps = cr - 1 - cl;
+            if (steps > 0) {
+                persp_b(pc, G->pgx, cr - 1, &b1, &b2);
+                for (int k = 0; k < 3; k++) {
+                    int32_t ve = G->a0[k] + (int32_t)((fxr_smul64(b1, G->d1[k]) + fxr_smul64(b2, G->d2[k])) >> 30);
+                    g[k] = (int32_t)((fxr_smul64(ve - v[k], fast_rstep[steps]) + 32768) >> 16);
+                }
+            }
+            uint32_t z = cz + gz * (uint32_t)cl;
+            for (int32_t k = cl; k < cr; k++) {
+                int32_t dd = (int32_t)z >> 14;
+                if (!drow || (R->leq ? dd <= (int32_t)drow[k] : dd < (int32_t)drow[k])) {
+                    uint32_t px;
+                    if (drow)
+                        drow[k] = (uint16_t)dd;
+                    switch (fmt) {
+                    case FXR_FMT_RGB565:
+                    case FXR_FMT_RGB565_BE:
+                        px = (((uint32_t)v[0] >> 11) << 11) | ((((uint32_t)v[1] >> 10) & 63u) << 5) | ((uint32_t)v[2] >> 11);
+                        if (fmt == FXR_FMT_RGB565) {
+                            ((uint16_t *)(void *)crow)[k] = (uint16_t)px;
+                        } else {
+                            crow[2 * k] = (uint8_t)(px >> 8); crow[2 * k + 1] = (uint8_t)px;
+                        }
+                        break;
+                    case FXR_FMT_RGB888:
+                        crow[3 * k] = (uint8_t)(v[0] >> 16); crow[3 * k + 1] = (uint8_t)(v[1] >> 16);
+                        crow[3 * k + 2] = (uint8_t)(v[2] >> 16);
+                        break;
+                    case FXR_FMT_XRGB8888:
+                        ((uint32_t *)(void *)crow)[k] = ((uint32_t)v[0] & 0xFF0000u) | (((uint32_t)v[1] >> 8) & 0xFF00u) |
+                                                        ((uint32_t)v[2] >> 16);
+                        break;
+                    default: /* L8: luma in channel 0 */
+                        crow[k] = (uint8_t)(v[0] >> 16);
+                        break;
+                    }
+                    drawn++;
+                }
+                z += gz;
+                v[0] += g[0]; v[1] += g[1]; v[2] += g[2];
+            }
+        }
+        cz += R->gy[PZ];
+        for (int q = 0; q < 3; q++)
+            pc[q] += G->pgy[q];
+        crow += R->stride;
+        if (drow)
+            drow += R->width;
+    }
+    return drawn;
+}
+
 /* ---- the Gouraud / flat fast path ---- */
 
 int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_fast_state *st,
@@ -446,7 +566,7 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
         return 0;
 
     int gouraud = st->colour == FXR_FAST_GOURAUD;
-    int fmt = fb->format;
+    int fmt = fb->format, persp = 0;
 #if FXR_PERSPECTIVE
     if (gouraud) {
         /* perspective correction where it changes a pixel (raster_internal.h):
@@ -467,8 +587,7 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
                 int32_t rg = (hi - lo) << fxr_span_shift(fmt, k);
                 if (rg > range) range = rg;
             }
-            if (fxr_persp_colour(wlo, whi, whi, range))
-                return -1;
+            persp = fxr_persp_colour(wlo, whi, whi, range);
         }
     }
 #endif
@@ -494,7 +613,17 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
     int is565 = fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE;
     pc[P3] = pgx[P3] = pgy[P3] = 0;
     R.gx64 = 0;
-    if (gouraud && is565) {
+    persp_gouraud G;
+    if (persp) {
+        if (!persp_planes(&T, v0->w, v1->w, v2->w, G.pc, G.pgx, G.pgy))
+            return -1;
+        int sh = is565 ? 0 : 8;                /* RGB888 / L8: Q8.8 -> Q8.16 */
+        for (int k = 0; k < 3; k++) {
+            G.a0[k] = (int32_t)v0->c[k] << sh;
+            G.d1[k] = ((int32_t)v1->c[k] << sh) - G.a0[k];
+            G.d2[k] = ((int32_t)v2->c[k] << sh) - G.a0[k];
+        }
+    } else if (gouraud && is565) {
         /* red and blue packed in one word (their fields never carry) */
         uint32_t cr, gxr, gyr, cb, gxb, gyb;
         if (!fast_bary16(&T) || !fast_plane16(&T, v0->c[0], v1->c[0], v2->c[0], &cr, &gxr, &gyr) ||
@@ -542,6 +671,8 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
     R.leq = leq;
     R.crow = (uint8_t *)fb->color + (size_t)(T.j0 - fb->y0) * (size_t)fb->stride;
     R.drow = FXR_ENABLE_DEPTH && st->depth_test && fb->depth ? fb->depth + (size_t)(T.j0 - fb->y0) * (size_t)fb->width : NULL;
+    if (persp)
+        return (int32_t)rows_persp(&R, &G, fmt);
     return (int32_t)rows(&R, fmt);
 }
 
@@ -552,11 +683,6 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
    |p| < 2^15, << 7), vertex colour r, g, b (Q1.14 << 8) */
 enum { QN = 0, QP = 3, QC = 6, NQ = 9 };
 
-/* round(65536 / k), k = 1..32: the per-pixel step of a span of k + 1 pixels */
-static const uint16_t fast_rstep[FXR_FAST_MAX_ROWS] = {
-    0, 65535, 32768, 21845, 16384, 13107, 10923, 9362, 8192, 7282, 6554, 5958, 5461, 5041, 4681, 4369, 4096,
-    3855, 3641, 3449, 3277, 3121, 2979, 2849, 2731, 2621, 2521, 2427, 2341, 2260, 2185, 2114, 2048
-};
 
 typedef struct {
     uint32_t cz, gz, gzy;                       /* depth plane */
@@ -571,18 +697,8 @@ typedef struct {
 /* the varyings at pixel (i, row n) exactly (perspective) */
 static void phong_eval(const phong_planes *Q, const uint32_t *rowc, int32_t i, int32_t *out)
 {
-    int64_t U = (int32_t)(rowc[0] + Q->pgx[0] * (uint32_t)i), V = (int32_t)(rowc[1] + Q->pgx[1] * (uint32_t)i);
-    int64_t W = (int32_t)(rowc[2] + Q->pgx[2] * (uint32_t)i);
-    if (W < 1) W = 1;                      /* a centre on an edge: rounding */
-    if (U < 0) U = 0;
-    if (V < 0) V = 0;
-    if (U > W) U = W;
-    if (V > W - U) V = W - U;
-    /* W = m 2^e, m in [2^30, 2^31): b = U 2^30 / W = (U r) >> (31 + e), r ~ 2^61 / m */
-    int32_t e = 1 - fxr_clz32((uint32_t)W);
-    uint32_t m = e >= 0 ? (uint32_t)W >> e : (uint32_t)W << -e;
-    int32_t r = (int32_t)fxr_recip31(m);
-    int32_t b1 = (int32_t)(fxr_smul64((int32_t)U, r) >> (31 + e)), b2 = (int32_t)(fxr_smul64((int32_t)V, r) >> (31 + e));
+    int32_t b1, b2;
+    persp_b(rowc, Q->pgx, i, &b1, &b2);
     for (int q = 0; q < NQ; q++)
         out[q] = Q->a0[q] + (int32_t)((fxr_smul64(b1, Q->d1[q]) + fxr_smul64(b2, Q->d2[q])) >> 30);
 }
@@ -704,13 +820,7 @@ int32_t fxr_fast_phong(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame
        varying's change; else perspective-correct at every span's ends */
     Q.persp = FXR_PERSPECTIVE && ((int64_t)whi - wlo) * 1024 >= (int64_t)wlo;
     if (Q.persp) {
-        if (wlo < 1) wlo = 1;
-        int32_t q3[3];
-        for (int k = 0; k < 3; k++)
-            q3[k] = (int32_t)(((int64_t)wlo << 30) / p[k]->v.w);        /* Q0.30, <= 2^30 */
-        if (!fast_plane(&T, 30, 0, q3[1], 0, &Q.pc[0], &Q.pgx[0], &Q.pgy[0]) ||
-            !fast_plane(&T, 30, 0, 0, q3[2], &Q.pc[1], &Q.pgx[1], &Q.pgy[1]) ||
-            !fast_plane(&T, 30, q3[0], q3[1], q3[2], &Q.pc[2], &Q.pgx[2], &Q.pgy[2]))
+        if (!persp_planes(&T, p[0]->v.w, p[1]->v.w, p[2]->v.w, Q.pc, Q.pgx, Q.pgy))
             return -1;
         for (int q = 0; q < NQ; q++) {
             Q.a0[q] = a3[0][q];
