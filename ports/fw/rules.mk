@@ -23,22 +23,46 @@ FW_OPT       ?= -O2
 FW_EXAMPLES  ?= points hud $(FW_SCENES)
 FW_EXAMPLE_DEFS_hud ?= -DFXR_FW_MAX_WIDTH=160 -DFXR_FW_MAX_BPP=1 -DFXR_FW_DEPTH=0
 
-# Baked scenes: ports/fw/scenes/NAME.scene -> fxr-bake -> NAME_scene.c +
-# NAME_config.h (the pruned core configuration), rendered by fxr_render()
-# through ports/fw/examples/scene.c.  Vertex scratch: FW_SCENE_SCRATCH bytes
-# on every target (fxr_render works with any size; less means more repeated
-# vertex work), so the targets' instruction counts compare like with like.
+# Baked scenes: ports/fw/scenes/NAME.scene (or FW_SCENE_SRC_NAME) -> fxr-bake
+# -> NAME_scene.c + NAME_config.h (the pruned core configuration), rendered by
+# fxr_render() through ports/fw/examples/scene.c.  Vertex scratch:
+# FW_SCENE_SCRATCH bytes on every target (fxr_render works with any size;
+# less means more repeated vertex work), so the targets' instruction counts
+# compare like with like.  FW_SCENE_SCRATCH=full: room for every vertex of
+# the scene, fxr_render_scratch_size(sum of the meshes' vertices) computed by
+# the example at run time (never a byte count fixed here), taken from a
+# static arena of FW_SCENE_ARENA bytes (the example fails with
+# FXR_ERR_SCRATCH if that is too small); for the large-RAM boards.
+# Per scene: FW_SCENE_SRC_NAME its scene file, FW_SCENE_ROWS_NAME band rows
+# (default FW_BAND_ROWS; `full`: one band as tall as the frame),
+# FW_SCENE_FRAMES_NAME frames (default FW_FRAMES).
 FW_SCENES        ?= cube spheres
 FW_SCENE_SCRATCH ?= 1024
+FW_SCENE_ARENA   ?= 1048576
 FW_SCENE_DIR      = $(FW_OUT)/scenes
-fw_scene_size = $(shell awk '$$1=="size"{print $$2, $$3; exit}' ports/fw/scenes/$(1).scene)
+# The issue-14 reference scene, examples/spheres.scene itself (320 x 240, two
+# 64 x 32 UV spheres), one full-frame band, one frame (the unrotated scene
+# that `make bench` counts on x86).  Too big for the microbit: built for the
+# large-RAM targets by ports/fw/reference.mk (FW_SCENES=reference there).
+FW_SCENE_SRC_reference    ?= examples/spheres.scene
+FW_SCENE_ROWS_reference   ?= full
+FW_SCENE_FRAMES_reference ?= 1
+fw_scene_src = $(or $(FW_SCENE_SRC_$(1)),ports/fw/scenes/$(1).scene)
+fw_scene_size = $(shell awk '$$1=="size"{print $$2, $$3; exit}' $(call fw_scene_src,$(1)))
+fw_scene_scratch_defs = $(if $(filter full,$(FW_SCENE_SCRATCH)),-DFW_SCENE_FULL_SCRATCH=1 -DFXR_FW_SCRATCH_BYTES=$(FW_SCENE_ARENA),-DFXR_FW_SCRATCH_BYTES=$(FW_SCENE_SCRATCH))
+fw_scene_rows = $(if $(filter full,$(1)),$(2),$(1))
 define fw_scene
 FW_EXAMPLE_SRCS_$(1) := ports/fw/examples/scene.c $$(FW_SCENE_DIR)/$(1)_scene.c
 FW_EXAMPLE_DEFS_$(1) := -DFW_SCENE=$(1) -DFW_SCENE_W=$(word 1,$(call fw_scene_size,$(1))) \
     -DFW_SCENE_H=$(word 2,$(call fw_scene_size,$(1))) -DFXR_FW_MAX_WIDTH=$(word 1,$(call fw_scene_size,$(1))) \
-    -DFXR_FW_SCRATCH_BYTES=$$(FW_SCENE_SCRATCH)
+    $$(call fw_scene_scratch_defs) \
+    $(if $(FW_SCENE_ROWS_$(1)),-UFXR_FW_BAND_ROWS -DFXR_FW_BAND_ROWS=$(call fw_scene_rows,$(FW_SCENE_ROWS_$(1)),$(word 2,$(call fw_scene_size,$(1))))) \
+    $(if $(FW_SCENE_FRAMES_$(1)),-UFXR_FW_FRAMES -DFXR_FW_FRAMES=$(FW_SCENE_FRAMES_$(1)))
 FW_EXAMPLE_CORE_DEFS_$(1) := -I$$(FW_SCENE_DIR) -DFXR_CONFIG_FILE='"$(1)_config.h"'
 FW_EXAMPLE_DEPS_$(1) := $$(FW_SCENE_DIR)/$(1)_config.h
+$$(FW_SCENE_DIR)/$(1)_scene.c $$(FW_SCENE_DIR)/$(1)_config.h &: $(call fw_scene_src,$(1)) $$(BUILD)/fxr-bake
+	@mkdir -p $$(@D)
+	$$(BUILD)/fxr-bake $$< $(1) $$(@D)
 endef
 $(foreach s,$(FW_SCENES),$(eval $(call fw_scene,$(s))))
 
@@ -53,9 +77,6 @@ FW_BAKED_WARN := -Wno-missing-field-initializers
 # configuration takes the -Wunused family off, nothing else.
 FW_PRUNED_WARN := -Wno-unused
 
-$(FW_OUT)/scenes/%_scene.c $(FW_OUT)/scenes/%_config.h: ports/fw/scenes/%.scene $(BUILD)/fxr-bake
-	@mkdir -p $(@D)
-	$(BUILD)/fxr-bake $< $* $(@D)
 FW_TARGETS   :=
 FW_ELFS      :=
 

@@ -9,6 +9,10 @@
  * baked scene is const (flash); the firmware copies the scene and object
  * records to RAM byte by byte (no struct assignment: it could become a
  * memcpy call) and points the copy at its own objects.
+ *
+ * Vertex scratch: sink->scratch_bytes (FXR_FW_SCRATCH_BYTES), or with
+ * -DFW_SCENE_FULL_SCRATCH=1 exactly fxr_render_scratch_size(sum of the
+ * meshes' vertices) out of that arena (FXR_ERR_SCRATCH when it is smaller).
  */
 #include "../example.h"
 #include "fxr/render.h"
@@ -19,6 +23,10 @@
 /** Largest number of objects a scene may have (RAM copies of the records). */
 #ifndef FW_SCENE_MAX_OBJECTS
 #define FW_SCENE_MAX_OBJECTS 8
+#endif
+/** 1: pass fxr_render_scratch_size(all vertices) of the arena (see above). */
+#ifndef FW_SCENE_FULL_SCRATCH
+#define FW_SCENE_FULL_SCRATCH 0
 #endif
 
 #define FW_CAT2(a, b) a##b
@@ -68,7 +76,20 @@ static int sc_render(fxr_band_sink *sink)
     t.band_ready = sink->band_ready;
     t.user = sink->user;
     t.scratch = sink->scratch;
+#if FW_SCENE_FULL_SCRATCH
+    /* Room for every vertex of the scene, as the core sizes it (never a
+       byte count fixed by the build): vertices are processed once per
+       frame.  sink->scratch is an arena of FXR_FW_SCRATCH_BYTES. */
+    uint32_t nverts = 0;
+    for (uint32_t i = 0; i < baked->nobjects; i++)
+        nverts += baked->objects[i].mesh->nverts;
+    uint32_t need = fxr_render_scratch_size(nverts);
+    if (need > sink->scratch_bytes)
+        return FXR_ERR_SCRATCH;
+    t.scratch_bytes = need;
+#else
     t.scratch_bytes = sink->scratch_bytes;
+#endif
     t.color2 = 0;
     t.buffer_wait = 0;
 
