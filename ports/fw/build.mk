@@ -57,8 +57,10 @@ fw-elfs:
 test-firmware: fw-host
 	@scripts/fw-test $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)"
 
-firmware-report: fw-host $(FW_PLUGIN)
-	@MAKE="$(MAKE)" JOBS=$(JOBS) FW_SCENES="$(FW_SCENES)" FW_SCENE_SCRATCH=$(FW_SCENE_SCRATCH) FW_REFERENCE=$(FW_REFERENCE) FW_EXAMPLE_SRCS="$(foreach e,$(FW_EXAMPLES),$(e)=$(subst $(fw_space),$(comma),$(strip $(call fw_example_srcs,$(e)))))" scripts/fw-report $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)" $(FW_PLUGIN) > docs/firmware.md.tmp \
+firmware-report: fw-host $(FW_PLUGIN) fw-reference-build $(BUILD)/fxr-bench
+	@MAKE="$(MAKE)" JOBS=$(JOBS) FW_SCENES="$(FW_SCENES)" FW_SCENE_SCRATCH=$(FW_SCENE_SCRATCH) FW_BAND_ROWS=$(FW_BAND_ROWS) \
+	    FW_REF_OUT=$(FW_REF_OUT) FW_REF_TARGETS="$(FW_REF_TARGETS)" FW_REF_FULL_TARGETS="$(FW_REF_FULL_TARGETS)" FXR_BENCH=$(BUILD)/fxr-bench \
+	    FW_REFERENCE=$(FW_REFERENCE) FW_EXAMPLE_SRCS="$(foreach e,$(FW_EXAMPLES),$(e)=$(subst $(fw_space),$(comma),$(strip $(call fw_example_srcs,$(e)))))" scripts/fw-report $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)" $(FW_PLUGIN) > docs/firmware.md.tmp \
 	    || { rm -f docs/firmware.md.tmp; exit 1; }
 	@mv docs/firmware.md.tmp docs/firmware.md
 	@echo "firmware-report: wrote docs/firmware.md"
@@ -89,3 +91,7 @@ fw-anim:
 	    oiiotool $$(ls out/anim/$$e-[0-9][0-9][0-9].ppm) --siappendall --attrib FramesPerSecond 12 -o out/anim/$$e.gif; \
 	    echo "fw-anim: out/anim/$$e.gif ($(FW_ANIM_FRAMES) frames)"; done
 DEMO_TARGETS += fw-anim
+
+# Issue-14 reference-scene images (320 x 240, full-frame band, full scratch)
+# and the 160 x 120 full-scratch twin of the microbit's spheres.
+include ports/fw/reference.mk
