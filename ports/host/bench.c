@@ -4,6 +4,10 @@
  *   fxr-bench [-o OUT.md] [--quick] [--only NAME[,NAME]] [--size WxH]
  *   fxr-bench --cg SCENE WxH ROWS FRAMES   (renders only; run under callgrind)
  *   fxr-bench --rss SCENE WxH ROWS         (prints the process max RSS)
+ *   fxr-bench --count [--only NAMES] [--size WxH] [--rows N] [--top N]
+ *                                          (make count: callgrind split per scene)
+ *   fxr-bench --check-budget FILE [--core-defs DEFS]   (make bench-quick)
+ *   fxr-bench --write-budget FILE [--core-defs DEFS] [--cc CC]   (make bench-budget)
  *
  * What is timed: fxr_render() alone on an fxr_scene built once by
  * fxr_bridge_build (loading, conversion and image output are outside), after
@@ -385,6 +389,7 @@ static void run_ref(const loaded *L, const char *driver, double budget_ms, int m
 #define MAXNAMES 1024
 static char *names[MAXNAMES];
 static int nnames;
+static unsigned char is_core_fn[MAXNAMES];   /* defined in the core's sources */
 
 static int name_id(const char *s)
 {
@@ -476,6 +481,7 @@ static void map_file(const char *rel)
         if (end < 0)
             continue;
         int id = name_id(name);
+        is_core_fn[id] = 1;
         for (int k = i; k <= end; k++)
             m->fn[k + 1] = id;                    /* callgrind lines are 1-based */
         i = end;
@@ -514,48 +520,93 @@ static const src_map *find_src(const char *path)
     return NULL;
 }
 
-/* Where the instructions go.  A function not named here (fixed-point
-   helpers, fxr_shade, the clipper, memset...) is charged to the category
-   of the code that calls it, so fxr_shade per vertex is "vertex" and per
-   pixel (from phong_frag) is "span". */
-enum { CAT_NONE = -1, CAT_VERTEX, CAT_SETUP, CAT_SPAN, CAT_CLEAR, CAT_FRAME, NCAT };
+/* Where the instructions go: ports/host/bench-categories.txt names, for
+   each core source function, the category its instructions are charged to,
+   or `caller`: charged to the category of the code that calls (or inlines)
+   it, so fxr_shade per vertex is "vertex" and per pixel (from phong_frag) is
+   "span".  Code outside the core (libc's memset, compiler helpers) is
+   charged to its caller too.  A core function the file does not list is
+   *unattributed*, and named: rename or add a function in the core, then add
+   it to the file (the check of `make bench`/`bench-quick` fails above 5 %). */
+enum { CAT_VERTEX, CAT_SETUP, CAT_SPAN, CAT_CLEAR, CAT_FRAME, NCAT };
+static const char *CAT_KEY[NCAT] = { "vertex", "setup", "span", "clear", "frame" };
 static const char *CAT_NAME[NCAT] = { "vertex processing + lighting",
                                       "triangle set-up + edge walk (per row, per perspective segment)",
                                       "spans (the per-pixel loops: depth, colour, pack; per-pixel shading)", "band clear",
                                       "per-frame/per-object" };
-static const struct { const char *fn; int cat; } CATS[] = {
-    { "process_vertex", CAT_VERTEX }, { "process_vertices", CAT_VERTEX }, { "eye_normal", CAT_VERTEX },
-    { "set_rgb_vary", CAT_VERTEX }, { "flat_colour", CAT_VERTEX }, { "fetch", CAT_VERTEX },
-    { "vsource_init", CAT_VERTEX },
-    { "draw_object_band", CAT_SETUP }, { "draw_tri", CAT_SETUP }, { "to_rvert", CAT_SETUP }, { "culled", CAT_SETUP },
-    { "fxr_tri_area2", CAT_SETUP }, { "fxr_raster_triangle", CAT_SETUP }, { "in_range", CAT_SETUP },
-    { "floordiv", CAT_SETUP }, { "grad", CAT_SETUP }, { "grad_limit", CAT_SETUP }, { "plane_setup", CAT_SETUP },
-    { "plane_at", CAT_SETUP }, { "edge_init", CAT_SETUP }, { "edge_step", CAT_SETUP },
-    { "fxr_polygon_offset_z14", CAT_SETUP }, { "object_in_band", CAT_SETUP }, { "fxr_raster_line", CAT_SETUP },
-    { "fxr_raster_point", CAT_SETUP },
-    { "to_channels", CAT_SETUP }, { "persp_setup", CAT_SETUP }, { "persp_eval", CAT_SETUP },
-    { "span", CAT_SPAN }, { "span_general", CAT_SPAN }, { "span_fast", CAT_SPAN }, { "chan_to_rgb8", CAT_SPAN },
-    { "depth_pass", CAT_SPAN }, { "fxr_pack_px", CAT_SPAN }, { "fxr_pack565", CAT_SPAN },
-    { "fxr_to5", CAT_SPAN }, { "fxr_to6", CAT_SPAN }, { "phong_frag", CAT_SPAN }, { "fxr_dither", CAT_SPAN },
-    { "fxr_fb_clear", CAT_CLEAR },
-    { "fxr_render", CAT_FRAME }, { "check_scene", CAT_FRAME }, { "object_xform", CAT_FRAME },
-};
+enum { KIND_CALLER = -1, KIND_UNLISTED = -2, KIND_EXTERNAL = -3 };
+#define CATS_FILE "ports/host/bench-categories.txt"
+static signed char listed_kind[MAXNAMES];   /* per name id, when listed_set: a category or KIND_CALLER */
+static unsigned char listed_set[MAXNAMES];
 
-static int cat_of(int id)
+static void load_categories(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        die("cannot read %s (run from the repository root): %s", path, strerror(errno));
+    char l[512];
+    int ln = 0;
+    while (fgets(l, sizeof l, f)) {
+        ln++;
+        char *h = strchr(l, '#');
+        if (h)
+            *h = 0;
+        char fn[256], cat[64], extra[8];
+        int n = sscanf(l, "%255s %63s %7s", fn, cat, extra);
+        if (n <= 0)
+            continue;
+        if (n != 2)
+            die("%s:%d: want `FUNCTION CATEGORY`", path, ln);
+        int k = strcmp(cat, "caller") == 0 ? KIND_CALLER : -9;
+        for (int c = 0; c < NCAT; c++)
+            if (strcmp(cat, CAT_KEY[c]) == 0)
+                k = c;
+        if (k == -9)
+            die("%s:%d: unknown category '%s' (vertex, setup, span, clear, frame or caller)", path, ln, cat);
+        int id = name_id(fn);
+        if (listed_set[id])
+            die("%s:%d: %s is listed twice", path, ln, fn);
+        listed_set[id] = 1;
+        listed_kind[id] = (signed char)k;
+    }
+    fclose(f);
+}
+
+static int kind_of(int id)
 {
     if (id < 0)
-        return CAT_NONE;
-    for (size_t i = 0; i < sizeof CATS / sizeof CATS[0]; i++)
-        if (strcmp(CATS[i].fn, names[id]) == 0)
-            return CATS[i].cat;
-    return CAT_NONE;
+        return KIND_EXTERNAL;
+    if (listed_set[id])
+        return listed_kind[id];
+    return is_core_fn[id] ? KIND_UNLISTED : KIND_EXTERNAL;
+}
+
+/* Who pays for a line of source function src (-1: not a core function's
+   line) compiled into function fn: a category, NCAT + id (an unlisted core
+   function), or -1 (a helper's own body: counted at its call sites). */
+static int owner_of(int src, int fn)
+{
+    int k = kind_of(src);
+    if (k >= 0)
+        return k;
+    if (k == KIND_UNLISTED)
+        return NCAT + src;
+    k = kind_of(fn);
+    if (k >= 0)
+        return k;
+    if (k == KIND_UNLISTED)
+        return NCAT + fn;
+    return -1;
 }
 
 typedef struct {
     int ok;
     double total;                 /* Ir of all collected frames */
-    double cat[NCAT], unattributed;
+    double cat[NCAT], unattributed;   /* unattributed = total - sum of cat */
+    double unlisted[MAXNAMES];    /* per core function missing from CATS_FILE */
     double self[MAXNAMES];        /* per source function (inline-aware) */
+    uint32_t tris_in, tris_drawn, pixels, verts, crc;   /* the child's stats line */
+    int frames;
     char err[1200];
 } cg_result;
 
@@ -591,21 +642,31 @@ static void cg_parse(const char *path, cg_result *r)
             long ln = strtol(line, &endp, 10);
             double ir = strtod(endp, NULL);
             int src = (sm && ln >= 0 && ln <= sm->nlines) ? sm->fn[ln] : -1;
-            /* the category of this line: its own source function's, else
-               the compiled function's it was inlined into */
-            int owner = cat_of(src) != CAT_NONE ? cat_of(src) : cat_of(fn);
+            /* the payer of this line: its own source function, else the
+               compiled function it was inlined into (owner_of) */
+            int owner = owner_of(src, fn);
             if (after_calls) {
                 after_calls = 0;
-                /* inclusive cost of a call: charged to the caller's category
-                   when the callee has none of its own (its lines are then
-                   skipped below, so nothing counts twice) */
-                if (owner != CAT_NONE && cat_of(cfn) == CAT_NONE)
-                    r->cat[owner] += ir;
+                /* inclusive cost of a call to a helper (`caller` or outside
+                   the core): charged to the calling line's payer; the
+                   helper's own lines pay nothing (owner -1), so nothing
+                   counts twice unless a helper calls a listed function */
+                int k = kind_of(cfn);
+                if (owner >= 0 && (k == KIND_CALLER || k == KIND_EXTERNAL)) {
+                    if (owner < NCAT)
+                        r->cat[owner] += ir;
+                    else
+                        r->unlisted[owner - NCAT] += ir;
+                }
                 continue;
             }
             r->self[src >= 0 ? src : (fn >= 0 ? fn : name_id("?"))] += ir;
-            if (owner != CAT_NONE)
-                r->cat[owner] += ir;
+            if (owner >= 0) {
+                if (owner < NCAT)
+                    r->cat[owner] += ir;
+                else
+                    r->unlisted[owner - NCAT] += ir;
+            }
             continue;
         }
         if (strncmp(line, "fl=", 3) == 0) {
@@ -649,31 +710,127 @@ static int run_cmd(const char *cmd)
     return (st != -1 && WIFEXITED(st)) ? WEXITSTATUS(st) : 1;
 }
 
-static void run_callgrind(const char *scene, int w, int h, int rows, int frames, const char *tmpdir, cg_result *r)
+static const char *fmt_count(char *b, size_t n, double v);
+
+/* One callgrind measurement: `fxr-bench --cg SCENE WxH ROWS FRAMES` under
+   valgrind, counting only inside fxr_render. */
+typedef struct {
+    const char *scene;
+    int w, h, rows, frames;
+    cg_result *r;
+    int elsewhere;          /* run from / with an empty environment (PATH only) */
+    char out[512], log[512];
+    pid_t pid;
+} cg_job;
+
+static void cg_job_start(cg_job *j, const char *tmpdir, int seq)
 {
-    memset(r, 0, sizeof *r);
-    char out[512], log[512], cmd[6000];
-    snprintf(out, sizeof out, "%s/cg.%d.out", tmpdir, (int)getpid());
-    snprintf(log, sizeof log, "%s/cg.%d.log", tmpdir, (int)getpid());
-    snprintf(cmd, sizeof cmd,
-             "valgrind --tool=callgrind --callgrind-out-file='%s' --toggle-collect=fxr_render "
+    memset(j->r, 0, sizeof *j->r);
+    snprintf(j->out, sizeof j->out, "%s/cg.%d.%d.out", tmpdir, (int)getpid(), seq);
+    snprintf(j->log, sizeof j->log, "%s/cg.%d.%d.log", tmpdir, (int)getpid(), seq);
+    char cmd[16384], scene[4096];
+    if (!j->elsewhere || !realpath(j->scene, scene))
+        scpy(scene, sizeof scene, j->scene);
+    snprintf(cmd, sizeof cmd, "exec valgrind --tool=callgrind --callgrind-out-file='%s' --toggle-collect=fxr_render "
              "--compress-strings=no --compress-pos=no '%s' --cg '%s' %dx%d %d %d >'%s' 2>&1",
-             out, self_exe, scene, w, h, rows, frames, log);
-    if (run_cmd(cmd)) {
-        snprintf(r->err, sizeof r->err, "valgrind failed (see %s)", log);
+             j->out, self_exe, scene, j->w, j->h, j->rows, j->frames, j->log);
+    if (strlen(cmd) + 1 >= sizeof cmd)
+        die("callgrind command line too long");
+    fflush(NULL);
+    j->pid = fork();
+    if (j->pid < 0)
+        die("fork: %s", strerror(errno));
+    if (j->pid == 0) {
+        if (j->elsewhere) {
+            /* another directory and an empty environment (PATH kept): the
+               count must not depend on either */
+            char path[4096];
+            scpy(path, sizeof path, getenv("PATH") ? getenv("PATH") : "/usr/bin:/bin");
+            if (chdir("/") || clearenv() || setenv("PATH", path, 1))
+                _exit(126);
+        }
+        execl("/bin/sh", "sh", "-c", cmd, (char *)NULL);
+        _exit(127);
+    }
+}
+
+static void cg_job_finish(cg_job *j, int status)
+{
+    cg_result *r = j->r;
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        snprintf(r->err, sizeof r->err, "valgrind failed (see %s)", j->log);
         return;
     }
-    cg_parse(out, r);
+    cg_parse(j->out, r);
+    FILE *lf = fopen(j->log, "r");
+    char l[1024];
+    int got = 0;
+    while (lf && fgets(l, sizeof l, lf))
+        if (sscanf(l, "fxr-bench-cg frames=%d triangles=%u drawn=%u pixels_drawn=%u verts=%u crc=%x", &r->frames,
+                   &r->tris_in, &r->tris_drawn, &r->pixels, &r->verts, &r->crc) == 6)
+            got = 1;
+    if (lf)
+        fclose(lf);
+    if (r->ok && !got) {
+        r->ok = 0;
+        snprintf(r->err, sizeof r->err, "no stats line from the --cg run (see %s)", j->log);
+    }
     if (r->ok) {
+        int frames = j->frames;
         r->total /= frames;
         r->unattributed /= frames;
         for (int c = 0; c < NCAT; c++)
             r->cat[c] /= frames;
-        for (int i = 0; i < nnames; i++)
+        for (int i = 0; i < nnames; i++) {
             r->self[i] /= frames;
-        remove(out);
-        remove(log);
+            r->unlisted[i] /= frames;
+        }
+        remove(j->out);
+        remove(j->log);
     }
+}
+
+/* Runs the jobs, `parallel` valgrind processes at a time; the outputs are
+   parsed here, one after the other (the name table is this process's). */
+static void cg_run_jobs(cg_job *jobs, int n, int parallel, const char *tmpdir)
+{
+    static int seq;
+    int next = 0, running = 0;
+    if (parallel < 1)
+        parallel = 1;
+    while (next < n || running) {
+        while (next < n && running < parallel)
+            cg_job_start(&jobs[next++], tmpdir, seq++), running++;
+        int status;
+        pid_t p = wait(&status);
+        if (p < 0)
+            die("wait: %s", strerror(errno));
+        for (int i = 0; i < next; i++)
+            if (jobs[i].pid == p) {
+                jobs[i].pid = 0;
+                cg_job_finish(&jobs[i], status);
+                running--;
+            }
+    }
+}
+
+static void run_callgrind(const char *scene, int w, int h, int rows, int frames, const char *tmpdir, cg_result *r)
+{
+    cg_job j;
+    memset(&j, 0, sizeof j);
+    j.scene = scene; j.w = w; j.h = h; j.rows = rows; j.frames = frames; j.r = r;
+    cg_run_jobs(&j, 1, 1, tmpdir);
+}
+
+/* Core functions that cost instructions without a category: "a 1.2 M, b 30 k". */
+static void unlisted_list(char *b, size_t n, const cg_result *c)
+{
+    b[0] = 0;
+    size_t k = 0;
+    char v[32];
+    for (int i = 0; i < nnames && k + 1 < n; i++)
+        if (c->unlisted[i] != 0)
+            k += (size_t)snprintf(b + k, n - k, "%s%s %s", k ? ", " : "", names[i], fmt_count(v, sizeof v, c->unlisted[i]));
 }
 
 /* ---- child modes ---------------------------------------------------------- */
@@ -704,7 +861,13 @@ static int mode_cg(int argc, char **argv)
     for (int k = 0; k < frames; k++)
         if (fxr_render(&L.b.scene, &tb.t, &st))
             return 1;
-    printf("frames=%d triangles=%u pixels_drawn=%u\n", frames, st.triangles_in, st.pixels_drawn);
+    /* the frame's CRC-32 (the firmware's) when the band is the whole frame:
+       computed after the render, outside what callgrind collects */
+    uint32_t crc = 0;
+    if (tb.t.band.height >= h)
+        crc = fxr_fw_crc32(0, tb.color, (uint32_t)r.color_bytes);
+    printf("fxr-bench-cg frames=%d triangles=%u drawn=%u pixels_drawn=%u verts=%u crc=%08x\n", frames, st.triangles_in,
+           st.triangles_drawn, st.pixels_drawn, L.nverts, crc);
     target_free(&tb);
     unload(&L);
     return 0;
@@ -865,6 +1028,343 @@ static double loadavg1(void)
 
 static double load_start;
 
+/* A private directory for callgrind's files (absolute: a job may run from /). */
+static void make_tmpdir(char *out, size_t n)
+{
+    const char *tmp = getenv("TMPDIR");
+    char t[512];
+    snprintf(t, sizeof t, "%s/fxr-bench.XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    if (!mkdtemp(t))
+        die("mkdtemp %s: %s", t, strerror(errno));
+    char abs[4096];
+    if (!realpath(t, abs))
+        die("realpath %s: %s", t, strerror(errno));
+    scpy(out, n, abs);
+}
+
+static void first_line_of(const char *cmd, char *b, size_t n)
+{
+    snprintf(b, n, "unknown");
+    fflush(NULL);
+    FILE *p = popen(cmd, "r");
+    if (!p)
+        return;
+    if (fgets(b, (int)n, p))
+        b[strcspn(b, "\n")] = 0;
+    pclose(p);
+}
+
+/* ---- make count: the instruction split for daily use ---------------------- */
+
+static int scene_index(const char *name)
+{
+    for (int i = 0; i < NSCENES; i++)
+        if (strcmp(SCENES[i].name, name) == 0)
+            return i;
+    return -1;
+}
+
+static void count_row(const char *name, const char *mode, const cg_result *c, const cg_result *full)
+{
+    char a[32], b[32], d[32], e[32], f[32], g[32], u[32];
+    double drawn = full->tris_drawn ? full->tris_drawn : 1, px = full->pixels ? full->pixels : 1;
+    printf("%-8s %-6s %9s %9s %7.0f %9s %7.0f %9s %7.1f %8s %8s %9s\n", name, mode, fmt_count(a, sizeof a, c->total),
+           fmt_count(b, sizeof b, c->cat[CAT_VERTEX]), c->cat[CAT_VERTEX] / (full->verts ? full->verts : 1),
+           fmt_count(d, sizeof d, c->cat[CAT_SETUP]), c->cat[CAT_SETUP] / drawn, fmt_count(e, sizeof e, c->cat[CAT_SPAN]),
+           c->cat[CAT_SPAN] / px, fmt_count(f, sizeof f, c->cat[CAT_CLEAR]), fmt_count(g, sizeof g, c->cat[CAT_FRAME]),
+           fmt_count(u, sizeof u, c->unattributed));
+}
+
+/* fxr-bench --count [--only NAMES] [--size WxH] [--rows N] [--top N] */
+static int mode_count(int argc, char **argv)
+{
+    const char *only = "spheres,bunny,phong,fill";
+    int w = 320, h = 240, rows = BAND_ROWS, top = 6;
+    for (int i = 2; i < argc; i++) {
+        if (strcmp(argv[i], "--only") == 0 && i + 1 < argc)
+            only = argv[++i];
+        else if (strcmp(argv[i], "--size") == 0 && i + 1 < argc) {
+            if (!parse_size(argv[++i], &w, &h))
+                die("--size wants WxH, got '%s'", argv[i]);
+        } else if (strcmp(argv[i], "--rows") == 0 && i + 1 < argc) {
+            if ((rows = atoi(argv[++i])) < 1)
+                die("--rows wants a band height >= 1, got '%s'", argv[i]);
+        } else if (strcmp(argv[i], "--top") == 0 && i + 1 < argc) {
+            if ((top = atoi(argv[++i])) < 0)
+                die("--top wants a count >= 0, got '%s'", argv[i]);
+        } else {
+            fprintf(stderr, "usage: fxr-bench --count [--only NAME[,NAME]] [--size WxH] [--rows N] [--top N]\n");
+            return 2;
+        }
+    }
+    int sel[NSCENES], nsel = 0;
+    char list[512];
+    scpy(list, sizeof list, only);
+    for (char *t = strtok(list, ","); t; t = strtok(NULL, ",")) {
+        int k = scene_index(t);
+        if (k < 0)
+            die("--only: no scene '%s' (fill, spheres, bunny, phong)", t);
+        if (nsel < NSCENES)
+            sel[nsel++] = k;
+    }
+    if (run_cmd("valgrind --version >/dev/null 2>&1"))
+        die("valgrind is not installed (scripts/deps test)");
+    char tmpdir[4096];
+    make_tmpdir(tmpdir, sizeof tmpdir);
+    static cg_result res[2 * NSCENES];
+    cg_job jobs[2 * NSCENES];
+    memset(jobs, 0, sizeof jobs);
+    for (int i = 0; i < nsel; i++)
+        for (int m = 0; m < 2; m++) {
+            cg_job *j = &jobs[2 * i + m];
+            j->scene = SCENES[sel[i]].path;
+            j->w = w; j->h = h; j->rows = m ? rows : h; j->frames = 1;
+            j->r = &res[2 * i + m];
+        }
+    double t0 = now_ms();
+    long np = sysconf(_SC_NPROCESSORS_ONLN);
+    cg_run_jobs(jobs, 2 * nsel, np >= 2 ? 2 : 1, tmpdir);
+    char rev[64];
+    git_rev(rev, sizeof rev);
+    printf("fxr count: x86-64 instructions per frame inside fxr_render (callgrind, exact), %dx%d RGB565 + 16-bit depth, "
+           "scratch for every vertex; git %s; categories from %s\n", w, h, rev, CATS_FILE);
+    printf("%-8s %-6s %9s %9s %7s %9s %7s %9s %7s %8s %8s %9s\n", "scene", "band", "total", "vertex", "/vert", "setup",
+           "/tri", "span", "/frag", "clear", "frame", "unattrib");
+    int bad = 0;
+    for (int i = 0; i < nsel; i++) {
+        const cg_result *f = &res[2 * i], *b = &res[2 * i + 1];
+        if (!f->ok || !b->ok) {
+            printf("%-8s failed: %s\n", SCENES[sel[i]].name, f->ok ? b->err : f->err);
+            bad = 1;
+            continue;
+        }
+        count_row(SCENES[sel[i]].name, "full", f, f);
+        char mode[16];
+        snprintf(mode, sizeof mode, "b%d", rows);
+        count_row("", mode, b, f);
+    }
+    printf("(per vertex: vertex / vertices in the scene; per triangle: set-up / triangles drawn in the full frame; per "
+           "fragment: span / fragments written; the band row uses the full frame's divisors)\n");
+    for (int i = 0; i < nsel; i++) {
+        const cg_result *f = &res[2 * i];
+        if (!f->ok)
+            continue;
+        printf("%s: %u triangles, %u drawn, %u fragments, %u vertices, crc %08x", SCENES[sel[i]].name, f->tris_in,
+               f->tris_drawn, f->pixels, f->verts, f->crc);
+        if (top > 0) {
+            printf("; own instructions by source function:");
+            int idx[MAXNAMES], n = 0;
+            for (int k = 0; k < nnames; k++)
+                if (f->self[k] > 0)
+                    idx[n++] = k;
+            for (int a = 0; a < n && a < top; a++) {
+                int best = a;
+                for (int q = a + 1; q < n; q++)
+                    if (f->self[idx[q]] > f->self[idx[best]])
+                        best = q;
+                int t = idx[a]; idx[a] = idx[best]; idx[best] = t;
+                char v[32];
+                printf("%s %s %s", a ? "," : "", names[idx[a]], fmt_count(v, sizeof v, f->self[idx[a]]));
+            }
+        }
+        printf("\n");
+        for (int m = 0; m < 2; m++) {
+            char ul[2048];
+            unlisted_list(ul, sizeof ul, &res[2 * i + m]);
+            if (ul[0])
+                printf("  UNATTRIBUTED (%s): core functions not in %s: %s\n", m ? "bands" : "full frame", CATS_FILE, ul);
+        }
+    }
+    /* listed functions the core no longer defines: a rename left behind */
+    char stale[2048] = "";
+    size_t k = 0;
+    for (int i = 0; i < nnames && k + 1 < sizeof stale; i++)
+        if (listed_set[i] && !is_core_fn[i])
+            k += (size_t)snprintf(stale + k, sizeof stale - k, "%s%s", k ? ", " : "", names[i]);
+    if (stale[0])
+        printf("note: %s lists functions the core sources do not define (renamed or removed?): %s\n", CATS_FILE, stale);
+    printf("fxr count: %d callgrind runs in %.0f s\n", 2 * nsel, (now_ms() - t0) / 1e3);
+    rmdir(tmpdir);
+    return bad;
+}
+
+/* ---- the instruction budget (make bench-quick / make bench-budget) ------- */
+
+typedef struct {
+    char scene[512], core_defs[512], measured[1024];
+    int w, h, rows;
+    double insns, tol_pct;
+} budget;
+
+/* Reads FILE: `key value` lines (scene, size, rows, instructions,
+   tolerance_pct, core_defs, measured); returns 0, or 1 with err set. */
+static int budget_read(const char *path, budget *b, char *err, size_t n)
+{
+    memset(b, 0, sizeof *b);
+    b->tol_pct = -1;
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        snprintf(err, n, "%s: %s", path, strerror(errno));
+        return 1;
+    }
+    char l[1200];
+    int ln = 0, have = 0;
+    while (fgets(l, sizeof l, f)) {
+        ln++;
+        l[strcspn(l, "\n")] = 0;
+        if (l[0] == '#' || l[strspn(l, " \t")] == 0)
+            continue;
+        char key[32];
+        int off = 0;
+        if (sscanf(l, "%31s %n", key, &off) != 1) {
+            snprintf(err, n, "%s:%d: want `key value`", path, ln);
+            fclose(f);
+            return 1;
+        }
+        const char *v = l + off;
+        char tail;
+        int ok = 1;
+        if (strcmp(key, "scene") == 0)
+            scpy(b->scene, sizeof b->scene, v), have |= 1;
+        else if (strcmp(key, "size") == 0)
+            ok = parse_size(v, &b->w, &b->h), have |= 2;
+        else if (strcmp(key, "rows") == 0)
+            ok = sscanf(v, "%d%c", &b->rows, &tail) == 1 && b->rows >= 1, have |= 4;
+        else if (strcmp(key, "instructions") == 0)
+            ok = sscanf(v, "%lf%c", &b->insns, &tail) == 1 && b->insns > 0, have |= 8;
+        else if (strcmp(key, "tolerance_pct") == 0)
+            ok = sscanf(v, "%lf%c", &b->tol_pct, &tail) == 1 && b->tol_pct >= 0 && b->tol_pct <= 100, have |= 16;
+        else if (strcmp(key, "core_defs") == 0)
+            scpy(b->core_defs, sizeof b->core_defs, v);
+        else if (strcmp(key, "measured") == 0)
+            scpy(b->measured, sizeof b->measured, v);
+        else {
+            snprintf(err, n, "%s:%d: unknown key '%s' (scene, size, rows, instructions, tolerance_pct, core_defs, measured)",
+                     path, ln, key);
+            fclose(f);
+            return 1;
+        }
+        if (!ok) {
+            snprintf(err, n, "%s:%d: bad value for %s: '%s'", path, ln, key, v);
+            fclose(f);
+            return 1;
+        }
+    }
+    fclose(f);
+    if (have != 31) {
+        snprintf(err, n, "%s: needs scene, size, rows, instructions and tolerance_pct lines", path);
+        return 1;
+    }
+    return 0;
+}
+
+static double measure_budget(const budget *b, int twice, char *err, size_t n)
+{
+    char tmpdir[4096];
+    make_tmpdir(tmpdir, sizeof tmpdir);
+    static cg_result r[2];
+    cg_job j[2];
+    memset(j, 0, sizeof j);
+    for (int k = 0; k < 2; k++) {
+        j[k].scene = b->scene; j[k].w = b->w; j[k].h = b->h; j[k].rows = b->rows; j[k].frames = 1; j[k].r = &r[k];
+        j[k].elsewhere = k;
+    }
+    cg_run_jobs(j, twice ? 2 : 1, 2, tmpdir);
+    rmdir(tmpdir);
+    for (int k = 0; k < (twice ? 2 : 1); k++)
+        if (!r[k].ok) {
+            snprintf(err, n, "callgrind: %s", r[k].err);
+            return -1;
+        }
+    if (twice && r[0].total != r[1].total) {
+        snprintf(err, n, "the count is not repeatable: %.0f from the repository, %.0f from / with an empty environment",
+                 r[0].total, r[1].total);
+        return -1;
+    }
+    return r[0].total;
+}
+
+/* fxr-bench --check-budget FILE [--core-defs DEFS] */
+static int mode_check_budget(const char *path, const char *core_defs)
+{
+    budget b;
+    char err[1024];
+    if (budget_read(path, &b, err, sizeof err))
+        die("%s", err);
+    if (run_cmd("valgrind --version >/dev/null 2>&1"))
+        die("budget: valgrind is not installed (scripts/deps test): the instruction budget cannot be checked");
+    if (strcmp(core_defs, b.core_defs) != 0)
+        die("budget: %s was measured with CORE_DEFS='%s', this build has CORE_DEFS='%s': the budget holds for that "
+            "build only (build without them, or measure a budget for this one: make bench-budget)", path, b.core_defs,
+            core_defs);
+    double v = measure_budget(&b, 0, err, sizeof err);
+    if (v < 0)
+        die("budget: %s", err);
+    double limit = b.insns * (1 + b.tol_pct / 100);
+    double pct = 100 * (v / b.insns - 1);
+    printf("fxr-bench: budget %s %dx%d rows=%d: %.0f instructions/frame, budget %.0f (+%.0f %% = %.0f; %s): %+.2f %% -> %s\n",
+           b.scene, b.w, b.h, b.rows, v, b.insns, b.tol_pct, limit, b.measured[0] ? b.measured : "no date", pct,
+           v > limit ? "FAILED" : "ok");
+    if (v > limit) {
+        fprintf(stderr, "fxr-bench: BUDGET EXCEEDED: %s %dx%d rows=%d costs %.0f instructions/frame, %.2f %% above the "
+                        "budget of %.0f in %s (allowed: +%.0f %%). Find the cause with `make count`; if the rise is "
+                        "intended, `make bench-budget` rewrites the budget.\n",
+                b.scene, b.w, b.h, b.rows, v, pct, b.insns, path, b.tol_pct);
+        return 1;
+    }
+    if (pct < -b.tol_pct)
+        printf("fxr-bench: %.2f %% below the budget: `make bench-budget` lowers it to this measurement\n", -pct);
+    return 0;
+}
+
+/* fxr-bench --write-budget FILE [--core-defs DEFS] [--cc CC]: measures the
+   budget's scene (that of the existing file, else the reference scene at
+   320x240 in one full-frame band) twice, from here and from / with an empty
+   environment, and rewrites FILE when both agree. */
+static int mode_write_budget(const char *path, const char *core_defs, const char *cc)
+{
+    budget b;
+    char err[1024];
+    if (budget_read(path, &b, err, sizeof err)) {
+        if (access(path, F_OK) == 0)
+            die("%s", err);         /* exists but is broken: say so rather than guess */
+        memset(&b, 0, sizeof b);
+        scpy(b.scene, sizeof b.scene, "examples/spheres.scene");
+        b.w = 320; b.h = 240; b.rows = 240; b.tol_pct = 2;
+    }
+    if (run_cmd("valgrind --version >/dev/null 2>&1"))
+        die("valgrind is not installed (scripts/deps test)");
+    double v = measure_budget(&b, 1, err, sizeof err);
+    if (v < 0)
+        die("%s", err);
+    char rev[64], date[64], ccv[256], vg[128], cmd[600];
+    git_rev(rev, sizeof rev);
+    if (run_cmd("git diff --quiet HEAD -- core 2>/dev/null") != 0)
+        scpy(rev + strlen(rev), sizeof rev - strlen(rev), " + uncommitted core/ changes");
+    time_t now = time(NULL);
+    strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", gmtime(&now));
+    snprintf(cmd, sizeof cmd, "%s --version 2>/dev/null", cc);
+    first_line_of(cmd, ccv, sizeof ccv);
+    first_line_of("valgrind --version 2>/dev/null", vg, sizeof vg);
+    char tmp[600];
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    FILE *f = fopen(tmp, "w");
+    if (!f)
+        die("cannot write %s: %s", tmp, strerror(errno));
+    fprintf(f, "# The x86-64 instruction budget of the reference scene, enforced by `make bench-quick`\n"
+               "# (part of `make test`): it fails when callgrind's count of fxr_render (one frame, exactly\n"
+               "# repeatable) is more than tolerance_pct above `instructions`.  Rewritten from a measurement\n"
+               "# by `make bench-budget` (ports/host/bench.c --write-budget); lower it as the core gets faster.\n"
+               "# Measured twice (from the repository, and from / with an empty environment): identical.\n"
+               "scene %s\nsize %dx%d\nrows %d\ninstructions %.0f\ntolerance_pct %g\ncore_defs %s\nmeasured %s, git %s, %s, %s\n",
+            b.scene, b.w, b.h, b.rows, v, b.tol_pct, core_defs, date, rev, ccv, vg);
+    if (fclose(f) || rename(tmp, path))
+        die("writing %s failed: %s", path, strerror(errno));
+    printf("fxr-bench: wrote %s: %s %dx%d rows=%d, %.0f instructions/frame (was %s)\n", path, b.scene, b.w, b.h, b.rows, v,
+           b.insns > 0 ? fmt_count(cmd, sizeof cmd, b.insns) : "none");
+    return 0;
+}
+
 static void ratio_cell(FILE *o, const ref_result *r)
 {
     if (r->rc || r->ratio_cpu <= 0)
@@ -881,6 +1381,97 @@ static void ms_cell(FILE *o, const ref_result *r)
         fprintf(o, " failed |");
     else
         fprintf(o, " %.3f (%.3f, %d x%d) |", r->cpu_ms, r->ms, r->frames, r->rounds);
+}
+
+/* The firmware figures of the reference scene: the data line scripts/fw-report
+   writes into docs/firmware.md, `<!-- fw-reference-data git=REV key=N ... -->`. */
+#define FW_DOC "docs/firmware.md"
+static char fw_data[2048];
+static int fw_data_read;
+
+static const char *fw_data_line(void)
+{
+    if (!fw_data_read) {
+        fw_data_read = 1;
+        FILE *f = fopen(FW_DOC, "r");
+        char l[2048];
+        while (f && fgets(l, sizeof l, f))
+            if (strncmp(l, "<!-- fw-reference-data ", 23) == 0)
+                scpy(fw_data, sizeof fw_data, l + 23);
+        if (f)
+            fclose(f);
+    }
+    return fw_data[0] ? fw_data : NULL;
+}
+
+/* The value of key in the data line (a number), or -1. */
+static double fw_value(const char *key, char *rev, size_t n)
+{
+    const char *d = fw_data_line();
+    if (!d)
+        return -1;
+    if (rev) {
+        const char *g = strstr(d, "git=");
+        if (g && sscanf(g + 4, "%63s", rev) == 1 && n > 0)
+            rev[n - 1] = 0;
+    }
+    char pat[80];
+    snprintf(pat, sizeof pat, " %s=", key);
+    const char *p = strstr(d, pat);
+    return p ? strtod(p + strlen(pat), NULL) : -1;
+}
+
+static void target_row(FILE *o, const char *figure, double goal, double v, const char *unit_fmt, const char *note)
+{
+    char b[64], g[64];
+    if (goal >= 1e5)
+        fmt_count(g, sizeof g, goal);
+    else
+        snprintf(g, sizeof g, unit_fmt, goal);
+    if (v < 0) {
+        fprintf(o, "| %s | <= %s | not measured%s%s | |\n", figure, g, note ? " " : "", note ? note : "");
+        return;
+    }
+    if (v >= 1e5)
+        fmt_count(b, sizeof b, v);
+    else
+        snprintf(b, sizeof b, unit_fmt, v);
+    fprintf(o, "| %s | <= %s | %s%s%s | %s |\n", figure, g, b, note ? " " : "", note ? note : "", v <= goal ? "met" : "**not met**");
+}
+
+/* Issue 14's targets table, with this run's figures (x86) and those of the
+   last `make firmware-report` (Cortex-M, from docs/firmware.md). */
+static void targets_table(FILE *o, const row *rows, int nrows, const row *ref, const char *rev)
+{
+    const cg_result *c = &ref->cg_full, *cb = &ref->cg_band;
+    fprintf(o, "### Targets (issue 14, reference scene %dx%d, RGB565 + 16-bit depth, Gouraud)\n\n", ref->full.w, ref->full.h);
+    fprintf(o, "| figure | target | measured | |\n|---|---|---|---|\n");
+    double drawn = ref->full.st.triangles_drawn ? ref->full.st.triangles_drawn : 1;
+    target_row(o, "x86-64 instructions/frame, full frame (callgrind)", 4.0e6, c->ok ? c->total : -1, "%.0f", NULL);
+    target_row(o, "x86-64 instructions/frame, 16-row bands", 4.5e6, cb->ok ? cb->total : -1, "%.0f",
+               cb->ok ? NULL : "(not run in --quick mode)");
+    target_row(o, "per vertex (transform + light + project)", 250, c->ok ? c->cat[CAT_VERTEX] / ref->nverts : -1, "%.0f", NULL);
+    target_row(o, "per drawn triangle (set-up + edge walk)", 350, c->ok ? c->cat[CAT_SETUP] / drawn : -1, "%.0f", NULL);
+    target_row(o, "per written fragment (Gouraud + depth span)", 12,
+               c->ok ? c->cat[CAT_SPAN] / ref->full.st.pixels_drawn : -1, "%.1f", NULL);
+    double pp = -1;
+    for (int i = 0; i < nrows; i++)
+        if (strcmp(SCENES[rows[i].scene].name, "phong") == 0 && rows[i].cg_done && rows[i].cg_full.ok)
+            pp = rows[i].cg_full.cat[CAT_SPAN] / rows[i].full.st.pixels_drawn;
+    target_row(o, "per fragment, per-pixel Phong, one light (phong)", 60, pp, "%.0f", pp < 0 ? "(phong not in this run)" : NULL);
+    char frev[64] = "", note[160];
+    double m4 = fw_value("m4f", frev, sizeof frev), m0 = fw_value("m0plus", NULL, 0);
+    double mb = fw_value("microbit160", NULL, 0), mf = fw_value("m0plus160full", NULL, 0);
+    if (fw_data_line())
+        snprintf(note, sizeof note, "(%s, git `%s`%s)", FW_DOC, frev, strcmp(frev, rev) == 0 ? "" : ", not this page's commit");
+    else
+        snprintf(note, sizeof note, "(`make firmware-report` writes it to %s)", FW_DOC);
+    target_row(o, "Cortex-M4F instructions/frame (QEMU mps2-an386)", 4.5e6, m4, "%.0f", note);
+    target_row(o, "Cortex-M0+ instructions/frame, full vertex scratch (Thumb-1 binary on mps2-an385)", 12e6, m0, "%.0f", note);
+    target_row(o, "16 KB Cortex-M0 (microbit, 160x120, 16-row bands, 1 KiB scratch) / M0+ full scratch, instructions/frame", 3,
+               mb > 0 && mf > 0 ? mb / mf : -1, "%.2fx", note);
+    target_row(o, "bytes per cached vertex (`fxr_render_scratch_size(1)`)", 24, fxr_render_scratch_size(1), "%.0f", NULL);
+    fprintf(o, "\n");
 }
 
 static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], int quick, int have_valgrind, double secs)
@@ -921,24 +1512,10 @@ static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], in
         ratio_cell(o, &ref->llvm);
         ratio_cell(o, &ref->soft);
         fprintf(o, "\n");
-        if (c->ok) {
-            double spanpf = c->cat[CAT_SPAN] / ref->full.st.pixels_drawn;
-            double pertri = (c->cat[CAT_VERTEX] + c->cat[CAT_SETUP]) / ref->full.st.triangles_in;
-            fprintf(o, "| x86 instructions/frame (callgrind) | %s | <= 4 M %s | | |\n", fmt_count(b1, sizeof b1, c->total),
-                    c->total <= 4e6 ? "(met)" : "(**not met**)");
-            fprintf(o, "| span instructions per fragment written | %.1f | <= 12 %s | | |\n", spanpf,
-                    spanpf <= 12 ? "(met)" : "(**not met**)");
-            fprintf(o, "| vertex + set-up instructions per submitted triangle | %.0f | <= 350 %s | | |\n", pertri,
-                    pertri <= 350 ? "(met)" : "(**not met**)");
+        if (c->ok)
             fprintf(o, "| all instructions per fragment written | %.0f | | | |\n", c->total / ref->full.st.pixels_drawn);
-        }
-        for (int i = 0; i < nrows; i++)
-            if (strcmp(SCENES[rows[i].scene].name, "phong") == 0 && rows[i].cg_done && rows[i].cg_full.ok) {
-                double pp = rows[i].cg_full.cat[CAT_SPAN] / rows[i].full.st.pixels_drawn;
-                fprintf(o, "| per-pixel Phong (scene phong): span + shading instructions per fragment | %.0f | <= 30 %s | | |\n",
-                        pp, pp <= 30 ? "(met)" : "(**not met**)");
-            }
         fprintf(o, "\n");
+        targets_table(o, rows, nrows, ref, rev);
     }
 
     fprintf(o, "## Time per frame, fxr and OSMesa in the same run\n\n");
@@ -980,7 +1557,9 @@ static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], in
                    "Categories: every counted source line is charged to the core function that contains it in the "
                    "source (so inlined code counts where it is written); helpers without a category of their own "
                    "(fixed-point maths, `fxr_shade`, the clipper) are charged to their caller, so lighting per "
-                   "vertex is *vertex* and per pixel (per-pixel Phong) is *spans*.\n\n");
+                   "vertex is *vertex* and per pixel (per-pixel Phong) is *spans*; the table is "
+                   "ports/host/bench-categories.txt, and a core function it does not list is *unattributed* "
+                   "(named below the table). `make count` prints the same split in 20 s.\n\n");
         fprintf(o, "| scene | instr/frame | bands of %d | per fragment written | per covered px | per submitted triangle | "
                    "vertex + lighting | per vertex | set-up + edge walk | per triangle drawn | spans | span per fragment | clear | frame/object | unattributed |\n", BAND_ROWS);
         fprintf(o, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
@@ -1023,6 +1602,11 @@ static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], in
             for (int a = 0; a < n; a++)
                 for (int b = a + 1; b < n; b++)
                     if (c->self[idx[b]] > c->self[idx[a]]) { int t = idx[a]; idx[a] = idx[b]; idx[b] = t; }
+            char ul[2048];
+            unlisted_list(ul, sizeof ul, c);
+            if (ul[0])
+                fprintf(o, "**%s, unattributed**: core functions not in %s (add them): %s.\n\n", SCENES[r->scene].name,
+                        CATS_FILE, ul);
             fprintf(o, "**%s**, own instructions per frame by source function (inlined code counted where it is written):", SCENES[r->scene].name);
             for (int a = 0; a < n && a < 10; a++)
                 fprintf(o, "%s `%s` %s (%.1f%%)", a ? "," : "", names[idx[a]], fmt_count(b1, sizeof b1, c->self[idx[a]]),
@@ -1081,26 +1665,24 @@ static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], in
                "object cache, or a direct-mapped vertex cache) at the cost of repeated vertex work.\n\n",
             fxr_render_scratch_size(1));
 
-    fprintf(o, "## Cortex-M4 / M0 instruction counts\n\n");
-    FILE *fw = fopen("docs/firmware.md", "r");
-    int found = 0;
-    if (fw) {
-        char l[2048];
-        while (fgets(l, sizeof l, fw))
-            if (strstr(l, "spheres")) {
-                if (!found)
-                    fprintf(o, "From docs/firmware.md (`make firmware-report`, QEMU instruction-count plugin), lines that name the reference scene:\n\n");
-                fputs(l, o);
-                found = 1;
-            }
-        fclose(fw);
+    /* the reference scene on the MCUs: the section of docs/firmware.md
+       between the fw-reference markers (scripts/fw-report) */
+    FILE *fw = fopen(FW_DOC, "r");
+    int on = 0, found = 0;
+    char l[4096];
+    while (fw && fgets(l, sizeof l, fw)) {
+        if (strncmp(l, "<!-- fw-reference:begin", 23) == 0) { on = found = 1; continue; }
+        if (strncmp(l, "<!-- fw-reference:end", 21) == 0) break;
+        if (on && strncmp(l, "<!-- ", 5) != 0)
+            fputs(l, o);
     }
-    if (!found)
-        fprintf(o, "Not in this run: they come from the firmware port's QEMU instruction-count plugin "
-                   "(`make firmware-report` -> docs/firmware.md, tools/qemu-plugin). This page quotes the reference "
-                   "scene's rows from there once the firmware images render examples/spheres.scene.\n\n");
+    if (fw)
+        fclose(fw);
+    if (found)
+        fprintf(o, "(Copied from %s, written by `make firmware-report`: it is as recent as that run, stated above.)\n\n", FW_DOC);
     else
-        fprintf(o, "\n");
+        fprintf(o, "## Reference scene on Cortex-M\n\nNot in %s: `make firmware-report` measures the reference scene on "
+                   "Cortex-M4F and M0+ under QEMU (ports/fw/reference.mk) and `make bench` then copies its section here.\n\n", FW_DOC);
     copy_file_into(o, "ports/host/bench-notes.md", "<!-- notes -->", NULL);
 }
 
@@ -1114,6 +1696,34 @@ int main(int argc, char **argv)
         return mode_cg(argc, argv);
     if (argc > 1 && strcmp(argv[1], "--rss") == 0)
         return mode_rss(argc, argv);
+    map_dir("core/src");
+    map_dir("core/include/fxr");
+    if (nsrcs == 0)
+        die("run from the repository root (core/src not found)");
+    load_categories(CATS_FILE);
+    if (argc > 1 && strcmp(argv[1], "--count") == 0)
+        return mode_count(argc, argv);
+    if (argc > 1 && (strcmp(argv[1], "--check-budget") == 0 || strcmp(argv[1], "--write-budget") == 0)) {
+        const char *defs = "", *cc = "cc";
+        int i = 3;
+        for (; i + 1 < argc; i += 2)
+            if (strcmp(argv[i], "--core-defs") == 0)
+                defs = argv[i + 1];
+            else if (strcmp(argv[i], "--cc") == 0)
+                cc = argv[i + 1];
+            else
+                break;
+        if (argc < 3 || i != argc) {
+            fprintf(stderr, "usage: fxr-bench --check-budget|--write-budget FILE [--core-defs DEFS] [--cc CC]\n");
+            return 2;
+        }
+        /* CORE_DEFS as make passes it: surrounding blanks do not count */
+        char d[512];
+        scpy(d, sizeof d, defs + strspn(defs, " \t"));
+        for (size_t k = strlen(d); k && (d[k - 1] == ' ' || d[k - 1] == '\t'); k--)
+            d[k - 1] = 0;
+        return argv[1][2] == 'c' ? mode_check_budget(argv[2], d) : mode_write_budget(argv[2], d, cc);
+    }
 
     const char *out_path = "docs/performance.md", *only = NULL;
     int quick = 0, fixed_w = 0, fixed_h = 0;
@@ -1131,7 +1741,9 @@ int main(int argc, char **argv)
             }
         } else {
             fprintf(stderr, "usage: fxr-bench [-o OUT.md] [--quick] [--only NAME[,NAME]] [--size WxH]\n"
-                            "       fxr-bench --cg SCENE WxH ROWS FRAMES | --rss SCENE WxH ROWS\n");
+                            "       fxr-bench --cg SCENE WxH ROWS FRAMES | --rss SCENE WxH ROWS\n"
+                            "       fxr-bench --count [--only NAME[,NAME]] [--size WxH] [--rows N] [--top N]\n"
+                            "       fxr-bench --check-budget|--write-budget FILE [--core-defs DEFS] [--cc CC]\n");
             return 2;
         }
     }
@@ -1139,16 +1751,9 @@ int main(int argc, char **argv)
         out_path = "build/bench-quick.md";
     load_start = loadavg1();
     /* callgrind's files go to a private directory, removed at the end */
-    const char *tmp = getenv("TMPDIR");
-    char tmpdir[512];
-    snprintf(tmpdir, sizeof tmpdir, "%s/fxr-bench.XXXXXX", tmp && *tmp ? tmp : "/tmp");
-    if (!mkdtemp(tmpdir))
-        die("mkdtemp %s: %s", tmpdir, strerror(errno));
+    char tmpdir[4096];
+    make_tmpdir(tmpdir, sizeof tmpdir);
     int have_valgrind = run_cmd("valgrind --version >/dev/null 2>&1") == 0;
-    map_dir("core/src");
-    map_dir("core/include/fxr");
-    if (nsrcs == 0)
-        die("run from the repository root (core/src not found)");
 
     /* the plan: scenes x sizes */
     int sel[NSCENES], nsel = 0;
@@ -1253,10 +1858,14 @@ int main(int argc, char **argv)
                 r->cg_done = 1;
                 check(r->cg_full.ok, "%s: callgrind: %s", bs->name, r->cg_full.err);
                 check(quick || r->cg_band.ok, "%s: callgrind (bands): %s", bs->name, r->cg_band.err);
-                if (r->cg_full.ok)
+                if (r->cg_full.ok) {
+                    char ul[2048];
+                    unlisted_list(ul, sizeof ul, &r->cg_full);
                     check(fabs(r->cg_full.unattributed) < 0.05 * r->cg_full.total,
-                          "%s: %.0f of %.0f instructions not attributed to a category", bs->name,
-                          r->cg_full.unattributed, r->cg_full.total);
+                          "%s: %.0f of %.0f instructions not attributed to a category (core functions not in %s: %s)",
+                          bs->name, r->cg_full.unattributed, r->cg_full.total, CATS_FILE, ul[0] ? ul : "none; a helper "
+                          "calls a listed function, which counts it twice");
+                }
                 long a, b;
                 check(run_rss(bs->path, w, h, h, &r->rss_loaded_kb, &r->rss_peak_kb) == 0, "%s: --rss run failed", bs->name);
                 check(run_rss(bs->path, w, h, BAND_ROWS, &a, &b) == 0, "%s: --rss (bands) run failed", bs->name);
