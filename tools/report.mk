@@ -1,12 +1,17 @@
 # Error against run time: `make report` sweeps the core's precision/speed
-# options (tools/report/sweep.py), building the core, fxr-render (error vs
-# OSMesa) and fxr-report-probe (timing, callgrind) once per configuration
-# into $(BUILD)/report/CONFIG/, and writes docs/error-vs-runtime.md and
-# docs/img/error-vs-runtime.png.  Not a test: it times things.
-#   make report [REPORT_FRAMES=31]
+# options (the SWEEP table of tools/report/sweep.py: add a row there for a new
+# option), building the core, fxr-render (error vs OSMesa), fxr-report-probe
+# (timing, callgrind) and the firmware reference image for Cortex-M4F and M0+
+# (ports/fw/reference.mk, counted under QEMU) once per configuration into
+# $(BUILD)/report/CONFIG/, and writes docs/error-vs-runtime.md and
+# docs/img/error-vs-runtime.png (one Pareto front per cost: x86, M4F, M0+).
+# Not a test: it times things.
+#   make report [REPORT_FRAMES=31] [REPORT_ONLY=name,name]   (REPORT_ONLY: a
+#   partial run with the default, for trying a new row; the page is kept)
 
 REPORT_FRAMES ?= 31
-PROBE_SRC := tools/report/probe.c ports/hosted/scene.c ports/hosted/shapes_host.c ports/hosted/core_bridge.c \
+REPORT_ONLY ?=
+PROBE_SRC := tools/report/probe.c ports/fw/crc32.c ports/hosted/scene.c ports/hosted/shapes_host.c ports/hosted/core_bridge.c \
              $(wildcard ports/hosted/ply_file.c ports/hosted/mesh_host.c)
 PROBE_OBJ := $(PROBE_SRC:%.c=$(BUILD)/hostport/%.o)
 
@@ -16,4 +21,4 @@ $(BUILD)/fxr-report-probe: $(PROBE_OBJ) $(LIBFXR)
 .PHONY: report
 report:
 	python3 tools/report/sweep.py --build $(BUILD)/report --frames $(REPORT_FRAMES) \
-	    --md docs/error-vs-runtime.md --png docs/img/error-vs-runtime.png
+	    --md docs/error-vs-runtime.md --png docs/img/error-vs-runtime.png $(if $(REPORT_ONLY),--only $(REPORT_ONLY))

@@ -1,11 +1,14 @@
 /* fxr-report-probe: the sweep's timing and instruction-count program.
  *
- *   fxr-report-probe SCENE [--frames N]
+ *   fxr-report-probe SCENE [--frames N] [--rgb565]
  *
  * Loads the scene, converts it once (fxr_bridge_build), then calls
- * fxr_render N times into one preallocated full-frame RGB888 target and
- * prints one JSON line: median, min, max and quartiles of the render-only
- * times (ms).  Built per sweep configuration (tools/report.mk) WITHOUT
+ * fxr_render N times into one preallocated full-frame RGB888 target (with
+ * --rgb565: RGB565, the firmware's format) and prints one JSON line: median,
+ * min, max and quartiles of the render-only times (ms), and the CRC-32 of
+ * the last frame's colour bytes (the firmware's frame CRC, ports/fw/crc32.c:
+ * with --rgb565 it equals the `crc=` of the firmware image rendering the
+ * same scene in one full-frame band).  Built per sweep configuration (tools/report.mk) WITHOUT
  * OpenImageIO or OSMesa, so valgrind can run it: OIIO's libhwy executes
  * rdtscp when loaded, which valgrind does not emulate (SIGILL).  Under
  * `valgrind --tool=callgrind --toggle-collect=fxr_render` with --frames 1
@@ -14,6 +17,7 @@
 #define _POSIX_C_SOURCE 200809L   /* clock_gettime */
 #include "bridge_build.h"
 #include "scene.h"
+#include "../../ports/fw/fw.h"   /* fxr_fw_crc32 */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,23 +39,25 @@ static double now_ms(void)
 int main(int argc, char **argv)
 {
     const char *path = NULL;
-    int frames = 1;
+    int frames = 1, rgb565 = 0;
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--frames") && i + 1 < argc) {
+        if (!strcmp(argv[i], "--rgb565")) {
+            rgb565 = 1;
+        } else if (!strcmp(argv[i], "--frames") && i + 1 < argc) {
             frames = atoi(argv[++i]);
             if (frames < 1 || frames > 100000) {
                 fprintf(stderr, "fxr-report-probe: --frames takes 1..100000\n");
                 return 1;
             }
         } else if (argv[i][0] == '-' || path) {
-            fprintf(stderr, "usage: fxr-report-probe SCENE [--frames N]\n");
+            fprintf(stderr, "usage: fxr-report-probe SCENE [--frames N] [--rgb565]\n");
             return 1;
         } else {
             path = argv[i];
         }
     }
     if (!path) {
-        fprintf(stderr, "usage: fxr-report-probe SCENE [--frames N]\n");
+        fprintf(stderr, "usage: fxr-report-probe SCENE [--frames N] [--rgb565]\n");
         return 1;
     }
     char err[1024] = "";
@@ -84,8 +90,9 @@ int main(int argc, char **argv)
     tg.band.depth = s->depth_enabled ? depth : NULL;
     tg.band.width = s->width;
     tg.band.height = s->height;
-    tg.band.stride = s->width * 3;
-    tg.band.format = FXR_FMT_RGB888;
+    uint32_t bpp = rgb565 ? 2 : 3;
+    tg.band.stride = s->width * (int32_t)bpp;
+    tg.band.format = rgb565 ? FXR_FMT_RGB565 : FXR_FMT_RGB888;
     tg.scratch = scratch;
     tg.scratch_bytes = sb;
     fxr_stats st;
@@ -99,10 +106,12 @@ int main(int argc, char **argv)
         }
     }
     qsort(t, (size_t)frames, sizeof *t, cmp_double);
+    uint32_t crc = fxr_fw_crc32(0, color, (uint32_t)(npx * bpp));
     printf("{\"scene\": \"%s\", \"frames\": %d, \"median_ms\": %.5f, \"min_ms\": %.5f, \"max_ms\": %.5f, "
-           "\"q1_ms\": %.5f, \"q3_ms\": %.5f, \"pixels_drawn\": %u, \"triangles\": %u}\n",
+           "\"q1_ms\": %.5f, \"q3_ms\": %.5f, \"pixels_drawn\": %u, \"triangles\": %u, \"format\": \"%s\", "
+           "\"crc\": \"%08x\"}\n",
            path, frames, t[frames / 2], t[0], t[frames - 1], t[frames / 4], t[(3 * frames) / 4], st.pixels_drawn,
-           st.triangles_in);
+           st.triangles_in, rgb565 ? "rgb565" : "rgb888", (unsigned)crc);
     free(color); free(depth); free(scratch); free(t);
     fxr_bridge_free(&b);
     fxr_host_scene_free(s);
