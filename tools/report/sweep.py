@@ -239,15 +239,15 @@ def shade_error(shade_bin):
     return None
 
 
+def dominates(p, q):
+    """p is at least as good as q in both (cost, error) and better in one."""
+    return p[0] <= q[0] and p[1] <= q[1] and (p[0] < q[0] or p[1] < q[1])
+
+
 def pareto(points):
-    """Indices of the points not dominated in (x smaller, y smaller): no other
-    point is at least as good in both and better in one.  Equal points are
+    """Indices of the points no other point dominates.  Equal points are
     both kept."""
-    front = []
-    for i, (x, y) in enumerate(points):
-        if not any((x2 <= x and y2 <= y) and (x2 < x or y2 < y) for j, (x2, y2) in enumerate(points) if j != i):
-            front.append(i)
-    return front
+    return [i for i, p in enumerate(points) if not any(dominates(q, p) for j, q in enumerate(points) if j != i)]
 
 
 def main():
@@ -591,15 +591,16 @@ def report_md(a, results, rows, F, scenes, seconds, load, defaults, dropped):
             if 'default' in f['front']:
                 w('It is on the %s front.' % f['key'])
             elif d in f['rows']:
-                dom = [r for r in f['rows'] if r['name'] != 'default' and f['cost'](r['agg']) <= f['cost'](g)
-                       and f['err'](r['agg']) <= f['err'](g)]
-                w('It is not on the %s front: %s reach%s the same or lower error with fewer instructions.' % (
+                dom = [r for r in f['rows'] if r['name'] != 'default' and dominates(
+                    (f['cost'](r['agg']), f['err'](r['agg'])), (f['cost'](g), f['err'](g)))]
+                w('It is not on the %s front: %s reach%s the same or lower error at a lower cost, or a lower error '
+                  'at the same cost.' % (
                     f['key'], ', '.join('%s (%s, RMSE %.4f vs %.4f)' % (r['name'], num(f['cost'](r['agg'])),
                                                                        f['err'](r['agg']), f['err'](g)) for r in dom),
                     'es' if len(dom) == 1 else ''))
         ds = d.get('shade')
-        dom = [r for r in F[0]['rows'] if r['name'] != 'default' and r['agg']['ir'] <= g['ir']
-               and r['agg']['rmse_mean'] <= g['rmse_mean']]
+        dom = [r for r in F[0]['rows'] if r['name'] != 'default' and
+               dominates((r['agg']['ir'], r['agg']['rmse_mean']), (g['ir'], g['rmse_mean']))]
         for r in dom:
             if ds and r.get('shade') and r['shade']['light_max'] > ds['light_max']:
                 w('The image metric does not see what %s gives up: its light equation is %.2e from the double' % (
