@@ -1404,17 +1404,42 @@ static const char *fw_data_line(void)
     return fw_data[0] ? fw_data : NULL;
 }
 
+/* The word after `key=` in the data line into out (n bytes); 0 if absent. */
+static int fw_word(const char *key, char *out, size_t n)
+{
+    const char *d = fw_data_line();
+    char pat[80];
+    snprintf(pat, sizeof pat, "%s=", key);
+    const char *p = d ? strstr(d, pat) : NULL;
+    if (!p || n == 0)
+        return 0;
+    p += strlen(pat);
+    size_t k = strcspn(p, " \n");
+    if (k >= n)
+        k = n - 1;
+    memcpy(out, p, k);
+    out[k] = 0;
+    return 1;
+}
+
+/* The git tree of core/ checked out, "dirty" with uncommitted core/ changes. */
+static void core_tree(char *b, size_t n)
+{
+    if (run_cmd("git diff --quiet HEAD -- core 2>/dev/null") != 0) {
+        snprintf(b, n, "dirty");
+        return;
+    }
+    first_line_of("git rev-parse --short HEAD:core 2>/dev/null", b, n);
+}
+
 /* The value of key in the data line (a number), or -1. */
 static double fw_value(const char *key, char *rev, size_t n)
 {
     const char *d = fw_data_line();
     if (!d)
         return -1;
-    if (rev) {
-        const char *g = strstr(d, "git=");
-        if (g && sscanf(g + 4, "%63s", rev) == 1 && n > 0)
-            rev[n - 1] = 0;
-    }
+    if (rev)
+        fw_word("git", rev, n);
     char pat[80];
     snprintf(pat, sizeof pat, " %s=", key);
     const char *p = strstr(d, pat);
@@ -1462,8 +1487,14 @@ static void targets_table(FILE *o, const row *rows, int nrows, const row *ref, c
     char frev[64] = "", note[160];
     double m4 = fw_value("m4f", frev, sizeof frev), m0 = fw_value("m0plus", NULL, 0);
     double mb = fw_value("microbit160", NULL, 0), mf = fw_value("m0plus160full", NULL, 0);
+    char fcore[64] = "", ccore[64] = "";
+    core_tree(ccore, sizeof ccore);
+    fw_word("core", fcore, sizeof fcore);
+    (void)rev;
     if (fw_data_line())
-        snprintf(note, sizeof note, "(%s, git `%s`%s)", FW_DOC, frev, strcmp(frev, rev) == 0 ? "" : ", not this page's commit");
+        snprintf(note, sizeof note, "(%s, git `%s`%s)", FW_DOC, frev,
+                 strcmp(fcore, ccore) == 0 && strcmp(ccore, "dirty") != 0 ? ", the same core/ as this run"
+                                                                            : ", **core/ differs from this run's**");
     else
         snprintf(note, sizeof note, "(`make firmware-report` writes it to %s)", FW_DOC);
     target_row(o, "Cortex-M4F instructions/frame (QEMU mps2-an386)", 4.5e6, m4, "%.0f", note);
