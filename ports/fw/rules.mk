@@ -28,11 +28,11 @@ FW_EXAMPLE_DEFS_hud ?= -DFXR_FW_MAX_WIDTH=160 -DFXR_FW_MAX_BPP=1 -DFXR_FW_DEPTH=
 # fxr_render() through ports/fw/examples/scene.c.  Vertex scratch:
 # FW_SCENE_SCRATCH bytes on every target (fxr_render works with any size;
 # less means more repeated vertex work), so the targets' instruction counts
-# compare like with like.  FW_SCENE_SCRATCH=full: room for every vertex of
-# the scene, fxr_render_scratch_size(sum of the meshes' vertices) computed by
-# the example at run time (never a byte count fixed here), taken from a
-# static arena of FW_SCENE_ARENA bytes (the example fails with
-# FXR_ERR_SCRATCH if that is too small); for the large-RAM boards.
+# compare like with like.  FW_SCENE_SCRATCH=full: the core's fastest mode
+# (every vertex processed once per frame), fxr_render_scratch_bytes(scene,
+# band rows) computed by the example at run time (never a byte count fixed
+# here), taken from a static arena of FW_SCENE_ARENA bytes (the example fails
+# with FXR_ERR_SCRATCH if that is too small); for the large-RAM boards.
 # Per scene: FW_SCENE_SRC_NAME its scene file, FW_SCENE_ROWS_NAME band rows
 # (default FW_BAND_ROWS; `full`: one band as tall as the frame),
 # FW_SCENE_FRAMES_NAME frames (default FW_FRAMES).
@@ -49,13 +49,16 @@ FW_SCENE_ROWS_reference   ?= full
 FW_SCENE_FRAMES_reference ?= 1
 fw_scene_src = $(or $(FW_SCENE_SRC_$(1)),ports/fw/scenes/$(1).scene)
 fw_scene_size = $(shell awk '$$1=="size"{print $$2, $$3; exit}' $(call fw_scene_src,$(1)))
+# Objects of a scene (one `object` line each): scene.c's RAM copies of the
+# object records are sized for exactly these (88 bytes each on 32-bit targets).
+fw_scene_objects = $(shell awk '$$1=="object"{n++} END{print n+0}' $(call fw_scene_src,$(1)))
 fw_scene_scratch_defs = $(if $(filter full,$(FW_SCENE_SCRATCH)),-DFW_SCENE_FULL_SCRATCH=1 -DFXR_FW_SCRATCH_BYTES=$(FW_SCENE_ARENA),-DFXR_FW_SCRATCH_BYTES=$(FW_SCENE_SCRATCH))
 fw_scene_rows = $(if $(filter full,$(1)),$(2),$(1))
 define fw_scene
 FW_EXAMPLE_SRCS_$(1) := ports/fw/examples/scene.c $$(FW_SCENE_DIR)/$(1)_scene.c
 FW_EXAMPLE_DEFS_$(1) := -DFW_SCENE=$(1) -DFW_SCENE_W=$(word 1,$(call fw_scene_size,$(1))) \
     -DFW_SCENE_H=$(word 2,$(call fw_scene_size,$(1))) -DFXR_FW_MAX_WIDTH=$(word 1,$(call fw_scene_size,$(1))) \
-    $$(call fw_scene_scratch_defs) \
+    $$(call fw_scene_scratch_defs) -DFW_SCENE_MAX_OBJECTS=$(call fw_scene_objects,$(1)) \
     $(if $(FW_SCENE_ROWS_$(1)),-UFXR_FW_BAND_ROWS -DFXR_FW_BAND_ROWS=$(call fw_scene_rows,$(FW_SCENE_ROWS_$(1)),$(word 2,$(call fw_scene_size,$(1))))) \
     $(if $(FW_SCENE_FRAMES_$(1)),-UFXR_FW_FRAMES -DFXR_FW_FRAMES=$(FW_SCENE_FRAMES_$(1)))
 FW_EXAMPLE_CORE_DEFS_$(1) := -I$$(FW_SCENE_DIR) -DFXR_CONFIG_FILE='"$(1)_config.h"'

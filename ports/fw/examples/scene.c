@@ -11,8 +11,9 @@
  * memcpy call) and points the copy at its own objects.
  *
  * Vertex scratch: sink->scratch_bytes (FXR_FW_SCRATCH_BYTES), or with
- * -DFW_SCENE_FULL_SCRATCH=1 exactly fxr_render_scratch_size(sum of the
- * meshes' vertices) out of that arena (FXR_ERR_SCRATCH when it is smaller).
+ * -DFW_SCENE_FULL_SCRATCH=1 exactly fxr_render_scratch_bytes(scene, band
+ * rows) (the core's fastest mode: every vertex once per frame) out of that
+ * arena (FXR_ERR_SCRATCH when it is smaller).
  */
 #include "../example.h"
 #include "fxr/render.h"
@@ -24,7 +25,7 @@
 #ifndef FW_SCENE_MAX_OBJECTS
 #define FW_SCENE_MAX_OBJECTS 8
 #endif
-/** 1: pass fxr_render_scratch_size(all vertices) of the arena (see above). */
+/** 1: pass fxr_render_scratch_bytes(scene, band rows) of the arena (see above). */
 #ifndef FW_SCENE_FULL_SCRATCH
 #define FW_SCENE_FULL_SCRATCH 0
 #endif
@@ -77,21 +78,19 @@ static int sc_render(fxr_band_sink *sink)
     t.user = sink->user;
     t.scratch = sink->scratch;
 #if FW_SCENE_FULL_SCRATCH
-    /* Room for every vertex of the scene, as the core sizes it (never a
-       byte count fixed by the build): vertices are processed once per
-       frame.  sink->scratch is an arena of FXR_FW_SCRATCH_BYTES. */
-    uint32_t nverts = 0;
-    for (uint32_t i = 0; i < baked->nobjects; i++)
-        nverts += baked->objects[i].mesh->nverts;
-    uint32_t need = fxr_render_scratch_size(nverts);
+    /* The core's fastest mode, sized by the core itself for this scene and
+       band height (never a byte count fixed by the build): every vertex
+       processed once per frame.  sink->scratch is an arena of
+       FXR_FW_SCRATCH_BYTES. */
+    uint32_t need = fxr_render_scratch_bytes(&sc_scene, sink->band.height);
     if (need > sink->scratch_bytes)
         return FXR_ERR_SCRATCH;
     t.scratch_bytes = need;
 #else
     t.scratch_bytes = sink->scratch_bytes;
 #endif
-    t.color2 = 0;
-    t.buffer_wait = 0;
+    t.color2 = sink->color2;             /* two-buffer mode: the port's second buffer */
+    t.buffer_wait = sink->buffer_wait;
 
     fxr_stats st;
     int rc = fxr_render(&sc_scene, &t, &st);
