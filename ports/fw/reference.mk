@@ -5,8 +5,9 @@
 #   reference  examples/spheres.scene itself (320 x 240, two 64 x 32 UV
 #              spheres, 7,936 triangles) baked by fxr-bake, ONE full-frame band
 #              (320 x 240 RGB565 + 16-bit depth), vertex scratch for every
-#              vertex (fxr_render_scratch_size(sum of vertices), computed by
-#              the example at run time), one frame (the unrotated scene that
+#              vertex (fxr_render_scratch_bytes(scene, band rows), the core's
+#              fastest mode, computed by the example at run time), one frame
+#              (the unrotated scene that
 #              `make bench` counts on x86), on FW_REF_TARGETS;
 #   spheres    the firmware spheres example (ports/fw/scenes/spheres.scene,
 #              160 x 120, 16-row bands, 4 frames) with full vertex scratch on

@@ -77,7 +77,7 @@ int main(int argc, char **argv)
     size_t npx = (size_t)s->width * (size_t)s->height;
     uint8_t *color = malloc(npx * 3);
     uint16_t *depth = malloc(npx * 2);
-    uint32_t sb = fxr_render_scratch_size(b.sum_verts);
+    uint32_t sb = fxr_render_scratch_bytes(&b.scene, s->height);   /* the fastest mode, as bench and firmware */
     void *scratch = malloc(sb ? sb : 1);
     double *t = calloc((size_t)frames, sizeof *t);
     if (!color || !depth || !scratch || !t) {
