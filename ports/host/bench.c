@@ -390,6 +390,9 @@ static void run_ref(const loaded *L, const char *driver, double budget_ms, int m
 static char *names[MAXNAMES];
 static int nnames;
 static unsigned char is_core_fn[MAXNAMES];   /* defined in the core's sources */
+static short def_file[MAXNAMES];             /* 1 + the source map that defines it first */
+static struct { int id, a, b; } dups[64];    /* a name defined in two files (source map indices) */
+static int ndups;
 
 static int name_id(const char *s)
 {
@@ -482,6 +485,13 @@ static void map_file(const char *rel)
             continue;
         int id = name_id(name);
         is_core_fn[id] = 1;
+        if (!def_file[id])
+            def_file[id] = (short)nsrcs;          /* this map is srcs[nsrcs - 1] */
+        else if (def_file[id] != nsrcs && ndups < 64) {
+            dups[ndups].id = id;
+            dups[ndups].a = def_file[id] - 1;
+            dups[ndups++].b = nsrcs - 1;
+        }
         for (int k = i; k <= end; k++)
             m->fn[k + 1] = id;                    /* callgrind lines are 1-based */
         i = end;
@@ -563,13 +573,48 @@ static void load_categories(const char *path)
                 k = c;
         if (k == -9)
             die("%s:%d: unknown category '%s' (vertex, setup, span, clear, frame or caller)", path, ln, cat);
+        char *colon = strchr(fn, ':');
+        if (colon && (colon == fn || !colon[1]))
+            die("%s:%d: want FUNCTION or FILE:FUNCTION, got '%s'", path, ln, fn);
         int id = name_id(fn);
         if (listed_set[id])
             die("%s:%d: %s is listed twice", path, ln, fn);
         listed_set[id] = 1;
         listed_kind[id] = (signed char)k;
+        if (colon) {
+            /* a static function whose name another file also uses: its
+               lines in that file get the qualified name */
+            *colon = 0;
+            const char *file = fn, *func = colon + 1;
+            int plain = name_id(func), found = 0;
+            for (int i = 0; i < nsrcs; i++)
+                if (strcmp(srcs[i].rel, file) == 0)
+                    for (int l = 0; l < srcs[i].nlines + 2; l++)
+                        if (srcs[i].fn[l] == plain) {
+                            srcs[i].fn[l] = id;
+                            found = 1;
+                        }
+            if (found)
+                is_core_fn[id] = 1;
+        }
     }
     fclose(f);
+}
+
+/* The id of a compiled function: FILE:NAME when the table qualifies NAME
+   for the file callgrind gives (fl=), else NAME. */
+static int fn_id(const char *fl, const char *name)
+{
+    const char *c = NULL, *p = fl;
+    while ((p = strstr(p, "core/"))) { c = p; p++; }
+    if (c) {
+        char q[600];
+        snprintf(q, sizeof q, "%s:%s", c, name);
+        for (int i = 0; i < nnames; i++)
+            if (listed_set[i] && strcmp(names[i], q) == 0)
+                return i;
+    }
+    return name_id(name);
 }
 
 static int kind_of(int id)
@@ -629,7 +674,7 @@ static void cg_parse(const char *path, cg_result *r)
         return;
     }
     static char line[8192];
-    char fl[4096] = "", cur[4096] = "";
+    char fl[4096] = "", cur[4096] = "", cfl[4096] = "";
     int fn = -1, cfn = -1, after_calls = 0;
     const src_map *sm = NULL;
     double summary = -1;
@@ -677,11 +722,14 @@ static void cg_parse(const char *path, cg_result *r)
             scpy(cur, sizeof cur, line + 3);
             sm = find_src(cur);
         } else if (strncmp(line, "fn=", 3) == 0) {
-            fn = name_id(base_name(line + 3));
+            fn = fn_id(fl, base_name(line + 3));
             scpy(cur, sizeof cur, fl);
             sm = find_src(cur);
+        } else if (strncmp(line, "cfl=", 4) == 0 || strncmp(line, "cfi=", 4) == 0) {
+            scpy(cfl, sizeof cfl, line + 4);
         } else if (strncmp(line, "cfn=", 4) == 0) {
-            cfn = name_id(base_name(line + 4));
+            cfn = fn_id(cfl[0] ? cfl : fl, base_name(line + 4));   /* no cfl=: the caller's file */
+            cfl[0] = 0;
         } else if (strncmp(line, "calls=", 6) == 0) {
             after_calls = 1;
         } else if (strncmp(line, "summary:", 8) == 0 || strncmp(line, "totals:", 7) == 0) {
@@ -922,6 +970,7 @@ typedef struct {
     ref_result llvm, soft;
     uint32_t ntris, nverts;
     size_t scene_bytes;
+    double bytes_per_vertex;     /* of the scene's first object, fastest mode, full frame */
     int cg_done;
     cg_result cg_full, cg_band;
     long rss_loaded_kb, rss_peak_kb, rss_band_kb;
@@ -1183,6 +1232,19 @@ static int mode_count(int argc, char **argv)
             k += (size_t)snprintf(stale + k, sizeof stale - k, "%s%s", k ? ", " : "", names[i]);
     if (stale[0])
         printf("note: %s lists functions the core sources do not define (renamed or removed?): %s\n", CATS_FILE, stale);
+    for (int i = 0; i < ndups; i++) {
+        char qa[400], qb[400];
+        snprintf(qa, sizeof qa, "%s:%s", srcs[dups[i].a].rel, names[dups[i].id]);
+        snprintf(qb, sizeof qb, "%s:%s", srcs[dups[i].b].rel, names[dups[i].id]);
+        int la = 0, lb = 0;
+        for (int k = 0; k < nnames; k++) {
+            la |= listed_set[k] && strcmp(names[k], qa) == 0;
+            lb |= listed_set[k] && strcmp(names[k], qb) == 0;
+        }
+        if (!la || !lb)
+            printf("note: %s is defined in %s and %s: one category for both unless %s lists %s and %s\n",
+                   names[dups[i].id], srcs[dups[i].a].rel, srcs[dups[i].b].rel, CATS_FILE, qa, qb);
+    }
     printf("fxr count: %d callgrind runs in %.0f s\n", 2 * nsel, (now_ms() - t0) / 1e3);
     rmdir(tmpdir);
     return bad;
@@ -1464,6 +1526,26 @@ static void target_row(FILE *o, const char *figure, double goal, double v, const
     fprintf(o, "| %s | <= %s | %s%s%s | %s |\n", figure, g, b, note ? " " : "", note ? note : "", v <= goal ? "met" : "**not met**");
 }
 
+/* Bytes the core keeps per cached vertex of an object in the fastest mode,
+   through the public API only: the growth of fxr_render_scratch_bytes when
+   the object's mesh gains 64 vertices (same triangles, objects, bands). */
+static double bytes_per_vertex(const fxr_scene *s, uint32_t obj, int32_t rows)
+{
+    if (!s || obj >= s->nobjects || s->nobjects > 64)
+        return -1;
+    fxr_object objs[64];
+    fxr_mesh m = *s->objects[obj].mesh;
+    for (uint32_t i = 0; i < s->nobjects; i++)
+        objs[i] = s->objects[i];
+    fxr_scene t = *s;
+    t.objects = objs;
+    uint32_t base = fxr_render_scratch_bytes(&t, rows);
+    m.nverts += 64;
+    objs[obj].mesh = &m;
+    uint32_t more = fxr_render_scratch_bytes(&t, rows);
+    return more > base ? (more - base) / 64.0 : -1;
+}
+
 /* Issue 14's targets table, with this run's figures (x86) and those of the
    last `make firmware-report` (Cortex-M, from docs/firmware.md). */
 static void targets_table(FILE *o, const row *rows, int nrows, const row *ref, const char *rev)
@@ -1501,7 +1583,8 @@ static void targets_table(FILE *o, const row *rows, int nrows, const row *ref, c
     target_row(o, "Cortex-M0+ instructions/frame, full vertex scratch (Thumb-1 binary on mps2-an385)", 12e6, m0, "%.0f", note);
     target_row(o, "16 KB Cortex-M0 (microbit, 160x120, 16-row bands, 1 KiB scratch) / M0+ full scratch, instructions/frame", 3,
                mb > 0 && mf > 0 ? mb / mf : -1, "%.2fx", note);
-    target_row(o, "bytes per cached vertex (`fxr_render_scratch_size(1)`)", 24, fxr_render_scratch_size(1), "%.0f", NULL);
+    target_row(o, "bytes per cached vertex (Gouraud object, `fxr_render_scratch_bytes` per added vertex)", 24,
+               ref->bytes_per_vertex, "%.0f", NULL);
     fprintf(o, "\n");
 }
 
@@ -1676,7 +1759,7 @@ static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], in
 
     fprintf(o, "## Memory\n\n");
     fprintf(o, "Core RAM computed from the sizes handed to `fxr_render` (colour RGB565 + 16-bit depth for the band, vertex "
-               "scratch `fxr_render_scratch_size(all vertices)`); the scene's const data (Q16.16 positions, Q1.14 normals, "
+               "scratch `fxr_render_scratch_bytes(scene, band rows)`: the fastest mode); the scene's const data (Q16.16 positions, Q1.14 normals, "
                "indices, face normals and edge flags where the mesh has them) can live in flash. Process max RSS of `fxr-bench --rss` (load, convert, render one frame): it is "
                "dominated by the host's float scene loader, not by the core.\n\n");
     fprintf(o, "| scene | size | buffers full frame | buffers bands of %d | vertex scratch | core RAM full / bands | scene data (const) | max RSS after loading | max RSS full / bands |\n", BAND_ROWS);
@@ -1692,9 +1775,12 @@ static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], in
         else
             fprintf(o, " | |\n");
     }
-    fprintf(o, "\nThe vertex scratch is %u bytes per vertex here; any smaller scratch also works (render.h: per-band "
-               "object cache, or a direct-mapped vertex cache) at the cost of repeated vertex work.\n\n",
-            fxr_render_scratch_size(1));
+    fprintf(o, "\nBytes per vertex of the scratch (its growth per added vertex of the first object):");
+    for (int i = 0; i < nrows; i++)
+        if (rows[i].size == 0)
+            fprintf(o, " %s %.0f;", SCENES[rows[i].scene].name, rows[i].bytes_per_vertex);
+    fprintf(o, " any smaller scratch also works (render.h: without the per-triangle links, with room for the "
+               "largest object, or a direct-mapped vertex cache) at the cost of repeated work.\n\n");
 
     /* the reference scene on the MCUs: the section of docs/firmware.md
        between the fw-reference markers (scripts/fw-report) */
@@ -1836,6 +1922,7 @@ int main(int argc, char **argv)
             r->ntris = L.ntris;
             r->nverts = L.nverts;
             r->scene_bytes = L.scene_bytes;
+            r->bytes_per_vertex = bytes_per_vertex(&L.b.scene, 0, h);
             run_core(&L, h, budget, min_frames, max_frames, &r->full);
             run_core(&L, BAND_ROWS, budget, min_frames, max_frames, &r->band);
             check(r->full.crc == r->band.crc, "%s %dx%d: bands of %d rows give other pixels than the full frame (crc %08x vs %08x)",
