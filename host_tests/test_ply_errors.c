@@ -2,6 +2,7 @@
  * all three formats, line-end variants, truncation at every length, and
  * the hosted loader's messages.
  */
+#define _POSIX_C_SOURCE 200809L   /* fileno, ftruncate */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -479,5 +480,84 @@ FXR_TEST(ply_host_messages)
     snprintf(want, sizeof want, "%s: cannot open: No such file or directory", path);
     if (strcmp(err, want) != 0)
         fxr_check_fail(__FILE__, __LINE__, "message \"%s\", expected \"%s\"", err, want);
+    FXR_CHECK("mesh empty after error", m.pos == NULL && m.nverts == 0);
+}
+
+/* Bytes this process has read through read() so far (/proc/self/io), or
+   -1 when the kernel does not say. */
+static long long bytes_read(void)
+{
+    FILE *f = fopen("/proc/self/io", "r");
+    char line[128];
+    long long v = -1;
+    if (!f)
+        return -1;
+    while (fgets(line, sizeof line, f))
+        if (sscanf(line, "rchar: %lld", &v) == 1)
+            break;
+    fclose(f);
+    return v;
+}
+
+/* Loads path and returns how many bytes the load read (the /proc read
+   itself is measured and subtracted). */
+static long long load_cost(const char *path, fxr_host_mesh *m, char *err, size_t errlen, int *rc)
+{
+    long long a = bytes_read(), b = bytes_read(), c;
+    *rc = fxr_host_ply_load(m, path, err, errlen);
+    c = bytes_read();
+    return a < 0 ? -1 : (c - b) - (b - a);
+}
+
+/* What is not a mesh is refused without reading it: a device (/dev/zero
+   never ends), a large file that does not start as PLY, a header that
+   never ends.  The bound: the first pieces the reader takes (4 KiB, then
+   doubling) plus stdio's buffer. */
+FXR_TEST(ply_host_stops_early)
+{
+    char path[64], err[512], want[600];
+    fxr_host_mesh m;
+    int rc;
+    long long got;
+    const long long first_piece = 64 * 1024;
+    snprintf(path, sizeof path, "/tmp/fxr_ply_big_%d.ply", (int)getpid());
+
+    /* 256 MiB of zeros (sparse): not PLY from byte 0 */
+    FILE *f = fopen(path, "wb");
+    FXR_CHECK("create the sparse file", f && ftruncate(fileno(f), 256L << 20) == 0);
+    if (f)
+        fclose(f);
+    got = load_cost(path, &m, err, sizeof err, &rc);
+    FXR_CHECK_EQ_INT("256 MiB of zeros: exit code", rc, 2);
+    snprintf(want, sizeof want, "%s: line 1: not a PLY file (first line is not \"ply\")", path);
+    if (strcmp(err, want) != 0)
+        fxr_check_fail(__FILE__, __LINE__, "256 MiB of zeros: message \"%s\", expected \"%s\"", err, want);
+    FXR_CHECK_GE("kernel reports bytes read (/proc/self/io)", got, 0);
+    FXR_CHECK_LE("256 MiB of zeros: bytes read", got, first_piece);
+
+    /* a PLY magic line, then 2 MiB of header lines that never end it */
+    f = fopen(path, "wb");
+    if (f) {
+        fputs("ply\nformat ascii 1.0\n", f);
+        for (int i = 0; i < (2 << 20) / 32; i++)
+            fputs("comment 0123456789abcdef0123456\n", f);
+        fputs("end_header\n", f);
+        fclose(f);
+    }
+    got = load_cost(path, &m, err, sizeof err, &rc);
+    FXR_CHECK_EQ_INT("2 MiB header: exit code", rc, 2);
+    FXR_CHECK("2 MiB header: message names the bound", strstr(err, "no end_header in the first 1048576 bytes") != NULL);
+    FXR_CHECK_LE("2 MiB header: bytes read", got, (1 << 20) + first_piece);
+    unlink(path);
+
+    /* a device: refused before reading anything */
+    got = load_cost("/dev/zero", &m, err, sizeof err, &rc);
+    FXR_CHECK_EQ_INT("/dev/zero: exit code", rc, 2);
+    FXR_CHECK("/dev/zero: message", strcmp(err, "/dev/zero: cannot open: not a regular file (a device, FIFO or socket)") == 0);
+    FXR_CHECK_LE("/dev/zero: bytes read", got, 0);
+    /* a directory */
+    rc = fxr_host_ply_load(&m, "/tmp", err, sizeof err);
+    FXR_CHECK_EQ_INT("/tmp: exit code", rc, 2);
+    FXR_CHECK("/tmp: message", strcmp(err, "/tmp: cannot open: a directory, not a regular file") == 0);
     FXR_CHECK("mesh empty after error", m.pos == NULL && m.nverts == 0);
 }

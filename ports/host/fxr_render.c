@@ -10,16 +10,18 @@
  * temporary name first and renamed into place, so a failed run leaves no
  * file (and no half-written one).
  */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700   /* realpath */
 #include "core_bridge.h"
 #include "image.h"
 #include "ref.h"
 #include "scene.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -27,9 +29,9 @@
    build without it says so instead of failing to link. */
 #pragma weak fxr_bridge_render
 
-static void usage(void)
+static void usage(FILE *to)
 {
-    fprintf(stderr,
+    fprintf(to,
             "usage: fxr-render SCENE [-o OUT.png] [--depth-out DEPTH.png] [--format rgb565|rgb888]\n"
             "                  [--ref osmesa] [--ref-out REF.png] [--diff-out DIFF.png] [--json]\n"
             "                  [--frames N] [--tol LEVELS] [--ref-depth-out REFDEPTH.png]\n");
@@ -65,6 +67,43 @@ static int parse_int(const char *s, int lo, int hi, int *out)
     return 0;
 }
 
+/* Canonical "DIR/NAME" of path in out (DIR through realpath), or 0 when
+   its directory does not exist (the path can then only be compared as a
+   string). */
+static int canonical(const char *path, char *out, size_t outlen)
+{
+    char dir[PATH_MAX], real[PATH_MAX];
+    const char *slash = strrchr(path, '/'), *name = slash ? slash + 1 : path;
+    size_t dl = slash ? (size_t)(slash - path) : 1;
+    if (dl >= sizeof dir)
+        return 0;
+    if (slash) {
+        memcpy(dir, path, dl);
+        dir[dl] = '\0';
+        if (dl == 0)
+            strcpy(dir, "/");
+    } else {
+        strcpy(dir, ".");
+    }
+    if (!realpath(dir, real))
+        return 0;
+    return snprintf(out, outlen, "%s/%s", real, name) < (int)outlen;
+}
+
+/* Whether paths a and b name the same file: the same string, the same
+   existing file (device and inode: hard links, symbolic links), or the same
+   name in the same directory however the directory is spelled. */
+static int same_file(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    char ca[PATH_MAX + 256], cb[PATH_MAX + 256];
+    if (!strcmp(a, b))
+        return 1;
+    if (stat(a, &sa) == 0 && stat(b, &sb) == 0)
+        return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+    return canonical(a, ca, sizeof ca) && canonical(b, cb, sizeof cb) && !strcmp(ca, cb);
+}
+
 typedef struct {
     const char *final;
     char tmp[4200];
@@ -84,10 +123,20 @@ int main(int argc, char **argv)
     const char *scene_path = NULL, *out_path = NULL, *depth_path = NULL, *ref_name = NULL;
     const char *ref_out = NULL, *diff_out = NULL, *ref_depth_out = NULL;
     int format = 0, json = 0, frames = 1, tol = 2;
+    /* Every option at most once: a second -o would silently win over the
+       first. */
+    static const char *const once[] = {"-o", "--depth-out", "--ref", "--ref-out", "--diff-out", "--ref-depth-out",
+                                       "--format", "--frames", "--tol", "--json"};
+    int seen[sizeof once / sizeof *once] = {0};
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
         int takes = 1;
+        for (size_t k = 0; k < sizeof once / sizeof *once; k++)
+            if (!strcmp(a, once[k]) && seen[k]++) {
+                fprintf(stderr, "fxr-render: %s given twice\n", a);
+                return 2;
+            }
         if (!strcmp(a, "-o")) out_path = v;
         else if (!strcmp(a, "--depth-out")) depth_path = v;
         else if (!strcmp(a, "--ref")) ref_name = v;
@@ -115,8 +164,8 @@ int main(int argc, char **argv)
             takes = 0;
             json = 1;
         } else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-            usage();
-            return 0;
+            usage(stdout);
+            return fflush(stdout) || ferror(stdout) ? 1 : 0;
         } else if (a[0] == '-' && a[1]) {
             fprintf(stderr, "fxr-render: unknown option '%s' (fxr-render --help lists them)\n", a);
             return 2;
@@ -137,7 +186,7 @@ int main(int argc, char **argv)
         }
     }
     if (!scene_path) {
-        usage();
+        usage(stderr);
         return 2;
     }
     if (ref_name && strcmp(ref_name, "osmesa") != 0) {
@@ -147,6 +196,19 @@ int main(int argc, char **argv)
     if ((ref_out || diff_out || ref_depth_out) && !ref_name) {
         fprintf(stderr, "fxr-render: --ref-out, --ref-depth-out and --diff-out need --ref osmesa\n");
         return 2;
+    }
+    /* Two outputs naming one file would leave only the last written (and
+       -o x --depth-out x a depth image under the colour name); an output
+       naming the scene would overwrite the input. */
+    {
+        const char *names[] = {"-o", "--depth-out", "--ref-out", "--diff-out", "--ref-depth-out", "the scene"};
+        const char *paths[] = {out_path, depth_path, ref_out, diff_out, ref_depth_out, scene_path};
+        for (int a = 0; a < 5; a++)
+            for (int b = a + 1; b < 6; b++)
+                if (paths[a] && paths[b] && same_file(paths[a], paths[b])) {
+                    fprintf(stderr, "fxr-render: %s and %s name the same file (%s)\n", names[a], names[b], paths[b]);
+                    return 2;
+                }
     }
 
     char err[1024] = "";
@@ -282,16 +344,10 @@ int main(int argc, char **argv)
                 goto done;
             }
         }
-        for (int k = 0; k < nout; k++) {
-            if (rename(outs[k].tmp, outs[k].final) != 0) {
-                fprintf(stderr, "fxr-render: cannot rename %s to %s: %s\n", outs[k].tmp, outs[k].final, strerror(errno));
-                rc = 1;
-                goto done;
-            }
-            outs[k].written = 0;
-        }
     }
 
+    /* The report, before the files move into place: when stdout cannot take
+       it (a full disk, a closed pipe) the run fails and leaves nothing. */
     if (json) {
         printf("{\"scene\": ");
         json_str(scene_path);
@@ -322,6 +378,22 @@ int main(int argc, char **argv)
                    ref_name, ref.renderer, ref.ms, cmp.psnr_db, cmp.max_abs, cmp.max_x, cmp.max_y, cmp.over_tol_pct, tol,
                    cmp.coverage_mismatch_px, cmp.depth_max_lsb, cmp.depth_mean_lsb);
         printf("\n");
+    }
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "fxr-render: cannot write the report to stdout: %s\n", strerror(errno));
+        rc = 1;
+        goto done;
+    }
+    for (int k = 0; k < nout; k++) {
+        if (rename(outs[k].tmp, outs[k].final) != 0) {
+            fprintf(stderr, "fxr-render: cannot rename %s to %s: %s\n", outs[k].tmp, outs[k].final, strerror(errno));
+            /* all or nothing: the files already moved go too */
+            for (int j = 0; j < k; j++)
+                unlink(outs[j].final);
+            rc = 1;
+            goto done;
+        }
+        outs[k].written = 0;
     }
     rc = 0;
 done:

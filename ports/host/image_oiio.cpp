@@ -6,11 +6,18 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
+#include <OpenImageIO/filesystem.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 using namespace OIIO;
 
@@ -28,19 +35,55 @@ std::string format_of(const char *path, const char *format_ext)
     return p.substr(dot + 1);
 }
 
-int write_image(const char *path, const char *format_ext, const void *pixels, int w, int h, int nch,
-                TypeDesc type, char *err, size_t errlen)
+// Writes n bytes to path (created or truncated): every write(), the fsync()
+// and the close() are checked, so a full disk, a quota or a file size
+// limit is an error here rather than a short file.
+int write_bytes(const char *path, const char *shown, const unsigned char *p, size_t n, char *err, size_t errlen)
 {
-    // Messages name the final file, not the temporary one being written.
-    const char *shown = format_ext ? format_ext : path;
-    std::string fmt = format_of(path, format_ext);
-    auto out = ImageOutput::create(fmt);
-    if (!out) {
-        std::snprintf(err, errlen, "%s: no OpenImageIO writer for '.%s'", shown, fmt.c_str());
+    int fd = open(path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0) {
+        std::snprintf(err, errlen, "%s: %s", shown, std::strerror(errno));
         return 1;
     }
-    // PNG alpha is premultiplied in OIIO; we write RGB (no alpha) only.
+    while (n > 0) {
+        ssize_t w = write(fd, p, n);
+        if (w < 0 && errno == EINTR)
+            continue;
+        if (w <= 0) {
+            std::snprintf(err, errlen, "%s: %s", shown, w < 0 ? std::strerror(errno) : "write returned 0");
+            close(fd);
+            return 1;
+        }
+        p += w;
+        n -= (size_t)w;
+    }
+    // Delayed allocation and network file systems report some failures
+    // only here.  EINVAL/EROFS: a file that cannot be synced (not an error
+    // of the data).
+    if (fsync(fd) != 0 && errno != EINVAL && errno != EROFS) {
+        std::snprintf(err, errlen, "%s: %s", shown, std::strerror(errno));
+        close(fd);
+        return 1;
+    }
+    if (close(fd) != 0) {
+        std::snprintf(err, errlen, "%s: %s", shown, std::strerror(errno));
+        return 1;
+    }
+    return 0;
+}
+
+// Encodes the image with OIIO into `mem` (ioproxy: true) or straight into
+// path (the few writers without I/O proxies).
+int encode(std::unique_ptr<ImageOutput> &out, const char *path, const char *shown, bool ioproxy,
+           std::vector<unsigned char> &mem, const void *pixels, int w, int h, int nch, TypeDesc type,
+           char *err, size_t errlen)
+{
     ImageSpec spec(w, h, nch, type);
+    Filesystem::IOVecOutput vec(mem);
+    if (ioproxy && !out->set_ioproxy(&vec)) {
+        std::snprintf(err, errlen, "%s: %s", shown, out->geterror().c_str());
+        return 1;
+    }
     if (!out->open(path, spec)) {
         std::snprintf(err, errlen, "%s: %s", shown, out->geterror().c_str());
         return 1;
@@ -50,8 +93,10 @@ int write_image(const char *path, const char *format_ext, const void *pixels, in
     // every 16-bit value, normalized to [0,1]).
     if (type == TypeDesc::UINT16 && out->spec().format == TypeDesc::HALF) {
         out->close();
+        mem.clear();
+        vec.seek(0);
         spec.set_format(TypeDesc::FLOAT);
-        if (!out->open(path, spec)) {
+        if ((ioproxy && !out->set_ioproxy(&vec)) || !out->open(path, spec)) {
             std::snprintf(err, errlen, "%s: %s", shown, out->geterror().c_str());
             return 1;
         }
@@ -63,6 +108,40 @@ int write_image(const char *path, const char *format_ext, const void *pixels, in
     }
     if (!out->close()) {
         std::snprintf(err, errlen, "%s: %s", shown, out->geterror().c_str());
+        return 1;
+    }
+    return 0;
+}
+
+// Some OIIO writers (libpng's behind the PNG one) ignore failed writes and
+// report success over a truncated or empty file.  So the image is encoded
+// into memory through an I/O proxy and the bytes are written here, each
+// write checked.  The few writers without proxy support write the file
+// themselves; it is then read back whole, which fails on a short file.
+int write_image(const char *path, const char *format_ext, const void *pixels, int w, int h, int nch,
+                TypeDesc type, char *err, size_t errlen)
+{
+    // Messages name the final file, not the temporary one being written.
+    const char *shown = format_ext ? format_ext : path;
+    std::string fmt = format_of(path, format_ext);
+    auto out = ImageOutput::create(fmt);
+    if (!out) {
+        std::snprintf(err, errlen, "%s: no OpenImageIO writer for '.%s'", shown, fmt.c_str());
+        return 1;
+    }
+    bool ioproxy = out->supports("ioproxy");
+    std::vector<unsigned char> mem;
+    if (encode(out, path, shown, ioproxy, mem, pixels, w, h, nch, type, err, errlen))
+        return 1;
+    if (ioproxy)
+        return write_bytes(path, shown, mem.data(), mem.size(), err, errlen);
+    auto in = ImageInput::open(path);
+    std::vector<float> back((size_t)w * (size_t)h * (size_t)nch);
+    if (!in || in->spec().width != w || in->spec().height != h || in->spec().nchannels != nch ||
+        !in->read_image(0, 0, 0, nch, TypeDesc::FLOAT, back.data())) {
+        std::string why = in ? in->geterror() : OIIO::geterror();
+        std::snprintf(err, errlen, "%s: the written file does not read back%s%s", shown, why.empty() ? "" : ": ",
+                      why.c_str());
         return 1;
     }
     return 0;

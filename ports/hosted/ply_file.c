@@ -1,69 +1,154 @@
 /* PLY file -> fxr_host_mesh through the freestanding core reader.
  *
- * The whole file is read into memory, the header is parsed first to size
+ * The whole file is read into memory (regular files only; the header is
+ * checked as it arrives, so a file that is not PLY is refused after its
+ * first bytes), the header is parsed first to size
  * the arrays (fxr_ply_read_header), then fxr_ply_parse fills them.  The
  * positions and normals arrive in Q16.16 and are converted to double
  * exactly (q / 65536), so the hosted mesh holds the same numbers the
  * firmware would: both renderers see identical geometry.
  */
+#define _POSIX_C_SOURCE 200809L   /* fileno, fstat */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include "fxr/ply.h"
 #include "scene.h"
 
 /* Largest polygon the hosted loader accepts (the core triangulator has its
    own limit, FXR_MESH_MAX_POLY). */
 #define HOST_PLY_MAX_POLY 65536u
+/* Longest header accepted: real headers are a few hundred bytes (comments
+   included); a file still in its header after 1 MiB is not a mesh. */
+#define HOST_PLY_MAX_HEADER ((size_t)1 << 20)
+/* Largest file: the core's reader takes 32-bit offsets. */
+#define HOST_PLY_MAX_FILE ((size_t)0xFFFFFFF0u)
 
+static void ply_message(char *err, size_t errlen, const char *path, const fxr_ply_error *e);
+
+/* Grows *buf to hold at least want bytes (+1). */
+static int reserve(uint8_t **buf, size_t *cap, size_t want)
+{
+    uint8_t *nb;
+    if (want <= *cap)
+        return 0;
+    nb = realloc(*buf, want + 1u);
+    if (nb == NULL)
+        return -1;
+    *buf = nb;
+    *cap = want;
+    return 0;
+}
+
+/* Reads up to want - *n more bytes; returns 1 at the end of the file, 0
+   when more may follow, -1 on a read error. */
+static int read_more(FILE *f, uint8_t *buf, size_t *n, size_t want)
+{
+    while (*n < want) {
+        size_t got = fread(buf + *n, 1, want - *n, f);
+        *n += got;
+        if (got == 0)
+            return ferror(f) ? -1 : 1;
+    }
+    return 0;
+}
+
+/* Reads a PLY file whole.  Only regular files (a device such as /dev/zero
+   never ends, a FIFO blocks).  The header is read first, in growing pieces
+   that end at a line end, and checked as it arrives: a file that is not PLY
+   is refused at its first bytes (nothing more is read), and a header still
+   open after HOST_PLY_MAX_HEADER bytes is refused as well.  Then the body,
+   up to the size the file has. */
 static int read_all(const char *path, uint8_t **out, size_t *len, char *err, size_t errlen)
 {
-    FILE *f = fopen(path, "rb");
+    const char *why;
+    FILE *f = fxr_host_fopen_regular(path, &why);
     uint8_t *buf = NULL;
-    size_t n = 0, cap = 0;
+    size_t n = 0, cap = 0, want = 4096;
+    struct stat st;
+    fxr_ply_info info;
+    fxr_ply_error e;
+    int end = 0;
     *out = NULL;
     *len = 0;
     if (f == NULL) {
+        snprintf(err, errlen, "%s: cannot open: %s", path, why);
+        return 2;
+    }
+    if (fstat(fileno(f), &st) != 0) {
         snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        fclose(f);
+        return 2;
+    }
+    if ((uint64_t)st.st_size > HOST_PLY_MAX_FILE) {   /* the core uses 32-bit offsets */
+        snprintf(err, errlen, "%s: file larger than 4 GB", path);
+        fclose(f);
         return 2;
     }
     for (;;) {
-        size_t got;
-        if (n == cap) {
-            size_t ncap = cap ? cap * 2 : 65536;
-            uint8_t *nb;
-            if (ncap > 0xFFFFFFF0u) {   /* the core uses 32-bit offsets */
-                snprintf(err, errlen, "%s: file larger than 4 GB", path);
-                free(buf);
-                fclose(f);
-                return 2;
-            }
-            nb = realloc(buf, ncap);
-            if (nb == NULL) {
-                snprintf(err, errlen, "%s: out of memory", path);
-                free(buf);
-                fclose(f);
-                return 2;
-            }
-            buf = nb;
-            cap = ncap;
-        }
-        got = fread(buf + n, 1, cap - n, f);
-        n += got;
-        if (got == 0)
+        size_t cut;
+        int rc;
+        if (reserve(&buf, &cap, want) != 0)
+            goto oom;
+        end = read_more(f, buf, &n, want);
+        if (end < 0)
+            goto read_error;
+        /* a piece ends at a line end (a line cut in two could read as a
+           different error than the whole line) unless the file ended */
+        cut = n;
+        if (!end)
+            while (cut > 0 && buf[cut - 1] != '\n' && buf[cut - 1] != '\r')
+                cut--;
+        rc = fxr_ply_read_header(buf, cut, &info, &e);
+        if (rc == FXR_PLY_OK)
             break;
+        if (rc != FXR_PLY_E_HEADER_TRUNC || end) {
+            ply_message(err, errlen, path, &e);
+            free(buf);
+            fclose(f);
+            return 2;
+        }
+        if (n >= HOST_PLY_MAX_HEADER) {
+            snprintf(err, errlen, "%s: no end_header in the first %u bytes (a PLY header is text of a few hundred bytes)",
+                     path, (unsigned)HOST_PLY_MAX_HEADER);
+            free(buf);
+            fclose(f);
+            return 2;
+        }
+        want = want * 2 < HOST_PLY_MAX_HEADER ? want * 2 : HOST_PLY_MAX_HEADER;
     }
-    if (ferror(f)) {
-        snprintf(err, errlen, "%s: read error: %s", path, strerror(errno));
-        free(buf);
-        fclose(f);
-        return 2;
+    /* the body: the rest of the file (which may still grow while read) */
+    while (!end) {
+        size_t size = (size_t)st.st_size > n ? (size_t)st.st_size : n + 65536u;
+        if (size > HOST_PLY_MAX_FILE) {
+            snprintf(err, errlen, "%s: file larger than 4 GB", path);
+            free(buf);
+            fclose(f);
+            return 2;
+        }
+        if (reserve(&buf, &cap, size) != 0)
+            goto oom;
+        end = read_more(f, buf, &n, size);
+        if (end < 0)
+            goto read_error;
+        st.st_size = 0;
     }
     fclose(f);
     *out = buf;
     *len = n;
     return 0;
+oom:
+    snprintf(err, errlen, "%s: out of memory", path);
+    free(buf);
+    fclose(f);
+    return 2;
+read_error:
+    snprintf(err, errlen, "%s: read error: %s", path, strerror(errno));
+    free(buf);
+    fclose(f);
+    return 2;
 }
 
 static void ply_message(char *err, size_t errlen, const char *path, const fxr_ply_error *e)

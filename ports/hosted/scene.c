@@ -11,10 +11,14 @@
  * generated (built-in shapes) or read (PLY, through fxr_host_ply_load);
  * on any failure everything allocated is freed and the scene is left empty.
  */
+#define _POSIX_C_SOURCE 200809L   /* open, fstat, fcntl, fdopen */
 #include "scene.h"
 
 #include <ctype.h>
 #include <errno.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -696,9 +700,10 @@ static int mesh_of(parser *p, fxr_host_object *o, uint32_t *total)
             return fail(p, o->line, "cannot generate the shape (out of memory)");
         return 0;
     }
-    FILE *f = fopen(o->path, "rb");
+    const char *why;
+    FILE *f = fxr_host_fopen_regular(o->path, &why);
     if (!f)
-        return fail(p, o->line, "cannot open '%s': %s", o->path, strerror(errno));
+        return fail(p, o->line, "cannot open '%s': %s", o->path, why);
     fclose(f);
     if (!fxr_host_ply_load)
         return fail(p, o->line, "cannot read '%s': this program was built without the PLY reader", o->path);
@@ -840,12 +845,41 @@ int fxr_host_scene_parse(fxr_host_scene *s, const char *text, size_t len, const 
     return r;
 }
 
+FILE *fxr_host_fopen_regular(const char *path, const char **why)
+{
+    /* O_NONBLOCK: opening a FIFO without a writer would wait forever */
+    int fd = open(path, O_RDONLY | O_NONBLOCK);
+    struct stat st;
+    FILE *f;
+    if (fd < 0) {
+        *why = strerror(errno);
+        return NULL;
+    }
+    if (fstat(fd, &st) != 0) {
+        *why = strerror(errno);
+        close(fd);
+        return NULL;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        *why = S_ISDIR(st.st_mode) ? "a directory, not a regular file" : "not a regular file (a device, FIFO or socket)";
+        close(fd);
+        return NULL;
+    }
+    if (fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK) != 0 || !(f = fdopen(fd, "rb"))) {
+        *why = strerror(errno);
+        close(fd);
+        return NULL;
+    }
+    return f;
+}
+
 int fxr_host_scene_load(fxr_host_scene *s, const char *path, char *err, size_t errlen)
 {
     memset(s, 0, sizeof *s);
-    FILE *f = fopen(path, "rb");
+    const char *why;
+    FILE *f = fxr_host_fopen_regular(path, &why);
     if (!f) {
-        snprintf(err, errlen, "%s:0: cannot open: %s", path, strerror(errno));
+        snprintf(err, errlen, "%s:0: cannot open: %s", path, why);
         return 2;
     }
     size_t cap = 1 << 16, n = 0;

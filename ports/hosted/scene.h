@@ -8,6 +8,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #define FXR_HS_MAX_LIGHTS 16
 #define FXR_HS_MAX_MATERIALS 64
@@ -96,6 +97,12 @@ void fxr_host_scene_free(fxr_host_scene *s);
 /* Built-in shapes, generated in doubles (libm), same topology as the core's
    fixed-point generator in core/src/mesh_shapes.c (docs/scene-format.md). */
 int fxr_host_shape(fxr_host_mesh *m, int shape, int a, int b);
+
+/* Opens path for reading ("rb") when it is a regular file.  Returns the
+   stream, or NULL with *why (strerror, or "not a regular file...") for
+   anything else: a device (/dev/zero never ends), a FIFO (opening it
+   would block), a directory. */
+FILE *fxr_host_fopen_regular(const char *path, const char **why);
 
 /* PLY file -> host mesh through the freestanding core reader (ply_file.c).
    Returns 0, or 2 with "FILE: line N: what" / "FILE: byte N: what" in err. */
