@@ -14,6 +14,12 @@ JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 CORE_DEFS  ?=
 
 WARN       := -std=c99 -pedantic -Wall -Wextra -Werror
+# Header dependencies: every compile of an object writes X.d next to X.o
+# (-MMD; -MP adds a phony target per header so a deleted header does not
+# stop the build); the .d files are included at the end of this file.
+# Rules that compile and link in one command list their headers instead.
+# (A build directory from before the .d files: `make clean` once.)
+DEPFLAGS   := -MMD -MP
 CORE_CFLAGS := $(WARN) -O2 -g -Icore/include $(CORE_DEFS)
 SAN        := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 TEST_CFLAGS := -std=c11 -Wall -Wextra -Werror -O1 -g $(SAN) -Icore/include -Ihost_tests -Iports/hosted $(CORE_DEFS)
@@ -28,11 +34,24 @@ LIBFXR     := $(BUILD)/libfxr.a
 TEST_SRCS  := $(wildcard host_tests/*.c) ports/fw/crc32.c
 TEST_LIBS  := -lm
 TEST_TARGETS :=
+# What the suites of `make test` build: made in one parallel make before
+# the suites run (each build.mk adds its own).
+TEST_PREBUILD :=
 DEMO_TARGETS :=
 ALL_TARGETS  := $(LIBFXR)
 
-.PHONY: all demo test deps unit-test firmware-check clean install help
+.PHONY: all demo test test-suites list-tests deps unit-test firmware-check clean install help
 .DEFAULT_GOAL := all
+
+# `make` / `make all` on a machine without the host port's libraries: stop
+# at once with one line naming the command, not with a compiler error half
+# way (make demo / make test install them through `deps` first).
+ifeq ($(filter-out all,$(or $(MAKECMDGOALS),all)),)
+BUILD_DEPS_MISSING := $(shell scripts/deps check default)
+ifneq ($(BUILD_DEPS_MISSING),)
+$(error missing Debian packages for `make`: $(BUILD_DEPS_MISSING); install them, as root, with: scripts/deps default)
+endif
+endif
 
 -include $(sort $(wildcard ports/*/build.mk)) $(wildcard examples/build.mk examples/*/build.mk) $(wildcard host_tests/*.mk) $(wildcard tools/build.mk tools/bake.mk tools/report.mk)
 
@@ -59,15 +78,15 @@ deps:
 
 $(BUILD)/host/%.o: %.c $(CORE_HDR)
 	@mkdir -p $(@D)
-	$(CC) $(CORE_CFLAGS) -c $< -o $@
+	$(CC) $(CORE_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(BUILD)/san/core/%.o: core/%.c $(CORE_HDR)
 	@mkdir -p $(@D)
-	$(CC) $(WARN) -O1 -g $(SAN) -Icore/include $(CORE_DEFS) -c $< -o $@
+	$(CC) $(WARN) -O1 -g $(SAN) -Icore/include $(CORE_DEFS) $(DEPFLAGS) -c $< -o $@
 
 $(BUILD)/san/%.o: %.c $(CORE_HDR) $(wildcard host_tests/*.h ports/hosted/*.h)
 	@mkdir -p $(@D)
-	$(CC) $(TEST_CFLAGS) -c $< -o $@
+	$(CC) $(TEST_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(LIBFXR): $(CORE_OBJ)
 	@mkdir -p $(@D)
@@ -81,9 +100,23 @@ unit-test: $(BUILD)/fxr-tests
 
 # `make test`: packages, then every suite (all run even after a failure);
 # the last line, "P passed, F failed", is the verdict (scripts/run-tests).
+# The suites run in a second make, which reads the build files again after
+# `deps`: the suite list, the compilers and pkg-config flags are those of
+# the installed machine, whatever was there before.  Everything the suites
+# build is built first in one parallel make (-k: a build that fails shows
+# up as its suite failing).
 test: deps
-	@$(MAKE) --no-print-directory -j$(JOBS) all $(BUILD)/fxr-tests
-	@scripts/run-tests $(MAKE) $(TEST_TARGETS)
+	@$(MAKE) --no-print-directory test-suites
+
+# The suite list, one per line (host_tests/make_checks.sh: it must not
+# depend on what is installed).
+list-tests:
+	@printf '%s\n' unit-test firmware-check $(TEST_TARGETS)
+
+test-suites:
+	@$(MAKE) --no-print-directory -k -j$(JOBS) all $(BUILD)/fxr-tests $(TEST_PREBUILD) \
+	    || echo "make test: some builds failed (above); their suites fail below"
+	@scripts/run-tests "$(MAKE)" $(JOBS) $(TEST_TARGETS)
 
 demo: deps
 	@$(MAKE) --no-print-directory -j$(JOBS) all
@@ -100,3 +133,6 @@ install: $(LIBFXR)
 	install -m 644 $(CORE_HDR) $(DESTDIR)$(PREFIX)/include/fxr/
 	install -m 644 $(LIBFXR) $(DESTDIR)$(PREFIX)/lib/
 	sed -e 's|@PREFIX@|$(PREFIX)|' core/fxr.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/fxr.pc
+
+# The header dependencies written by -MMD (fuzz corpora skipped: many files, no .d).
+-include $(shell find $(BUILD) \( -name '*corpus*' -o -name '*seeds*' -o -name '*artifacts*' \) -prune -o -name '*.d' -print 2>/dev/null)

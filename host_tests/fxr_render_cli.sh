@@ -126,7 +126,7 @@ if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=64k fxr-cli-full "$d/full" 2>"
   umount "$d/full"
 else
   skips=$((skips + 1))
-  echo "cli: skip full file system: cannot mount a tmpfs here ($( [ "$(id -u)" -eq 0 ] && cat "$d/mount.err" || echo "not root" ))"
+  echo "SKIP: cli full file system: cannot mount a tmpfs here ($( [ "$(id -u)" -eq 0 ] && head -1 "$d/mount.err" || echo "not root" ))"
 fi
 
 # Good input: every requested file, exit 0, JSON with the contract's fields.

@@ -7,7 +7,7 @@ TEST_SRCS += $(wildcard host_tests/stability/*.c)
 
 $(BUILD)/san/host_tests/stability/%.o: host_tests/stability/%.c $(CORE_HDR) $(wildcard host_tests/*.h host_tests/stability/*.h fuzz/*.c)
 	@mkdir -p $(@D)
-	$(CC) $(TEST_CFLAGS) -c $< -o $@
+	$(CC) $(TEST_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
 .PHONY: docs-stability
 docs-stability: $(BUILD)/fxr-tests

@@ -42,7 +42,16 @@ FXR_TEST(stab_fuzz_regressions)
 {
     const char *G = "Fuzz regressions and seeds";
     stab_note(G, "Inputs replayed through the checking code of fuzz/fuzz_raster.c and fuzz/fuzz_clip2d.c\n"
-                 "(compiled into build/fxr-tests).  A violated check aborts the test binary.");
+                 "(compiled into build/fxr-tests).  A violated check aborts the test binary.\n\n"
+                 "The fuzz targets themselves (libFuzzer, ASan + UBSan; 20 s each in `make test`,\n"
+                 "`make fuzz-NAME FUZZ_SECONDS=N` for longer; one rule, host_tests/fuzz_rules.mk):\n"
+                 "fuzz-ply (the core's PLY reader and triangulator), fuzz-raster (clip + project +\n"
+                 "raster), fuzz-clip2d (the 2D clippers), fuzz-scene (the scene parser) and\n"
+                 "fuzz-render, end to end: scene text + PLY bytes through the hosted loader\n"
+                 "(scene.c, ply_file.c, mesh_host.c), the bridge (core_bridge.c) and fxr_render into\n"
+                 "RGB888, RGB565 and 5-row RGB565 bands with a 3-vertex scratch; it checks the\n"
+                 "loader's and the bridge's error contract, one depth buffer for both formats, RGB565\n"
+                 "within its rounding bound (5, 3, 5 levels) of RGB888, and bands = full frame.");
     long r1 = replay_dir("host_tests/stability/regress", "raster-", stab_fuzz_raster_one);
     long c1 = replay_dir("host_tests/stability/regress", "clip2d-", stab_fuzz_clip2d_one);
     long r2 = replay_dir("fuzz/corpus/raster", NULL, stab_fuzz_raster_one);

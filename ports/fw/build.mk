@@ -3,7 +3,7 @@
 # ports/riscv/build.mk (FW_TARGETS); QEMU command lines from scripts/fw-run.
 include ports/fw/rules.mk
 
-.PHONY: firmware test-firmware firmware-report fw-host fw-plugin fw-demo
+.PHONY: firmware test-firmware test-firmware-run firmware-report fw-host fw-plugin fw-demo
 
 FW_HOST_BINS = $(foreach e,$(FW_EXAMPLES),$(FW_OUT)/host/$(e) $(FW_OUT)/host/$(e)-b1)
 FW_PLUGIN := $(FW_OUT)/fxr-insn-count.so
@@ -19,7 +19,7 @@ fw_space := $(fw_empty) $(fw_empty)
 FW_HOST_CFLAGS = -std=c99 -Wall -Wextra -Werror -O1 -g $(SAN) -Icore/include -Iports/fw
 $(FW_OUT)/host/common/%.o: %.c $(FW_HDRS)
 	@mkdir -p $(@D)
-	$(CC) $(FW_HOST_CFLAGS) -c $< -o $@
+	$(CC) $(FW_HOST_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
 # fw_host_image EXAMPLE, DIR-SUFFIX, EXTRA-DEFS (a per-scene core is shared by
 # both variants: band rows do not enter the core)
@@ -27,12 +27,12 @@ define fw_host_image
 FW_HOST_FLAGS_$(1)$(2) = $$(FW_DEFS) $$(FW_EXAMPLE_CORE_DEFS_$(1)) $$(FW_EXAMPLE_DEFS_$(1)) $(3)
 $(FW_OUT)/host/obj-$(1)$(2)/%.o: %.c $(FW_HDRS) $(FW_EXAMPLE_DEPS_$(1))
 	@mkdir -p $$(@D)
-	$(CC) $$(FW_HOST_CFLAGS) $$(FW_HOST_FLAGS_$(1)$(2)) $$(FW_GEN_WARN) -c $$< -o $$@
+	$(CC) $$(FW_HOST_CFLAGS) $$(FW_HOST_FLAGS_$(1)$(2)) $$(FW_GEN_WARN) $(DEPFLAGS) -c $$< -o $$@
 $(FW_OUT)/host/obj-$(1)$(2)/$(FW_OUT)/scenes/%.o: FW_GEN_WARN = $(FW_BAKED_WARN)
 $(FW_OUT)/host/obj-$(1)$(2)/core/%.o: FW_GEN_WARN = $(FW_PRUNED_WARN)
 $(FW_OUT)/host/obj-$(1)$(2)/tab.o: $(FW_OUT)/gen/tab-$(1).c $(FW_HDRS) $(FW_EXAMPLE_DEPS_$(1))
 	@mkdir -p $$(@D)
-	$(CC) $$(FW_HOST_CFLAGS) $$(FW_HOST_FLAGS_$(1)$(2)) -c $$< -o $$@
+	$(CC) $$(FW_HOST_CFLAGS) $$(FW_HOST_FLAGS_$(1)$(2)) $(DEPFLAGS) -c $$< -o $$@
 $(FW_OUT)/host/$(1)$(2): $(FW_OUT)/host/obj-$(1)$(2)/tab.o $(patsubst %.c,$(FW_OUT)/host/obj-$(1)$(2)/%.o,$(call fw_image_srcs,$(1))) \
         $(patsubst %.c,$(FW_OUT)/host/common/%.o,$(FW_COMMON_SRCS) ports/fw/host_main.c) \
         $(if $(FW_EXAMPLE_CORE_DEFS_$(1)),$(patsubst %.c,$(FW_OUT)/host/obj-$(1)/%.o,$(CORE_SRC)),$(CORE_SAN_OBJ))
@@ -49,12 +49,20 @@ $(FW_PLUGIN): tools/qemu-plugin/insn_count.c tools/qemu-plugin/qemu_plugin_api.h
 fw-plugin: $(FW_PLUGIN)
 
 # Every (target, example) image: fw_image (rules.mk) adds each ELF as a
-# prerequisite of fw-elfs, test-firmware and firmware-report.
+# prerequisite of fw-elfs, test-firmware-run and firmware-report.
 .PHONY: fw-elfs
 firmware: fw-host fw-elfs
 fw-elfs:
 
-test-firmware: fw-host
+# The cross compilers and QEMU are checked first (one line naming what is
+# missing, and the suite fails), before any image is built.
+FW_TOOLS := arm-none-eabi-gcc riscv64-unknown-elf-gcc qemu-system-arm qemu-system-riscv32
+test-firmware:
+	@missing=""; for t in $(FW_TOOLS); do command -v $$t >/dev/null || missing="$$missing $$t"; done; \
+	    if [ -n "$$missing" ]; then echo "test-firmware: cannot run:$$missing not installed (scripts/deps firmware)" >&2; exit 1; fi
+	@$(MAKE) --no-print-directory test-firmware-run
+
+test-firmware-run: fw-host
 	@scripts/fw-test $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)"
 
 firmware-report: fw-host $(FW_PLUGIN)
@@ -69,11 +77,11 @@ fw-demo: fw-elfs
 	@set -o pipefail; for t in m0 m4f; do echo "fw-demo: $$t ($(firstword $(FW_EXAMPLES))) under QEMU:"; \
 	    scripts/fw-run $$t $(FW_OUT)/$$t/$(firstword $(FW_EXAMPLES)).elf | sed 's/^/  /' || exit 1; done
 
-# Only test when the cross compilers and QEMU are installed (scripts/deps firmware).
-ifneq ($(and $(shell command -v arm-none-eabi-gcc),$(shell command -v riscv64-unknown-elf-gcc),$(shell command -v qemu-system-arm),$(shell command -v qemu-system-riscv32)),)
+# Always in the suite list: without the tools the suite fails and says why
+# (make test installs them first: scripts/deps).
 TEST_TARGETS += test-firmware
+TEST_PREBUILD += fw-host fw-elfs
 DEMO_TARGETS += fw-demo
-endif
 
 # The host simulator as an animation: the firmware examples' main loop
 # unchanged, the display replaced by image files (host_main.c), FW_ANIM_FRAMES

@@ -95,11 +95,11 @@ FW_COMMON_OBJ_$(1) := $(FW_COMMON_SRCS:%.c=$(FW_OUT)/$(1)/%.o)
 
 $(FW_OUT)/$(1)/%.o: %.c $(FW_HDRS)
 	@mkdir -p $$(@D)
-	$(2) $(3) $$(FW_CFLAGS) $$(FW_DEFS) -DFXR_FW_TARGET='"$(1)"' -c $$< -o $$@
+	$(2) $(3) $$(FW_CFLAGS) $$(FW_DEFS) -DFXR_FW_TARGET='"$(1)"' $(DEPFLAGS) -c $$< -o $$@
 
 $(FW_OUT)/$(1)/%.o: %.S
 	@mkdir -p $$(@D)
-	$(2) $(3) -c $$< -o $$@
+	$(2) $(3) $(DEPFLAGS) -c $$< -o $$@
 
 $(FW_OUT)/$(1)/core.a: $(CORE_SRC:%.c=$(FW_OUT)/$(1)/%.o)
 	rm -f $$@ && $$(FW_AR_$(1)) rcs $$@ $$^
@@ -112,18 +112,18 @@ endef
 # call graphs; objects that see the example's options live in TARGET/EXAMPLE/.
 define fw_image
 FW_ELFS += $(FW_OUT)/$(1)/$(2).elf
-fw-elfs test-firmware firmware-report: $(FW_OUT)/$(1)/$(2).elf
+fw-elfs test-firmware-run firmware-report: $(FW_OUT)/$(1)/$(2).elf
 FW_IMG_FLAGS_$(1)_$(2) = $$(FW_DEFS) $$(FW_EXAMPLE_CORE_DEFS_$(2)) $$(FW_EXAMPLE_DEFS_$(2))
 FW_IMG_CORE_$(1)_$(2) := $(if $(FW_EXAMPLE_CORE_DEFS_$(2)),$(FW_OUT)/$(1)/$(2)/core.a,$(FW_OUT)/$(1)/core.a)
 
 $(FW_OUT)/$(1)/$(2)/%.o: %.c $(FW_HDRS) $(FW_EXAMPLE_DEPS_$(2))
 	@mkdir -p $$(@D)
-	$$(FW_CC_$(1)) $$(FW_CPU_$(1)) $$(FW_CFLAGS) $$(FW_IMG_FLAGS_$(1)_$(2)) $$(FW_GEN_WARN) -DFXR_FW_TARGET='"$(1)"' -c $$< -o $$@
+	$$(FW_CC_$(1)) $$(FW_CPU_$(1)) $$(FW_CFLAGS) $$(FW_IMG_FLAGS_$(1)_$(2)) $$(FW_GEN_WARN) -DFXR_FW_TARGET='"$(1)"' $(DEPFLAGS) -c $$< -o $$@
 $(FW_OUT)/$(1)/$(2)/$(FW_OUT)/scenes/%.o: FW_GEN_WARN = $(FW_BAKED_WARN)
 $(FW_OUT)/$(1)/$(2)/core/%.o: FW_GEN_WARN = $(FW_PRUNED_WARN)
 $(FW_OUT)/$(1)/$(2)/tab.o: $(FW_OUT)/gen/tab-$(2).c $(FW_HDRS) $(FW_EXAMPLE_DEPS_$(2))
 	@mkdir -p $$(@D)
-	$$(FW_CC_$(1)) $$(FW_CPU_$(1)) $$(FW_CFLAGS) $$(FW_IMG_FLAGS_$(1)_$(2)) -c $$< -o $$@
+	$$(FW_CC_$(1)) $$(FW_CPU_$(1)) $$(FW_CFLAGS) $$(FW_IMG_FLAGS_$(1)_$(2)) $(DEPFLAGS) -c $$< -o $$@
 $(FW_OUT)/$(1)/$(2)/core.a: $(CORE_SRC:%.c=$(FW_OUT)/$(1)/$(2)/%.o)
 	rm -f $$@ && $$(FW_AR_$(1)) rcs $$@ $$^
 

@@ -19,11 +19,11 @@ HOSTPORT_HDR   := $(wildcard ports/hosted/*.h ports/host/*.h)
 
 $(BUILD)/hostport/%.o: %.c $(CORE_HDR) $(HOSTPORT_HDR)
 	@mkdir -p $(@D)
-	$(CC) $(HOST_CFLAGS) -c $< -o $@
+	$(CC) $(HOST_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(BUILD)/hostport/%.o: %.cpp $(HOSTPORT_HDR)
 	@mkdir -p $(@D)
-	$(CXX) $(HOST_CXXFLAGS) -c $< -o $@
+	$(CXX) $(HOST_CXXFLAGS) $(DEPFLAGS) -c $< -o $@
 
 $(BUILD)/fxr-render: $(FXR_RENDER_OBJ) $(LIBFXR)
 	$(CXX) -o $@ $(FXR_RENDER_OBJ) $(LIBFXR) $(HOST_LIBS)

@@ -21,10 +21,10 @@ ALL_TARGETS += $(BUILD)/fxr-lcd
 # The protocol layer, the controller model and the frame sources are plain
 # C: the unit tests link them into build/fxr-tests.
 TEST_SRCS += $(LCD_DIR)/panel.c $(LCD_DIR)/panel_model.c $(LCD_DIR)/frames.c
-TEST_TARGETS += test-lcd-errors
-ifneq ($(shell command -v qemu-system-x86_64 2>/dev/null),)
-TEST_TARGETS += test-gpio-vm
-endif
+# test-gpio-vm is always listed: without QEMU or busybox-static its script
+# fails naming what is missing (make test installs them first: scripts/deps).
+TEST_TARGETS += test-lcd-errors test-gpio-vm
+TEST_PREBUILD += $(BUILD)/fxr-lcd $(LCD_VM_DIR)/fxr-lcd $(LCD_VM_DIR)/lcd-vm-check
 
 .PHONY: lcd-gpiod-check test-lcd-protocol test-lcd-errors test-gpio-vm
 
@@ -37,12 +37,12 @@ lcd-gpiod-check:
 
 $(BUILD)/lcd/%.o: %.c $(LCD_HDR) $(CORE_HDR) | lcd-gpiod-check
 	@mkdir -p $(@D)
-	$(CC) $(LCD_CFLAGS) -c $< -o $@
+	$(CC) $(LCD_CFLAGS) $(DEPFLAGS) -c $< -o $@
 
 # ports/hosted is C11 code (as the host port builds it)
 $(BUILD)/lcd/ports/hosted/%.o: ports/hosted/%.c $(LCD_HDR) $(CORE_HDR)
 	@mkdir -p $(@D)
-	$(CC) -std=c11 -Wall -Wextra -Werror -O2 -g -Icore/include -Iports/hosted $(CORE_DEFS) -c $< -o $@
+	$(CC) -std=c11 -Wall -Wextra -Werror -O2 -g -Icore/include -Iports/hosted $(CORE_DEFS) $(DEPFLAGS) -c $< -o $@
 
 $(BUILD)/fxr-lcd: $(LCD_OBJ) $(LIBFXR)
 	$(CC) -o $@ $(LCD_OBJ) $(LIBFXR) $(shell pkg-config --libs libgpiod 2>/dev/null || echo -lgpiod) -lm
