@@ -2,6 +2,7 @@
    runs the tests whose name or file contains any substring (all if none). */
 #include "check.h"
 #include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -11,7 +12,7 @@
 static struct { const char *name, *file; fxr_test_fn fn; } tests[FXR_MAX_TESTS];
 static int ntests;
 static int cur_failures;
-static const char *cur_name;
+static const char *cur_name, *cur_skip;
 
 void fxr_test_register(const char *name, fxr_test_fn fn, const char *file)
 {
@@ -40,6 +41,21 @@ void fxr_check_fail(const char *file, int line, const char *fmt, ...)
     printf("\n");
     va_end(ap);
     fflush(stdout);
+}
+
+void fxr_test_skip(const char *why)
+{
+    if (!cur_skip)
+        cur_skip = why;
+}
+
+void fxr_test_skip_bound(const char *why, const char *casename, double v, double max)
+{
+    static char msg[512];
+    if (cur_skip)
+        return;
+    snprintf(msg, sizeof msg, "%s; %s = %.6g (the bound <= %.6g not applied)", why, casename, v, max);
+    cur_skip = msg;
 }
 
 const char *fxr_test_data_dir(void)
@@ -71,23 +87,31 @@ static int selected(int i, int argc, char **argv)
 
 int main(int argc, char **argv)
 {
-    int passed = 0, failed = 0;
+    int passed = 0, failed = 0, skipped = 0;
     setvbuf(stdout, NULL, _IOLBF, 0);
     for (int i = 0; i < ntests; i++) {
         if (!selected(i, argc, argv))
             continue;
         cur_name = tests[i].name;
         cur_failures = 0;
+        cur_skip = NULL;
         tests[i].fn();
         if (cur_failures) {
             failed++;
             printf("FAILED %s (%s, %d failed checks)\n", tests[i].name, tests[i].file, cur_failures);
+        } else if (cur_skip) {
+            skipped++;
+            printf("SKIP: %s: %s\n", tests[i].name, cur_skip);
         } else {
             passed++;
             if (getenv("FXR_TEST_VERBOSE"))
                 printf("ok %s\n", tests[i].name);
         }
     }
+    /* skips are counted by scripts/run-tests from the SKIP lines; the last
+       line stays "P passed, F failed" */
+    if (skipped)
+        printf("%d skipped (the SKIP lines above)\n", skipped);
     printf("%d passed, %d failed\n", passed, failed);
     return failed ? 1 : 0;
 }

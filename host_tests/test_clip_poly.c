@@ -117,6 +117,11 @@ FXR_TEST(clip_region_round_panel)
 {
     fxr_region r;
     const int nsides = 32;
+    if (nsides > FXR_REGION_MAX_EDGES) {
+        FXR_CHECK("a region with more edges than FXR_REGION_MAX_EDGES is refused",
+                  !fxr_region_round(&r, Q(120), Q(120), Q(120), nsides) && r.n == 0);
+        FXR_SKIP("the 32-gon panel needs FXR_REGION_MAX_EDGES >= 32 (refused above, as it must be)");
+    }
     FXR_CHECK("round region", fxr_region_round(&r, Q(120), Q(120), Q(120), nsides));
     FXR_CHECK_EQ_INT("edges", r.n, nsides);
     /* every pixel centre on the glass is inside the polygon; count the

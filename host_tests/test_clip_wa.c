@@ -61,8 +61,20 @@ static void expect_pieces(const char *name, const double (*a)[2], int na, const 
 
 static const double sq04[4][2] = { {0, 0}, {4, 0}, {4, 4}, {0, 4} };
 
+/* The fixed cases below have polygons of up to 8 vertices and need up to
+   64 nodes; a smaller workspace (the option matrix's FXR_WA_MAX_VERTS 3,
+   FXR_WA_MAX_NODES 16) returns FXR_CLIP_ECAPACITY for them, which
+   clip_wa_random checks pair by pair. */
+#define WA_FIXED_CASES_FIT (FXR_WA_MAX_VERTS >= 8 && FXR_WA_MAX_NODES >= 64)
+#define WA_NEED_ROOM()                                                                                          \
+    do {                                                                                                        \
+        if (!WA_FIXED_CASES_FIT)                                                                                \
+            FXR_SKIP("polygons of up to 8 vertices, 64 nodes: more than FXR_WA_MAX_VERTS / FXR_WA_MAX_NODES"); \
+    } while (0)
+
 FXR_TEST(clip_wa_overlap_identical_disjoint_inside)
 {
+    WA_NEED_ROOM();
     static const double b[4][2] = { {2, 2}, {6, 2}, {6, 6}, {2, 6} };
     static const double r1[4][2] = { {2, 2}, {4, 2}, {4, 4}, {2, 4} };
     want_piece w1 = { r1, 4 };
@@ -80,6 +92,7 @@ FXR_TEST(clip_wa_overlap_identical_disjoint_inside)
 
 FXR_TEST(clip_wa_notch_two_pieces)
 {
+    WA_NEED_ROOM();
     /* U shape (concave) against a bar across both arms. */
     static const double u[8][2] = { {0, 0}, {6, 0}, {6, 6}, {4, 6}, {4, 2}, {2, 2}, {2, 6}, {0, 6} };
     static const double bar[4][2] = { {-1, 3}, {7, 3}, {7, 5}, {-1, 5} };
@@ -90,6 +103,7 @@ FXR_TEST(clip_wa_notch_two_pieces)
 
 FXR_TEST(clip_wa_concave_vs_concave)
 {
+    WA_NEED_ROOM();
     /* U opening up against an arch (U opening down): two L-shaped pieces. */
     static const double u[8][2] = { {0, 0}, {6, 0}, {6, 6}, {4, 6}, {4, 2}, {2, 2}, {2, 6}, {0, 6} };
     static const double arch[8][2] = { {-1, 1}, {1, 1}, {1, 4}, {5, 4}, {5, 1}, {7, 1}, {7, 7}, {-1, 7} };
@@ -101,6 +115,7 @@ FXR_TEST(clip_wa_concave_vs_concave)
 
 FXR_TEST(clip_wa_degenerate_contacts)
 {
+    WA_NEED_ROOM();
     /* Shared corner only / shared edge only: zero area, no piece. */
     static const double c1[4][2] = { {4, 4}, {8, 4}, {8, 8}, {4, 8} };
     expect_pieces("shared corner only", sq04, 4, c1, 4, NULL, 0);
@@ -208,7 +223,7 @@ static bool simple_poly(const rpt *p, int n)
     return true;
 }
 
-typedef struct { long pairs, pieces, topo, samples, wrong, multi; double max_area_err, max_rel; } wa_stats;
+typedef struct { long pairs, pieces, topo, samples, wrong, multi, capacity; double max_area_err, max_rel; } wa_stats;
 
 static void wa_random_pair(wa_stats *s, const rpt *ra, const fxr_pt2 *fa, int na, const rpt *rb, const fxr_pt2 *fb, int nb,
                            bool b_convex, uint64_t *st, long idx, double range)
@@ -219,6 +234,19 @@ static void wa_random_pair(wa_stats *s, const rpt *ra, const fxr_pt2 *fa, int na
     snprintf(c, sizeof c, "random pair %ld", idx);
     int k = fxr_clip_weiler_atherton(&wa, fa, na, fb, nb, out, 1024, len, 64);
     s->pairs++;
+    /* a pair that cannot fit the workspace is refused: a polygon of more
+       vertices than FXR_WA_MAX_VERTS as bad input (clip_wa.c), possibly
+       more nodes (na + nb vertices, at most na * nb crossings) than
+       FXR_WA_MAX_NODES for capacity; with the default workspace every pair
+       here fits */
+    if ((na > FXR_WA_MAX_VERTS || nb > FXR_WA_MAX_VERTS) && k == FXR_CLIP_EBADINPUT) {
+        s->capacity++;
+        return;
+    }
+    if (k == FXR_CLIP_ECAPACITY && na + nb + na * nb > FXR_WA_MAX_NODES) {
+        s->capacity++;
+        return;
+    }
     if (k == FXR_CLIP_ETOPOLOGY) s->topo++;
     FXR_CHECK(c, k >= 0);
     if (k < 0) return;
@@ -297,7 +325,9 @@ FXR_TEST(clip_wa_random)
     }
     FXR_CHECK_EQ_INT("topology failures", s.topo, 0);
     FXR_CHECK_LE("misclassified samples", s.wrong, 0);
-    printf("  clip_wa_random: %ld pairs (%ld skipped as non-simple), %ld pieces, %ld pairs with several pieces, "
+    /* triangle pairs alone (about 1 in 100 here) fit the smallest workspace */
+    FXR_CHECK_GE("pairs clipped (not refused for capacity)", s.pairs - s.capacity, 100);
+    printf("  clip_wa_random: %ld pairs (%ld skipped as non-simple, %ld beyond the workspace), %ld pieces, %ld pairs with several pieces, "
            "%ld samples, %ld wrong, area error vs SH max %.3g (%.2f LSB-units), relative %.3g\n",
-           s.pairs, skipped, s.pieces, s.multi, s.samples, s.wrong, s.max_area_err, s.max_area_err / LSB, s.max_rel);
+           s.pairs, skipped, s.capacity, s.pieces, s.multi, s.samples, s.wrong, s.max_area_err, s.max_area_err / LSB, s.max_rel);
 }

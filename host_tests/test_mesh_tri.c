@@ -21,6 +21,15 @@ static int tri_poly(const fxr_vec3 *p, uint32_t n, fxr_index *out, uint32_t *nt)
     return fxr_mesh_triangulate(p, n, fs, idx, 1, out, MAXN, nt, g_scratch, 4 * MAXN);
 }
 
+/* The cases below triangulate polygons of up to MAXN vertices; a build
+   whose FXR_MESH_MAX_POLY is smaller refuses them (mesh_tri_max_poly checks
+   the limit itself), so a case that does not fit is skipped, and says so. */
+#define NEED_POLY(n)                                                                                 \
+    do {                                                                                             \
+        if ((n) > FXR_MESH_MAX_POLY)                                                                 \
+            FXR_SKIP("polygons of " #n " vertices: more than FXR_MESH_MAX_POLY (mesh_tri_max_poly)"); \
+    } while (0)
+
 /* 2D (x, y) tests in double on Q16.16 values (exact: < 2^53). */
 static double cross2(const fxr_vec3 *a, const fxr_vec3 *b, const fxr_vec3 *c)
 {
@@ -84,6 +93,7 @@ static void set2(fxr_vec3 *v, double x, double y) { fxr_vec3_set(v, (fxr_q16)lri
 
 FXR_TEST(mesh_tri_convex_fan)
 {
+    NEED_POLY(5);
     fxr_vec3 p[5];
     fxr_index t[3 * MAXN];
     uint32_t nt;
@@ -104,6 +114,7 @@ FXR_TEST(mesh_tri_convex_fan)
 
 FXR_TEST(mesh_tri_concave)
 {
+    NEED_POLY(MAXN);
     fxr_vec3 p[MAXN];
     fxr_index t[3 * MAXN];
     uint32_t nt, k;
@@ -166,6 +177,7 @@ FXR_TEST(mesh_tri_concave)
    polygon's 3D orientation. */
 FXR_TEST(mesh_tri_other_planes)
 {
+    NEED_POLY(6);
     static const double L[6][2] = { { 0, 0 }, { 2, 0 }, { 2, 1 }, { 1, 1 }, { 1, 2 }, { 0, 2 } };
     fxr_vec3 p[6];
     fxr_index t[3 * MAXN];
@@ -192,6 +204,7 @@ FXR_TEST(mesh_tri_other_planes)
 
 FXR_TEST(mesh_tri_errors)
 {
+    NEED_POLY(4);
     fxr_vec3 p[4];
     fxr_index t[12];
     uint32_t nt = 99, fs[3] = { 0, 4, 6 }, idx[6] = { 0, 1, 2, 3, 0, 1 };
@@ -215,4 +228,36 @@ FXR_TEST(mesh_tri_errors)
     set2(&p[0], 0, 0); set2(&p[1], 1, 1); set2(&p[2], 1, 0); set2(&p[3], 0, 1);
     FXR_CHECK_EQ_INT("bow tie", fxr_mesh_triangulate(p, 4, fs, idx, 1, t, 2, &nt, g_scratch, 16), FXR_OK);
     FXR_CHECK_EQ_INT("bow tie tris", nt, 2);
+}
+
+/* FXR_MESH_MAX_POLY itself: a convex polygon of exactly that many vertices
+   (3 .. 4096) gives n - 2 triangles, one vertex more is refused. */
+FXR_TEST(mesh_tri_max_poly)
+{
+    uint32_t n = FXR_MESH_MAX_POLY + 1, nt = 99, k;
+    fxr_vec3 *p = malloc(sizeof *p * n);
+    uint32_t *idx = malloc(sizeof *idx * n);
+    fxr_index *t = malloc(sizeof *t * 3 * n);
+    int32_t *scratch = malloc(sizeof *scratch * 4 * (n + 1));
+    FXR_CHECK("allocations", p && idx && t && scratch);
+    if (!p || !idx || !t || !scratch) { free(p); free(idx); free(t); free(scratch); return; }
+    for (uint32_t m = n - 1; m <= n; m++) {
+        for (k = 0; k < m; k++) {
+            double a = 2 * 3.14159265358979323846 * k / m;
+            set2(&p[k], 1000 * cos(a), 1000 * sin(a));
+            idx[k] = k;
+        }
+        uint32_t fs[2] = { 0, m };
+        int rc = fxr_mesh_triangulate(p, m, fs, idx, 1, t, n, &nt, scratch, 4 * (n + 1));
+        char c[80];
+        snprintf(c, sizeof c, "convex %u-gon (FXR_MESH_MAX_POLY %d)", (unsigned)m, FXR_MESH_MAX_POLY);
+        if (m <= FXR_MESH_MAX_POLY) {
+            FXR_CHECK_EQ_INT(c, rc, FXR_OK);
+            FXR_CHECK_EQ_INT(c, nt, m - 2);
+        } else {
+            FXR_CHECK_EQ_INT(c, rc, FXR_ERR_ARG);
+            FXR_CHECK_EQ_INT(c, nt, 0);
+        }
+    }
+    free(p); free(idx); free(t); free(scratch);
 }

@@ -294,8 +294,8 @@ FXR_TEST(options_documented_exist)
     int nfiles = scan_file(root, "README.md", &uses) + scan_file(root, "Makefile", &uses);
     const char *dsuf[] = { ".md" };
     nfiles += scan_dir(root, "docs", dsuf, 1, scan_uses, &uses);
-    const char *tsuf[] = { ".c", ".h", ".mk" };
-    nfiles += scan_dir(root, "host_tests", tsuf, 3, scan_uses, &uses);
+    const char *tsuf[] = { ".c", ".h", ".mk", ".txt" };   /* .txt: the option matrix */
+    nfiles += scan_dir(root, "host_tests", tsuf, 4, scan_uses, &uses);
     FXR_CHECK_GE("files scanned", nfiles, 2);
     static names harness;
     harness.n = 0;
@@ -311,4 +311,47 @@ FXR_TEST(options_documented_exist)
     if (getenv("FXR_TEST_VERBOSE"))
         for (int i = 0; i < uses.n; i++)
             printf("  option %s used at %s\n", uses.name[i], uses.where[i]);
+}
+
+/* The option matrix (host_tests/option_matrix.txt, make test-options) must
+   build every option a core header lets you set, at some value, or name it
+   on an "# exempt: FXR_NAME why" line: an option added to the core without
+   a matrix line fails here.  (That every name the matrix uses exists is
+   options_documented_exist's rule 1: "-D" + name.) */
+FXR_TEST(options_all_in_matrix)
+{
+    const char *root = repo_root();
+    if (!root) {
+        FXR_CHECK("repository root found (set FXR_ROOT)", 0);
+        return;
+    }
+    static names opts;
+    opts.n = 0;
+    const char *hsuf[] = { ".h" };
+    scan_dir(root, "core/include/fxr", hsuf, 1, scan_options, &opts);
+    char path[600];
+    snprintf(path, sizeof path, "%s/host_tests/option_matrix.txt", root);
+    char *t = read_all(path);
+    FXR_CHECK("host_tests/option_matrix.txt read", t != NULL);
+    if (!t)
+        return;
+    int listed = 0;
+    for (int i = 0; i < opts.n; i++) {
+        char d[NAME_LEN + 4], ex[NAME_LEN + 16];
+        size_t nl = strlen(opts.name[i]);
+        if (nl > 2 && strcmp(opts.name[i] + nl - 2, "_H") == 0)
+            continue;   /* a header guard, not an option */
+        snprintf(d, sizeof d, "-D%s=", opts.name[i]);
+        snprintf(ex, sizeof ex, "# exempt: %s ", opts.name[i]);
+        if (strstr(t, d) || strstr(t, ex)) {
+            listed++;
+            continue;
+        }
+        char c[300];
+        snprintf(c, sizeof c, "option %s (tested in %s) has no configuration in host_tests/option_matrix.txt "
+                 "(add one, or an \"# exempt: %s why\" line)", opts.name[i], opts.where[i], opts.name[i]);
+        FXR_CHECK(c, 0);
+    }
+    FXR_CHECK_GE("options in the matrix", listed, 20);
+    free(t);
 }

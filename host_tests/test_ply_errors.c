@@ -12,6 +12,16 @@
 #include "fxr/ply.h"
 #include "scene.h"
 
+/* These inputs were written for the default header limits (FXR_PLY_MAX_ELEMENTS
+   16, FXR_PLY_MAX_PROPERTIES 64): a build with fewer refuses most of them with
+   FXR_PLY_E_HEADER_LIMIT (which ply_header_limits checks at every limit), so
+   such a test is skipped there, and says so. */
+#define NEED_DEFAULT_LIMITS()                                                                              \
+    do {                                                                                                   \
+        if (FXR_PLY_MAX_ELEMENTS < 16 || FXR_PLY_MAX_PROPERTIES < 64)                                      \
+            FXR_SKIP("inputs written for FXR_PLY_MAX_ELEMENTS >= 16, FXR_PLY_MAX_PROPERTIES >= 64");      \
+    } while (0)
+
 #define MAXV 64
 static fxr_vec3 g_pos[MAXV], g_nrm[MAXV];
 static uint8_t g_rgb[3 * MAXV];
@@ -100,6 +110,7 @@ static const struct { const char *name, *txt; int code; uint32_t line; } cases[]
 
 FXR_TEST(ply_error_paths)
 {
+    NEED_DEFAULT_LIMITS();
     size_t i;
     for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         fxr_ply_mesh m;
@@ -115,25 +126,33 @@ FXR_TEST(ply_error_paths)
 
 FXR_TEST(ply_header_limits)
 {
-    char txt[8192];
+    /* room for FXR_PLY_MAX_PROPERTIES + 1 property lines (up to 65536) */
+    size_t cap = 256 + 32 * ((size_t)FXR_PLY_MAX_PROPERTIES + (size_t)FXR_PLY_MAX_ELEMENTS + 2);
+    char *txt = malloc(cap);
     int k, n;
+    FXR_CHECK("header buffer", txt != NULL);
+    if (!txt)
+        return;
     fxr_ply_mesh m;
     fxr_ply_error e;
     /* FXR_PLY_MAX_ELEMENTS + 1 elements */
-    n = snprintf(txt, sizeof txt, HDR);
+    n = snprintf(txt, cap, HDR);
     for (k = 0; k <= FXR_PLY_MAX_ELEMENTS; k++)
-        n += snprintf(txt + n, sizeof txt - (size_t)n, "element e%d 0\n", k);
-    snprintf(txt + n, sizeof txt - (size_t)n, "end_header\n");
+        n += snprintf(txt + n, cap - (size_t)n, "element e%d 0\n", k);
+    snprintf(txt + n, cap - (size_t)n, "end_header\n");
     FXR_CHECK_EQ_INT("elements", parse(txt, &m, &e), FXR_PLY_E_HEADER_LIMIT);
     FXR_CHECK_EQ_INT("elements line", e.line, 3 + FXR_PLY_MAX_ELEMENTS);
     /* FXR_PLY_MAX_PROPERTIES + 1 properties */
-    n = snprintf(txt, sizeof txt, HDR "element vertex 0\n");
+    n = snprintf(txt, cap, HDR "element vertex 0\n");
     for (k = 0; k <= FXR_PLY_MAX_PROPERTIES; k++)
-        n += snprintf(txt + n, sizeof txt - (size_t)n, "property float p%d\n", k);
+        n += snprintf(txt + n, cap - (size_t)n, "property float p%d\n", k);
     FXR_CHECK_EQ_INT("properties", parse(txt, &m, &e), FXR_PLY_E_HEADER_LIMIT);
     FXR_CHECK_EQ_INT("properties line", e.line, 4 + FXR_PLY_MAX_PROPERTIES);
-    /* limits: indices */
-    {
+    free(txt);
+    /* limits: indices (a mesh of x, y, z and a face list: 4 properties) */
+    if (FXR_PLY_MAX_PROPERTIES < 4)
+        fxr_test_skip("the max_indices cases need 4 properties: FXR_PLY_MAX_PROPERTIES 3 (the limit cases above ran)");
+    else {
         fxr_ply_limits lim = { MAXV, MAXV, 5, 8 };
         const char *t = HDR VXYZ "element face 2\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 2 1 0\n";
         FXR_CHECK_EQ_INT("max_indices 5", parse_lim(t, strlen(t), &lim, &m, &e), FXR_PLY_E_TOO_MANY_INDICES);
@@ -150,6 +169,7 @@ FXR_TEST(ply_header_limits)
    unknown elements with lists, face before vertex. */
 FXR_TEST(ply_accepts)
 {
+    NEED_DEFAULT_LIMITS();
     fxr_ply_mesh m;
     fxr_ply_error e;
     const char *t1 = "ply\r\nformat ascii 1.0\ncomment c\nobj_info o\nelement face 2\n\tproperty list uchar uint vertex_indices\n"
@@ -189,6 +209,7 @@ FXR_TEST(ply_accepts)
 /* The same mesh in LF, CRLF, bare CR and mixed line ends. */
 FXR_TEST(ply_line_ends)
 {
+    NEED_DEFAULT_LIMITS();
     const char *base = HDR "comment x\n" VXYZ FACE "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
     char v[3][1024];
     size_t i, n = strlen(base), k;
@@ -299,6 +320,7 @@ static void write_all_types(bin *o, int fmt)
 
 FXR_TEST(ply_all_types_three_formats)
 {
+    NEED_DEFAULT_LIMITS();
     static fxr_vec3 pos0[3], nrm0[3];
     static uint8_t rgb0[9];
     static uint32_t fi0[7];
@@ -343,6 +365,7 @@ FXR_TEST(ply_all_types_three_formats)
    never reads past the length (ASan). */
 FXR_TEST(ply_truncation_every_length)
 {
+    NEED_DEFAULT_LIMITS();
     static bin o;
     int fmt;
     for (fmt = 0; fmt < 3; fmt++) {
@@ -380,6 +403,7 @@ FXR_TEST(ply_truncation_every_length)
 
 FXR_TEST(ply_binary_errors)
 {
+    NEED_DEFAULT_LIMITS();
     static bin o;
     fxr_ply_mesh m;
     fxr_ply_error e;
@@ -446,6 +470,7 @@ static void write_file(const char *path, const void *data, size_t n)
 
 FXR_TEST(ply_host_messages)
 {
+    NEED_DEFAULT_LIMITS();
     char path[64], err[512], want[600];
     fxr_host_mesh m;
     static bin o;

@@ -13,6 +13,16 @@
 #include "fxr/mesh.h"
 #include "scene.h"
 
+/* These inputs were written for the default header limits (FXR_PLY_MAX_ELEMENTS
+   16, FXR_PLY_MAX_PROPERTIES 64): a build with fewer refuses most of them with
+   FXR_PLY_E_HEADER_LIMIT (which ply_header_limits checks at every limit), so
+   such a test is skipped there, and says so. */
+#define NEED_DEFAULT_LIMITS()                                                                              \
+    do {                                                                                                   \
+        if (FXR_PLY_MAX_ELEMENTS < 16 || FXR_PLY_MAX_PROPERTIES < 64)                                      \
+            FXR_SKIP("inputs written for FXR_PLY_MAX_ELEMENTS >= 16, FXR_PLY_MAX_PROPERTIES >= 64");      \
+    } while (0)
+
 /* Malformed files and the error each must give (class = code; line for
    header/ASCII errors). */
 static const struct { const char *file; int code; uint32_t line; } expected_errors[] = {
@@ -112,6 +122,7 @@ static int read_sources(entry *e, int max)
 
 FXR_TEST(ply_file_set)
 {
+    NEED_DEFAULT_LIMITS();
     static entry ents[64];
     int n = read_sources(ents, 64), i, files = 0;
     char path[512];
@@ -193,6 +204,7 @@ FXR_TEST(ply_file_set)
    must fail with the matching error. */
 FXR_TEST(ply_core_exact_limits)
 {
+    NEED_DEFAULT_LIMITS();
     static const char *files[] = { "teapot.ply", "trimesh__suzanne.ply", "happly__platonic_shelf.ply",
                                    "trimesh__fuze.ply", "plyrs__greg_turk_example2_ok_ascii.ply" };
     size_t i;
@@ -268,6 +280,7 @@ static int load(fxr_host_mesh *m, const char *name)
    text) must become the same Q16.16 mesh. */
 FXR_TEST(ply_binary_ascii_identical)
 {
+    NEED_DEFAULT_LIMITS();
     fxr_host_mesh a, b;
     uint32_t i, diff = 0;
     if (load(&a, "happly__platonic_shelf.ply") || load(&b, "happly__platonic_shelf_ascii.ply"))
@@ -310,6 +323,7 @@ static void bbox(const fxr_host_mesh *m, double lo[3], double hi[3])
                       2162..12276, -4055..3853 */
 FXR_TEST(ply_bunny_bbox)
 {
+    NEED_DEFAULT_LIMITS();
     static const struct { const char *path; int32_t q[6]; } bb[] = {
         { "ply/bun_zipper_res4.ply", { -6104, 3812, 2203, 11921, -3712, 3788 } },
         { "../../examples/data/bun_zipper.ply", { -6206, 3998, 2162, 12276, -4055, 3853 } },
@@ -341,6 +355,7 @@ FXR_TEST(ply_bunny_bbox)
 /* Values of particular files, read by hand from the files. */
 FXR_TEST(ply_file_contents)
 {
+    NEED_DEFAULT_LIMITS();
     fxr_host_mesh m;
     if (load(&m, "plyrs__greg_turk_example2_ok_ascii.ply") == 0) {
         /* vertex 0: 0 0 0 255 0 0; vertex 6: 1 1 1 0 0 255; face 2: 4 7 6 5 4 */
@@ -382,6 +397,7 @@ FXR_TEST(ply_file_contents)
    end_header cube (whose body starts after "\r\n"). */
 FXR_TEST(ply_binary_contents)
 {
+    NEED_DEFAULT_LIMITS();
     fxr_host_mesh m;
     if (load(&m, "plyrs__tetrahedron_big_endian.ply") == 0) {
         /* (1,1,1) (1,-1,-1) (-1,1,-1) (-1,-1,1), face 0 = 0 1 2 */
@@ -416,6 +432,7 @@ FXR_TEST(ply_binary_contents)
    polygon and indices inside the mesh. */
 FXR_TEST(ply_files_triangulate)
 {
+    NEED_DEFAULT_LIMITS();
     static const char *files[] = { "trimesh__suzanne.ply", "happly__platonic_shelf.ply",
                                    "plyrs__greg_turk_example2_ok_ascii.ply", "tinyply__cube_quad_ascii.ply", "teapot.ply" };
     size_t i;
@@ -432,8 +449,14 @@ FXR_TEST(ply_files_triangulate)
             fxr_vec3_set(&p[k], (fxr_q16)lrint(m.pos[k][0] * 65536), (fxr_q16)lrint(m.pos[k][1] * 65536), (fxr_q16)lrint(m.pos[k][2] * 65536));
         want = fxr_mesh_count_triangles(m.face_start, m.nfaces);
         t = malloc(sizeof *t * 3u * want);
-        FXR_CHECK_EQ_INT(files[i], fxr_mesh_triangulate(p, m.nverts, m.face_start, m.face_idx, m.nfaces, t, want, &nt, scratch, 64), FXR_OK);
-        FXR_CHECK_EQ_INT(files[i], nt, want);
+        uint32_t maxface = 0;
+        for (k = 0; k < m.nfaces; k++)
+            if (m.face_start[k + 1] - m.face_start[k] > maxface)
+                maxface = m.face_start[k + 1] - m.face_start[k];
+        int rc = fxr_mesh_triangulate(p, m.nverts, m.face_start, m.face_idx, m.nfaces, t, want, &nt, scratch, 64);
+        /* a face larger than FXR_MESH_MAX_POLY (the option matrix sets 3) is refused */
+        FXR_CHECK_EQ_INT(files[i], rc, maxface > FXR_MESH_MAX_POLY ? FXR_ERR_ARG : FXR_OK);
+        FXR_CHECK_EQ_INT(files[i], nt, maxface > FXR_MESH_MAX_POLY ? 0 : want);
         for (k = 0; k < 3u * nt; k++)
             bad += t[k] >= m.nverts;
         FXR_CHECK_EQ_INT(files[i], bad, 0);
@@ -446,6 +469,7 @@ FXR_TEST(ply_files_triangulate)
 /* The hand-made fuzz seeds (fuzz/corpus/ply) are valid files: each loads. */
 FXR_TEST(ply_fuzz_seeds_load)
 {
+    NEED_DEFAULT_LIMITS();
     static const struct { const char *name; uint32_t nv, nf; int normals, rgb; } seeds[] = {
         { "all_types_le.ply", 3, 1, 1, 1 }, { "all_types_be.ply", 3, 1, 1, 1 },
         { "cr_only_ascii.ply", 3, 1, 0, 0 }, { "face_first_concave.ply", 6, 1, 0, 0 },

@@ -35,6 +35,18 @@ static void vert(fxr_rvert *r, int32_t x, int32_t y, int32_t z14)
     r->v[0] = x * 256; r->v[1] = y * 256;
 }
 
+/* want when this build has it, else the first format it has (the option
+   matrix builds one-format cores; buffers here hold 4 bytes a pixel) */
+static int any_fmt(int want)
+{
+    if ((FXR_FORMATS >> want) & 1)
+        return want;
+    for (int f = 0; f < 5; f++)
+        if ((FXR_FORMATS >> f) & 1)
+            return f;
+    return want;
+}
+
 static void fb_init(fxr_framebuffer *fb, void *color, uint16_t *depth, int w, int h, int fmt)
 {
     fb->color = color; fb->depth = depth; fb->width = w; fb->height = h;
@@ -59,7 +71,7 @@ FXR_TEST(raster_fill_rule_random_grids)
     static uint8_t color[W * H * 4];
     uint64_t seed = 12345;
     fxr_framebuffer fb;
-    fb_init(&fb, color, NULL, W, H, FXR_FMT_XRGB8888);
+    fb_init(&fb, color, NULL, W, H, any_fmt(FXR_FMT_XRGB8888));
     counter c = { W, H, count, 0 };
     fxr_raster_state st;
     state_count(&st, &c);
@@ -116,12 +128,19 @@ FXR_TEST(raster_fill_rule_random_grids)
    contains the frame: exactly-once coverage again. */
 FXR_TEST(raster_fill_rule_fans)
 {
+    /* count_frag finds a fragment's pixel from its interpolated varyings,
+       which pass through fxr_recip (perspective-correct path): 0 Newton
+       steps (relative error 7.8e-3) misplace them on these 100-pixel
+       triangles.  Coverage itself does not use fxr_recip; the small
+       triangles of raster_fill_rule_random_grids still check it. */
+    if (FXR_RSQRT_NEWTON < 1)
+        FXR_SKIP("finds pixels from varyings, which need FXR_RSQRT_NEWTON >= 1 on 100-px triangles");
     enum { W = 40, H = 30, FANS = 2000 };
     static int count[W * H];
     static uint8_t color[W * H * 4];
     uint64_t seed = 777;
     fxr_framebuffer fb;
-    fb_init(&fb, color, NULL, W, H, FXR_FMT_XRGB8888);
+    fb_init(&fb, color, NULL, W, H, any_fmt(FXR_FMT_XRGB8888));
     counter c = { W, H, count, 0 };
     fxr_raster_state st;
     state_count(&st, &c);
@@ -152,12 +171,14 @@ FXR_TEST(raster_fill_rule_fans)
    span) and the rasterizer's plane equation give the same depth within 1 LSB. */
 FXR_TEST(raster_depth_plane_vs_bilinear)
 {
+    if (!FXR_ENABLE_DEPTH)
+        FXR_SKIP("reads the depth buffer: FXR_ENABLE_DEPTH 0");
     enum { W = 64, H = 64, TRIS = 3000 };
     static uint16_t depth[W * H];
     static uint8_t color[W * H * 4];
     uint64_t seed = 99;
     fxr_framebuffer fb;
-    fb_init(&fb, color, depth, W, H, FXR_FMT_XRGB8888);
+    fb_init(&fb, color, depth, W, H, any_fmt(FXR_FMT_XRGB8888));
     fxr_raster_state st;
     memset(&st, 0, sizeof st);
     st.depth_test = 1; st.depth_write = 1; st.depth_func = FXR_DEPTH_LESS; st.nvary = 3;
@@ -244,6 +265,8 @@ FXR_TEST(raster_polygon_offset_slope)
 /* units = +1 moves every rasterized depth value by exactly one LSB */
 FXR_TEST(raster_polygon_offset_units_in_buffer)
 {
+    if (!FXR_ENABLE_DEPTH)
+        FXR_SKIP("reads the depth buffer: FXR_ENABLE_DEPTH 0");
     enum { W = 48, H = 48 };
     static uint16_t d0[W * H], d1[W * H];
     static uint8_t color[W * H * 4];
@@ -256,10 +279,10 @@ FXR_TEST(raster_polygon_offset_units_in_buffer)
     vert(&v[1], 45 * ONE + 5, 10 * ONE, 20000 << 14);
     vert(&v[2], 20 * ONE + 3, 44 * ONE + 7, 9000 << 14);
     for (int i = 0; i < W * H; i++) d0[i] = d1[i] = 65535;
-    fb_init(&fb, color, d0, W, H, FXR_FMT_XRGB8888);
+    fb_init(&fb, color, d0, W, H, any_fmt(FXR_FMT_XRGB8888));
     fxr_raster_triangle(&fb, W, H, &st, &v[0], &v[1], &v[2]);
     st.offset_on = 1; st.offset_units = FXR_Q16_ONE;
-    fb_init(&fb, color, d1, W, H, FXR_FMT_XRGB8888);
+    fb_init(&fb, color, d1, W, H, any_fmt(FXR_FMT_XRGB8888));
     fxr_raster_triangle(&fb, W, H, &st, &v[0], &v[1], &v[2]);
     int bad = 0, n = 0;
     for (int i = 0; i < W * H; i++) {
@@ -274,8 +297,38 @@ FXR_TEST(raster_polygon_offset_units_in_buffer)
 FXR_TEST(raster_565_rounding_exhaustive)
 {
     enum { W = 256 };
-    static uint16_t px[W];
     fxr_framebuffer fb;
+    if (!(FXR_FORMATS & (1 << FXR_FMT_RGB565)))
+        FXR_SKIP("RGB565 compiled out (FXR_FORMATS)");
+#if FXR_DITHER
+    /* Dithered: each pixel is one of the two 5/6-bit levels around c, and
+       a 4x4 tile (one period of the Bayer matrix: thresholds (t + 0.5)/16)
+       averages to c within 1/32 of a step; 0 and 255 stay exact. */
+    static uint16_t tile[4 * 4];
+    fb_init(&fb, tile, NULL, 4, 4, FXR_FMT_RGB565);
+    double worst = 0;
+    int outside = 0;
+    for (int c = 0; c < 256; c++) {
+        for (int y = 0; y < 4; y++)
+            for (int x = 0; x < 4; x++)
+                fxr_fb_put(&fb, x, y, c, c, c);
+        const int shift[3] = { 11, 5, 0 }, mask[3] = { 31, 63, 31 };
+        for (int ch = 0; ch < 3; ch++) {
+            double exact = c * mask[ch] / 255.0, sum = 0;
+            for (int k = 0; k < 16; k++) {
+                int q = (tile[k] >> shift[ch]) & mask[ch];
+                if (q < floor(exact) || q > ceil(exact))
+                    outside++;
+                sum += q;
+            }
+            if (fabs(sum / 16 - exact) > worst)
+                worst = fabs(sum / 16 - exact);
+        }
+    }
+    FXR_CHECK_EQ_INT("dithered pixels not on one of the two levels around c", outside, 0);
+    FXR_CHECK_LE("|4x4 tile mean - c * 31/255 (63/255)|, steps", worst, 1.0 / 32);
+#else
+    static uint16_t px[W];
     fb_init(&fb, px, NULL, W, 1, FXR_FMT_RGB565);
     int bad = 0;
     for (int c = 0; c < 256; c++)
@@ -287,6 +340,9 @@ FXR_TEST(raster_565_rounding_exhaustive)
             bad++;
     }
     FXR_CHECK_EQ_INT("8-bit values whose RGB565 is not round(c*31/255), round(c*63/255)", bad, 0);
+#endif
+    if (!(FXR_FORMATS & (1 << FXR_FMT_RGB565_BE)))
+        FXR_SKIP("RGB565 checked; the RGB565_BE comparison needs RGB565_BE, compiled out (FXR_FORMATS)");
     /* big-endian variant carries the same value byte-swapped */
     static uint8_t be[2 * W];
     fb_init(&fb, be, NULL, W, 1, FXR_FMT_RGB565_BE);
@@ -312,12 +368,17 @@ FXR_TEST(raster_no_out_of_bounds_random)
     uint8_t *mem = malloc((size_t)(W * H * 4 + 2 * PAD));
     uint16_t *dmem = malloc((size_t)(W * H + 2 * PAD) * 2);
     int canary_bad = 0;
-    for (int t = 0; t < 20000; t++) {
+    /* fxr_raster_line walks a line's whole major axis, culling pixel by
+       pixel outside the frame (raster_line.c), up to 2^(29 - 2 S) steps
+       for S sub-pixel bits: 8192 at the default 8, 2^25 at 2 (the option
+       matrix), so fewer random lines there keep the run in seconds */
+    const int ntris = FXR_SUBPIXEL_BITS >= 6 ? 20000 : 1000;
+    for (int t = 0; t < ntris; t++) {
         memset(mem, 0xA5, (size_t)(W * H * 4 + 2 * PAD));
         for (int i = 0; i < W * H + 2 * PAD; i++) dmem[i] = 0xBEEF;
         for (int i = PAD; i < PAD + W * H; i++) dmem[i] = 65535;
         fxr_framebuffer fb;
-        fb_init(&fb, mem + PAD, dmem + PAD, W, H, FXR_FMT_XRGB8888);
+        fb_init(&fb, mem + PAD, dmem + PAD, W, H, any_fmt(FXR_FMT_XRGB8888));
         fxr_raster_state st;
         memset(&st, 0, sizeof st);
         st.depth_test = 1; st.depth_write = 1; st.nvary = 3;
@@ -342,4 +403,21 @@ FXR_TEST(raster_no_out_of_bounds_random)
     free(mem);
     free(dmem);
     FXR_CHECK_EQ_INT("canary bytes overwritten around colour/depth buffers", canary_bad, 0);
+}
+
+/* FXR_FORMATS is the mask of formats compiled in: exactly those have a pixel
+   size, the others none (fxr_render then refuses the target).  The guards
+   once tested an enum constant, which the preprocessor reads as 0: a
+   one-format build kept all five formats (RGB565) or none at all. */
+FXR_TEST(raster_formats_compiled_in)
+{
+    static const int bpp[5] = { 2, 2, 3, 4, 1 };
+    static const char *const name[5] = { "RGB565", "RGB565_BE", "RGB888", "XRGB8888", "L8" };
+    for (int f = 0; f < 5; f++) {
+        char c[96];
+        int in = (FXR_FORMATS >> f) & 1;
+        snprintf(c, sizeof c, "%s %s (FXR_FORMATS 0x%x): bytes per pixel", name[f], in ? "compiled in" : "compiled out",
+                 (unsigned)FXR_FORMATS);
+        FXR_CHECK_EQ_INT(c, fxr_format_bpp(f), in ? bpp[f] : 0);
+    }
 }

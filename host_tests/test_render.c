@@ -90,6 +90,8 @@ static void build_scene(test_scene *ts, int w, int h)
     wl.color.r = wl.color.g = wl.color.b = Q14(0.8);
     wl.kc = FXR_Q16_ONE;
     fxr_light_to_eye(&ts->L.light[0], &wl, &ts->scene.view);
+    ts->L.nlights = 1;
+#if FXR_MAX_LIGHTS >= 2
     memset(&wl, 0, sizeof wl);
     wl.type = FXR_LIGHT_POINT;
     wl.position.x = Q(2); wl.position.y = Q(2); wl.position.z = Q(2);
@@ -97,6 +99,7 @@ static void build_scene(test_scene *ts, int w, int h)
     wl.kc = FXR_Q16_ONE; wl.kl = Q(0.1);
     fxr_light_to_eye(&ts->L.light[1], &wl, &ts->scene.view);
     ts->L.nlights = 2;
+#endif
     ts->L.global_ambient.r = ts->L.global_ambient.g = ts->L.global_ambient.b = Q14(0.2);
     const uint8_t shade[4] = { FXR_SHADING_GOURAUD, FXR_SHADING_PHONG, FXR_SHADING_FLAT, FXR_SHADING_GOURAUD };
     const double tx[4] = { -0.8, 0.8, 0, 0 };
@@ -115,6 +118,56 @@ static void build_scene(test_scene *ts, int w, int h)
     ts->scene.objects = ts->obj; ts->scene.nobjects = 4;
 }
 
+/* A shading mode compiled in: the one asked for, else the first there is. */
+static uint8_t shading_in(uint8_t want)
+{
+    const int on[3] = { FXR_ENABLE_FLAT, FXR_ENABLE_GOURAUD, FXR_ENABLE_PERPIXEL };
+    if (on[want])
+        return want;
+    for (uint8_t m = 0; m < 3; m++)
+        if (on[m])
+            return m;
+    return want;
+}
+
+/* The test scene within what this build has (the option matrix compiles
+   features out): no depth test without a depth buffer, shading modes that
+   exist, fill mode without lines, only the light types and terms compiled
+   in.  The properties the tests check (bands = full frame, the vertex cache
+   changes nothing, no write outside the band) must hold for every build. */
+static void fit_config(test_scene *ts)
+{
+    ts->scene.depth_test = (uint8_t)(ts->scene.depth_test && FXR_ENABLE_DEPTH);
+    for (uint32_t o = 0; o < 4; o++) {
+        ts->obj[o].shading = shading_in(ts->obj[o].shading);
+        if (!FXR_ENABLE_LINES)
+            ts->obj[o].mode = FXR_MODE_FILL;
+    }
+    int n = 0;
+    for (int l = 0; l < ts->L.nlights; l++) {
+        int t = ts->L.light[l].type;
+        if ((t == FXR_LIGHT_DIRECTIONAL && FXR_ENABLE_DIRECTIONAL) || (t == FXR_LIGHT_POINT && FXR_ENABLE_POINT) ||
+            (t == FXR_LIGHT_SPOT && FXR_ENABLE_SPOT))
+            ts->L.light[n++] = ts->L.light[l];
+    }
+    ts->L.nlights = n;
+    if (!FXR_ENABLE_SPECULAR)
+        for (int m = 0; m < 3; m++)
+            ts->mat[m].specular.r = ts->mat[m].specular.g = ts->mat[m].specular.b = 0;
+}
+
+/* RGB565 (the firmware's band format) when this build has it, else the
+   first format it has (the option matrix builds one-format cores). */
+static int fmt_in(void)
+{
+    if (FXR_FORMATS & (1 << FXR_FMT_RGB565))
+        return FXR_FMT_RGB565;
+    for (int f = 0; f < 5; f++)
+        if ((FXR_FORMATS >> f) & 1)
+            return f;
+    return FXR_FMT_RGB565;
+}
+
 typedef struct { uint32_t crc; int32_t next_row; int bad_order; size_t bytes; } band_sink;
 
 static void on_band(void *user, int32_t y0, int32_t rows, const fxr_framebuffer *fb)
@@ -122,24 +175,24 @@ static void on_band(void *user, int32_t y0, int32_t rows, const fxr_framebuffer 
     band_sink *s = (band_sink *)user;
     if (y0 != s->next_row) s->bad_order++;
     s->next_row = y0 + rows;
+    size_t row_bytes = (size_t)fb->width * (size_t)fxr_format_bpp(fb->format);
     for (int32_t r = 0; r < rows; r++) {
-        s->crc = fxr_fw_crc32(s->crc, (const uint8_t *)fb->color + (size_t)r * (size_t)fb->stride,
-                              (size_t)fb->width * 2);
-        s->bytes += (size_t)fb->width * 2;
+        s->crc = fxr_fw_crc32(s->crc, (const uint8_t *)fb->color + (size_t)r * (size_t)fb->stride, (uint32_t)row_bytes);
+        s->bytes += row_bytes;
     }
 }
 
 static int render_bands(const fxr_scene *sc, int rows, uint32_t scratch_verts, band_sink *sink, fxr_stats *st)
 {
-    int w = sc->width;
-    uint16_t *color = malloc((size_t)w * (size_t)rows * 2);
+    int w = sc->width, fmt = fmt_in(), bpp = fxr_format_bpp(fmt);
+    void *color = malloc((size_t)w * (size_t)rows * 4);
     uint16_t *depth = malloc((size_t)w * (size_t)rows * 2);
     uint32_t sb = fxr_render_scratch_size(scratch_verts);
     void *scratch = sb ? malloc(sb) : NULL;
     fxr_target t;
     memset(&t, 0, sizeof t);
     t.band.color = color; t.band.depth = depth; t.band.width = w; t.band.height = rows;
-    t.band.stride = w * 2; t.band.format = FXR_FMT_RGB565;
+    t.band.stride = w * bpp; t.band.format = (uint8_t)fmt;
     t.band_ready = on_band; t.user = sink;
     t.scratch = scratch; t.scratch_bytes = sb;
     memset(sink, 0, sizeof *sink);
@@ -152,6 +205,7 @@ FXR_TEST(render_bands_identical_to_full_frame)
 {
     static test_scene ts;
     build_scene(&ts, 320, 240);
+    fit_config(&ts);
     uint32_t sum = 3 * ts.sph.mesh.nverts + 4;
     band_sink full, b;
     fxr_stats st;
@@ -165,7 +219,7 @@ FXR_TEST(render_bands_identical_to_full_frame)
         FXR_CHECK_EQ_INT(name, render_bands(&ts.scene, heights[k], sum, &b, NULL), FXR_OK);
         FXR_CHECK_EQ_INT(name, b.crc, full.crc);
         FXR_CHECK_EQ_INT(name, b.bad_order, 0);
-        FXR_CHECK_EQ_INT(name, b.bytes, (size_t)320 * 240 * 2);
+        FXR_CHECK_EQ_INT(name, b.bytes, (size_t)320 * 240 * fxr_format_bpp(fmt_in()));
         snprintf(name, sizeof name, "band height %d, per-band vertices", heights[k]);
         FXR_CHECK_EQ_INT(name, render_bands(&ts.scene, heights[k], ts.sph.mesh.nverts, &b, NULL), FXR_OK);
         FXR_CHECK_EQ_INT(name, b.crc, full.crc);
@@ -183,13 +237,48 @@ FXR_TEST(render_rejects_bad_targets)
 {
     static test_scene ts;
     build_scene(&ts, 64, 48);
+    fit_config(&ts);
     band_sink b;
     fxr_target t;
     memset(&t, 0, sizeof t);
     FXR_CHECK_EQ_INT("no colour buffer", fxr_render(&ts.scene, &t, NULL), FXR_ERR_ARG);
-    ts.obj[0].shading = FXR_SHADING_GOURAUD;
+    if (!FXR_ENABLE_GOURAUD && !FXR_ENABLE_PERPIXEL)
+        FXR_SKIP("smooth shading without normals: no smooth shading mode compiled in (FXR_ENABLE_GOURAUD 0, FXR_ENABLE_PERPIXEL 0)");
+    ts.obj[0].shading = shading_in(FXR_SHADING_GOURAUD) == FXR_SHADING_GOURAUD ? FXR_SHADING_GOURAUD : FXR_SHADING_PHONG;
     ts.sph.mesh.normals = NULL;
     FXR_CHECK_EQ_INT("smooth shading without normals", render_bands(&ts.scene, 16, 2000, &b, NULL), FXR_ERR_ARG);
+}
+
+/* What a build compiles out is refused, what it has renders: a scene
+   using one feature gives FXR_OK when the feature is compiled in and
+   FXR_ERR_FORMAT when it is not (the option matrix builds both). */
+FXR_TEST(render_compiled_out_refused)
+{
+    static test_scene ts;
+    static uint8_t cols[3 * 33 * 17];
+    const char *what[6] = { "depth test", "flat shading", "Gouraud shading", "per-pixel shading", "line mode",
+                            "vertex colours" };
+    const int on[6] = { FXR_ENABLE_DEPTH, FXR_ENABLE_FLAT, FXR_ENABLE_GOURAUD, FXR_ENABLE_PERPIXEL, FXR_ENABLE_LINES,
+                        FXR_ENABLE_VERTEX_COLORS };
+    for (int f = 0; f < 6; f++) {
+        band_sink b;
+        build_scene(&ts, 64, 48);
+        fit_config(&ts);
+        ts.scene.depth_test = 0;
+        ts.scene.nobjects = 1;
+        ts.obj[0].mode = FXR_MODE_FILL;
+        ts.obj[0].shading = shading_in(FXR_SHADING_GOURAUD);
+        if (f == 0) ts.scene.depth_test = 1;
+        if (f >= 1 && f <= 3) ts.obj[0].shading = (uint8_t)(f - 1);
+        if (f == 4) ts.obj[0].mode = FXR_MODE_LINE;
+        if (f == 5) {
+            ts.sph.mesh.colors = cols;
+            ts.obj[0].colors = FXR_COLORS_VERTEX;
+        }
+        char name[96];
+        snprintf(name, sizeof name, "a scene with %s, %s", what[f], on[f] ? "compiled in" : "compiled out");
+        FXR_CHECK_EQ_INT(name, render_bands(&ts.scene, 16, 2000, &b, NULL), on[f] ? FXR_OK : FXR_ERR_FORMAT);
+    }
 }
 
 /* Random model matrices (huge scales, translations through and behind the
@@ -203,6 +292,7 @@ FXR_TEST(render_random_scenes_stay_in_bounds)
     int canary = 0;
     for (int it = 0; it < 300; it++) {
         build_scene(&ts, W, 61);
+        fit_config(&ts);
         for (int o = 0; o < 4; o++) {
             double sc = pow(10, fxr_rand_range(&seed, -3, 3.5));
             fxr_mat4 S, T, R, tmp;
@@ -213,23 +303,26 @@ FXR_TEST(render_random_scenes_stay_in_bounds)
             fxr_mat4_mul(&tmp, &R, &S);
             fxr_mat4_mul(&ts.obj[o].model, &T, &tmp);
             ts.obj[o].mode = (uint8_t)(fxr_rand_u64(&seed) % 3);
+            if (!FXR_ENABLE_LINES)
+                ts.obj[o].mode = FXR_MODE_FILL;
         }
         int rows = 1 + (int)(fxr_rand_u64(&seed) % 61);
-        uint8_t *cmem = malloc((size_t)W * rows * 2 + 2 * PAD);
+        int fmt = fmt_in(), bpp = fxr_format_bpp(fmt);
+        uint8_t *cmem = malloc((size_t)W * rows * bpp + 2 * PAD);
         uint8_t *dmem = malloc((size_t)W * rows * 2 + 2 * PAD);
-        memset(cmem, 0x5A, (size_t)W * rows * 2 + 2 * PAD);
+        memset(cmem, 0x5A, (size_t)W * rows * bpp + 2 * PAD);
         memset(dmem, 0x5A, (size_t)W * rows * 2 + 2 * PAD);
         uint32_t sb = fxr_render_scratch_size(ts.sph.mesh.nverts);
         void *scratch = malloc(sb);
         fxr_target t;
         memset(&t, 0, sizeof t);
         t.band.color = cmem + PAD; t.band.depth = (uint16_t *)(void *)(dmem + PAD);
-        t.band.width = W; t.band.height = rows; t.band.stride = W * 2; t.band.format = FXR_FMT_RGB565;
+        t.band.width = W; t.band.height = rows; t.band.stride = W * bpp; t.band.format = (uint8_t)fmt;
         t.scratch = scratch; t.scratch_bytes = sb;
         FXR_CHECK_EQ_INT("random scene renders", fxr_render(&ts.scene, &t, NULL), FXR_OK);
         for (int i = 0; i < PAD; i++) {
-            size_t e = PAD + (size_t)W * rows * 2 + (size_t)i;
-            if (cmem[i] != 0x5A || dmem[i] != 0x5A || cmem[e] != 0x5A || dmem[e] != 0x5A)
+            size_t e = PAD + (size_t)W * rows * bpp + (size_t)i, ed = PAD + (size_t)W * rows * 2 + (size_t)i;
+            if (cmem[i] != 0x5A || dmem[i] != 0x5A || cmem[e] != 0x5A || dmem[ed] != 0x5A)
                 canary++;
         }
         free(cmem); free(dmem); free(scratch);
@@ -267,13 +360,15 @@ FXR_TEST(render_two_buffer_bands_match_single_buffer)
 {
     static test_scene ts;
     build_scene(&ts, 160, 120);
+    fit_config(&ts);
     uint32_t sum = 3 * ts.sph.mesh.nverts + 4;
     band_sink full;
     FXR_CHECK_EQ_INT("full frame render", render_bands(&ts.scene, 120, sum, &full, NULL), FXR_OK);
     const int heights[] = { 1, 5, 16, 40, 119, 120 };
     for (size_t k = 0; k < sizeof heights / sizeof heights[0]; k++) {
         int rows = heights[k];
-        uint16_t *c0 = malloc((size_t)160 * rows * 2), *c1 = malloc((size_t)160 * rows * 2);
+        int fmt = fmt_in(), bpp = fxr_format_bpp(fmt);
+        void *c0 = malloc((size_t)160 * rows * 4), *c1 = malloc((size_t)160 * rows * 4);
         uint16_t *depth = malloc((size_t)160 * rows * 2);
         uint32_t sb = fxr_render_scratch_size(sum);
         void *scratch = malloc(sb);
@@ -283,7 +378,7 @@ FXR_TEST(render_two_buffer_bands_match_single_buffer)
         fxr_target t;
         memset(&t, 0, sizeof t);
         t.band.color = c0; t.band.depth = depth; t.band.width = 160; t.band.height = rows;
-        t.band.stride = 160 * 2; t.band.format = FXR_FMT_RGB565;
+        t.band.stride = 160 * bpp; t.band.format = (uint8_t)fmt;
         t.band_ready = two_on_band; t.user = &s; t.scratch = scratch; t.scratch_bytes = sb;
         t.color2 = c1; t.buffer_wait = two_wait;
         char name[80];
@@ -316,9 +411,15 @@ FXR_TEST(render_vertex_colors)
     static test_scene ts;
     static uint8_t cols[3 * 33 * 17];
     const uint8_t rgb[3] = { 153, 51, 204 };   /* 0.6, 0.2, 0.8: exact in Q1.14 rounding of both paths */
+    if (!FXR_ENABLE_VERTEX_COLORS)
+        FXR_SKIP("FXR_ENABLE_VERTEX_COLORS 0 (render_compiled_out_refused checks that such objects are refused)");
+    const int mode_on[3] = { FXR_ENABLE_FLAT, FXR_ENABLE_GOURAUD, FXR_ENABLE_PERPIXEL };
     for (int shade = 0; shade < 3; shade++) {
         band_sink a, b;
+        if (!mode_on[shade])
+            continue;   /* refused: render_compiled_out_refused */
         build_scene(&ts, 96, 64);
+        fit_config(&ts);
         ts.scene.nobjects = 1;
         ts.obj[0].shading = (uint8_t)shade;
         for (int ch = 0; ch < 3; ch++) {

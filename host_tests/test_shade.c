@@ -14,6 +14,22 @@
 
 #define B255 (1.0 / 255)
 
+/* The option matrix builds these tests with fewer Newton steps and with
+   light types or the specular term compiled out.  The error bounds below
+   are for FXR_RSQRT_NEWTON >= 1 (one step: rsqrt within 6e-5; none: 7.8e-3,
+   docs/fixed-point.md); with 0 the cases still run, and say what they
+   measured. */
+#define NEWTON_OK (FXR_RSQRT_NEWTON >= 1)
+#define WHY_NEWTON "error bounds are for FXR_RSQRT_NEWTON >= 1 (0 Newton steps: rsqrt relative error 7.8e-3)"
+#define SHADE_LE(casename, v, max) FXR_CHECK_LE_WHEN(NEWTON_OK, WHY_NEWTON, casename, v, max)
+static int type_on(int t)
+{
+    return t == FXR_LIGHT_DIRECTIONAL ? FXR_ENABLE_DIRECTIONAL : t == FXR_LIGHT_POINT ? FXR_ENABLE_POINT : FXR_ENABLE_SPOT;
+}
+/* fxr_shade leaves out lights of a type compiled out (fxr_light_check
+   reports them): cases of that type do not apply */
+#define WHY_TYPE "cases with a light type compiled out (FXR_ENABLE_DIRECTIONAL / POINT / SPOT 0) not run"
+
 typedef struct {
     int size, lerp, range;
     double table, eq, rel, hv;    /* table alone; light eq. (gain <= 1); err/gain; |s+v| < 0.1 */
@@ -51,13 +67,16 @@ FXR_TEST(shade_random_100k)
            "%ld gain>1: max err/gain %.2e (sample %ld), max abs %.6f; %ld |s+v|<0.1: max %.6f; boundary %ld\n",
            st.samples, st.max_err, st.max_err * 255, st.worst_index, st.worst_f, st.mean_err,
            st.gain_samples, st.max_rel, st.worst_rel_index, st.max_err_any, st.hv_samples, st.max_err_hv, st.boundary);
-    FXR_CHECK_LE("gain <= 1, |s+v| >= 0.1: max error", st.max_err, b->eq);
-    FXR_CHECK_LE("gain > 1: max error / gain", st.max_rel, b->rel);
-    FXR_CHECK_LE("|s+v| < 0.1: max error", st.max_err_hv, b->hv);
-    /* the sampler must actually exercise each class */
+    SHADE_LE("gain <= 1, |s+v| >= 0.1: max error", st.max_err, b->eq);
+    SHADE_LE("gain > 1: max error / gain", st.max_rel, b->rel);
+    SHADE_LE("|s+v| < 0.1: max error", st.max_err_hv, b->hv);
+    /* the sampler must actually exercise each class (|s+v| matters to the
+       specular term only) */
     FXR_CHECK_GE("samples with gain <= 1", st.samples, 50000);
-    FXR_CHECK_GE("samples with gain > 1", st.gain_samples, 5000);
-    FXR_CHECK_GE("samples with |s+v| < 0.1", st.hv_samples, 20);
+    if (FXR_ENABLE_POINT)   /* gains > 1 come from attenuation: point and spot lights */
+        FXR_CHECK_GE("samples with gain > 1", st.gain_samples, 5000);
+    if (FXR_ENABLE_SPECULAR)
+        FXR_CHECK_GE("samples with |s+v| < 0.1", st.hv_samples, 20);
 }
 
 FXR_TEST(shade_pow_table)
@@ -106,7 +125,8 @@ FXR_TEST(shade_pow_table)
         double e = fabs(fxr_pow_lookup28(&t, x28) / 16384.0 - sqrt(x28 / 268435456.0));
         if (e > worst) worst = e;
     }
-    FXR_CHECK_LE("f = 0.5 on [0.1, 1]", worst, 0.5 / 255);
+    /* nearest-entry lookup (FXR_POW_TABLE_LERP 0): the table's own bound */
+    FXR_CHECK_LE("f = 0.5 on [0.1, 1]", worst, FXR_POW_TABLE_LERP ? 0.5 / 255 : b->table);
 }
 
 /* ---- hand-built cases ---- */
@@ -173,6 +193,8 @@ FXR_TEST(shade_highlight_peak)
     fxr_lighting L;
     fxr_material m;
     double worst = 0;
+    if (!FXR_ENABLE_DIRECTIONAL)
+        FXR_SKIP("a directional light: FXR_ENABLE_DIRECTIONAL 0");
     for (int f128 = 0; f128 < 2; f128++)
         for (int model = 0; model < 2; model++)
             for (int k = 0; k <= 400; k++) {
@@ -190,7 +212,7 @@ FXR_TEST(shade_highlight_peak)
                 if (e > worst) worst = e;
             }
     printf("shade_highlight_peak: max %.3e (%.3f/255)\n", worst, worst * 255);
-    FXR_CHECK_LE("x just below 1, f = 1 and 128", worst, b->eq);
+    SHADE_LE("x just below 1, f = 1 and 128", worst, b->eq);
 }
 
 FXR_TEST(shade_light_at_point)
@@ -201,6 +223,10 @@ FXR_TEST(shade_light_at_point)
     fxr_vec3q14 n;
     fxr_rgb14 o;
     for (int type = FXR_LIGHT_POINT; type <= FXR_LIGHT_SPOT; type++) {
+        if (!type_on(type)) {
+            fxr_test_skip(WHY_TYPE);
+            continue;
+        }
         setup(&L, &m, 1);
         L.light[0].type = (uint8_t)type;
         set_v16(&p, 1.25, -2.5, -7);
@@ -211,14 +237,14 @@ FXR_TEST(shade_light_at_point)
         fxr_shade(&L, &m, &p, &n, &o);
         /* no diffuse or specular (n.s = 0), ambient with att = 1/kc = 1 */
         long want = lrint(((double)L.global_ambient.r * m.ambient.r + (double)L.light[0].ambient.r * m.ambient.r) / 16384);
-        FXR_CHECK_EQ_INT("light at p: red = (0.2 + 0.1) * 0.3", o.r, want);
-        FXR_CHECK_LE("light at p vs ref", err_of(&L, &m, &p, &n, 0), 1e-4);
+        SHADE_LE("light at p: |red - (0.2 + 0.1) * 0.3|, Q1.14 LSB", labs(o.r - want), 0);
+        SHADE_LE("light at p vs ref", err_of(&L, &m, &p, &n, 0), 1e-4);
         /* zero denominator (kc = kl = kq = 0): largest attenuation, no NaN */
         L.light[0].kc = 0;
         fxr_shade(&L, &m, &p, &n, &o);
         FXR_CHECK("light at p, zero attenuation coefficients: in range", in_range(&o));
         FXR_CHECK_EQ_INT("light at p, att saturated: red clamps to 1", o.r, 16384);
-        FXR_CHECK_LE("light at p, zero coefficients vs ref", err_of(&L, &m, &p, &n, 0), 1e-4);
+        SHADE_LE("light at p, zero coefficients vs ref", err_of(&L, &m, &p, &n, 0), 1e-4);
     }
 }
 
@@ -231,6 +257,10 @@ FXR_TEST(shade_light_behind)
     fxr_rgb14 o;
     for (int type = 0; type < 3; type++)
         for (int model = 0; model < 2; model++) {
+            if (!type_on(type)) {
+                fxr_test_skip(WHY_TYPE);
+                continue;
+            }
             setup(&L, &m, 0);
             m.model = (uint8_t)model;
             L.light[0].type = (uint8_t)type;
@@ -244,9 +274,9 @@ FXR_TEST(shade_light_behind)
             /* ambient only: global 0.2 * 0.3 + light 0.1 * 0.3 * att * spot */
             double ref[3];
             shade_ref(&L, &m, &p, &n, 0, 0, ref, NULL);
-            FXR_CHECK_LE("light behind: no diffuse/specular (vs ref)", fabs(o.r / 16384.0 - ref[0]), 1e-4);
+            SHADE_LE("light behind: no diffuse/specular (vs ref)", fabs(o.r / 16384.0 - ref[0]), 1e-4);
             FXR_CHECK_LE("light behind: ref is ambient only", ref[0], 0.2 * 0.3 + 0.1 * 0.3 + 1e-9);
-            FXR_CHECK_LE("light behind vs ref", err_of(&L, &m, &p, &n, 0), 1e-4);
+            SHADE_LE("light behind vs ref", err_of(&L, &m, &p, &n, 0), 1e-4);
         }
 }
 
@@ -258,6 +288,8 @@ FXR_TEST(shade_spot_cutoff)
     fxr_lighting L;
     fxr_material m;
     fxr_vec3q14 n;
+    if (!FXR_ENABLE_SPOT)
+        FXR_SKIP("a spot light: FXR_ENABLE_SPOT 0");
     setup(&L, &m, 0);
     L.light[0].type = FXR_LIGHT_SPOT;
     set_v16(&L.light[0].position, 0, 0, 0);
@@ -285,8 +317,8 @@ FXR_TEST(shade_spot_cutoff)
         }
     }
     printf("shade_spot_cutoff: away from the edge max %.3e, within 2e-4 rad of it max %.3e (either side)\n", worst, worst_edge);
-    FXR_CHECK_LE("spot: 2e-4..2e-3 rad from the cutoff, exact gate", worst, b->eq);
-    FXR_CHECK_LE("spot: at the cutoff, either side accepted", worst_edge, b->eq);
+    SHADE_LE("spot: 2e-4..2e-3 rad from the cutoff, exact gate", worst, b->eq);
+    SHADE_LE("spot: at the cutoff, either side accepted", worst_edge, b->eq);
     FXR_CHECK_GE("spot cases inside", inside, 100);
     FXR_CHECK_GE("spot cases outside", outside, 100);
     (void)boundary;
@@ -294,10 +326,10 @@ FXR_TEST(shade_spot_cutoff)
     L.light[0].spot_cos_cutoff = 0;
     fxr_vec3 p;
     set_v16(&p, 3, 0, -0.001);
-    FXR_CHECK_LE("spot cutoff 90", err_of(&L, &m, &p, &n, 5e-4), b->eq);
+    SHADE_LE("spot cutoff 90", err_of(&L, &m, &p, &n, 5e-4), b->eq);
     L.light[0].spot_cos_cutoff = -FXR_Q14_ONE;
     set_v16(&p, 3, 0, 2);                                      /* behind the spot */
-    FXR_CHECK_LE("spot cutoff 180", err_of(&L, &m, &p, &n, 0), b->eq);
+    SHADE_LE("spot cutoff 180", err_of(&L, &m, &p, &n, 0), b->eq);
 }
 
 FXR_TEST(shade_zero_normal)
@@ -309,6 +341,10 @@ FXR_TEST(shade_zero_normal)
     fxr_rgb14 o;
     for (int type = 0; type < 3; type++)
         for (int model = 0; model < 2; model++) {
+            if (!type_on(type)) {
+                fxr_test_skip(WHY_TYPE);
+                continue;
+            }
             setup(&L, &m, model);
             m.model = (uint8_t)model;
             L.light[0].type = (uint8_t)type;
@@ -319,7 +355,7 @@ FXR_TEST(shade_zero_normal)
             L.light[0].spot_cos_cutoff = 0;
             fxr_shade(&L, &m, &p, &n, &o);
             FXR_CHECK("zero normal: in range", in_range(&o));
-            FXR_CHECK_LE("zero normal vs ref (ambient only)", err_of(&L, &m, &p, &n, 0), 1e-4);
+            SHADE_LE("zero normal vs ref (ambient only)", err_of(&L, &m, &p, &n, 0), 1e-4);
         }
 }
 
@@ -345,6 +381,10 @@ FXR_TEST(shade_attenuation_extremes)
     double worst = 0;
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
         for (int type = FXR_LIGHT_POINT; type <= FXR_LIGHT_SPOT; type++) {
+            if (!type_on(type)) {
+                fxr_test_skip(WHY_TYPE);
+                continue;
+            }
             setup(&L, &m, 0);
             /* ambient-free material except a small term, so an attenuation
                of 20 or 65536 is visible instead of saturating at once */
@@ -367,8 +407,8 @@ FXR_TEST(shade_attenuation_extremes)
             double e = shade_err(&L, &m, &p, &n, 0, &bnd, &info);
             double g = info.gain > 1 ? info.gain : 1;
             /* relative bound for gains up to 2^15 (then the output saturates) */
-            FXR_CHECK_LE(cases[i].name, e, g * b->rel);
-            FXR_CHECK_LE(cases[i].name, e, B255);
+            SHADE_LE(cases[i].name, e, g * b->rel);
+            SHADE_LE(cases[i].name, e, B255);
             if (e > worst) worst = e;
         }
     printf("shade_attenuation_extremes: max %.3e\n", worst);
@@ -469,7 +509,9 @@ FXR_TEST(shade_checks)
     fxr_lighting L;
     fxr_material m;
     setup(&L, &m, 0);
-    FXR_CHECK("good material", fxr_material_check(&m) == NULL);
+    /* a specular colour in a build without the specular term is reported */
+    FXR_CHECK(FXR_ENABLE_SPECULAR ? "good material" : "specular material, specular compiled out: reported",
+              (fxr_material_check(&m) == NULL) == FXR_ENABLE_SPECULAR);
     m.diffuse.g = 16385;
     FXR_CHECK("diffuse > 1 rejected", fxr_material_check(&m) != NULL);
     m.diffuse.g = 0; m.shininess = NULL;
@@ -483,9 +525,10 @@ FXR_TEST(shade_checks)
     l->type = FXR_LIGHT_DIRECTIONAL;
     FXR_CHECK("directional with zero direction rejected", fxr_light_check(l) != NULL);
     set_u14(&l->to_light, 0, 0, 1);
-    FXR_CHECK("good directional", fxr_light_check(l) == NULL);
+    /* a light of a type compiled out is reported, not accepted */
+    FXR_CHECK("good directional (reported when compiled out)", (fxr_light_check(l) == NULL) == FXR_ENABLE_DIRECTIONAL);
     l->type = FXR_LIGHT_POINT;
-    FXR_CHECK("good point", fxr_light_check(l) == NULL);
+    FXR_CHECK("good point (reported when compiled out)", (fxr_light_check(l) == NULL) == FXR_ENABLE_POINT);
     l->kl = -1;
     FXR_CHECK("negative kl rejected", fxr_light_check(l) != NULL);
     l->kl = 0; l->color.r = 32768;
@@ -493,7 +536,7 @@ FXR_TEST(shade_checks)
     l->color.r = 32767; l->type = FXR_LIGHT_SPOT;
     set_u14(&l->spot_dir, 0, 0, -1);
     l->spot_cos_cutoff = -FXR_Q14_ONE;
-    FXR_CHECK("spot cutoff 180 fine", fxr_light_check(l) == NULL);
+    FXR_CHECK("spot cutoff 180 fine (reported when compiled out)", (fxr_light_check(l) == NULL) == FXR_ENABLE_SPOT);
     l->spot_cos_cutoff = -100;
     FXR_CHECK("spot cutoff 91 degrees rejected", fxr_light_check(l) != NULL);
     l->type = 9;

@@ -483,7 +483,8 @@ static void mini_build(mini_scene *m, int w, int h, double size, double ex, doub
     FXR_CHECK("projection", fxr_projection_perspective(&m->scene.proj, fxr_angle_from_deg(Q(60)),
                                                        Q((double)w / h), Q(0.05), Q(50)));
     m->scene.width = w; m->scene.height = h;
-    m->scene.depth_test = 1; m->scene.depth_func = FXR_DEPTH_LESS; m->scene.cull = FXR_CULL_OFF;
+    /* painter's order in a build without a depth buffer (the option matrix) */
+    m->scene.depth_test = FXR_ENABLE_DEPTH; m->scene.depth_func = FXR_DEPTH_LESS; m->scene.cull = FXR_CULL_OFF;
     m->scene.lighting = &m->L;
     m->scene.objects = &m->obj; m->scene.nobjects = 1;
 }

@@ -62,13 +62,18 @@
 #error "FXR_PERSPECTIVE must be 0 (affine), 1 (per pixel), 8 or 16 (per span segment)"
 #endif
 
-enum {
-    FXR_FMT_RGB565 = 0,      /* uint16 native-endian 5:6:5 */
-    FXR_FMT_RGB565_BE = 1,   /* byte-swapped: big-endian bytes as SPI panels take them */
-    FXR_FMT_RGB888 = 2,      /* 3 bytes R, G, B */
-    FXR_FMT_XRGB8888 = 3,    /* uint32 0x00RRGGBB native-endian */
-    FXR_FMT_L8 = 4           /* one byte of intensity (achromatic: the notes' I) */
-};
+/* Framebuffer formats.  Macros, not an enum: the FXR_FORMATS guards
+   (#if FXR_FORMATS & (1 << FXR_FMT_RGB888)) need values the preprocessor
+   sees - an enum constant is 0 there, so every guard tested bit 0 and a
+   one-format build kept all five formats, or none. */
+#define FXR_FMT_RGB565 0         /* uint16 native-endian 5:6:5 */
+#define FXR_FMT_RGB565_BE 1      /* byte-swapped: big-endian bytes as SPI panels take them */
+#define FXR_FMT_RGB888 2         /* 3 bytes R, G, B */
+#define FXR_FMT_XRGB8888 3       /* uint32 0x00RRGGBB native-endian */
+#define FXR_FMT_L8 4             /* one byte of intensity (achromatic: the notes' I) */
+#if (FXR_FORMATS) < 1 || (FXR_FORMATS) > 0x1F
+#error "FXR_FORMATS must be a non-empty mask of (1 << FXR_FMT_*): 0x01..0x1F"
+#endif
 
 enum { FXR_DEPTH_LESS = 0, FXR_DEPTH_LEQUAL = 1 };
 
