@@ -71,7 +71,10 @@ help:
 	@echo "make report     docs/error-vs-runtime.md + plot (option sweep)"
 	@echo "make sizes      docs/sizes.md (full vs pruned per-scene M4 builds)"
 	@echo "make test-gpio-vm     the LCD port against gpio-sim in a QEMU VM"
-	@echo "make fuzz-ply fuzz-scene fuzz-raster fuzz-clip2d   libFuzzer, FUZZ_SECONDS each"
+	@echo "make fuzz-ply fuzz-scene fuzz-raster fuzz-clip2d fuzz-render   libFuzzer, FUZZ_SECONDS each"
+	@echo "make test-options [MATRIX=\"a b\"]  the option matrix (host_tests/option_matrix.txt)"
+	@echo "make test-frame-crcs  example frame CRCs vs host_tests/frame_crcs.txt; frame-crcs-update rewrites it"
+	@echo "make list-tests       the suites of make test"
 
 deps:
 	@scripts/deps all
