@@ -7,7 +7,8 @@
 MATRIX ?=
 MX_SUPPORT_SRC := host_tests/runner.c host_tests/test_shade_ref.c ports/fw/crc32.c \
     ports/hosted/scene.c ports/hosted/shapes_host.c ports/hosted/ply_file.c ports/hosted/mesh_host.c \
-    ports/linux-lcd/panel.c ports/linux-lcd/panel_model.c ports/linux-lcd/frames.c \
+    ports/hosted/core_bridge.c ports/linux-lcd/panel.c ports/linux-lcd/panel_model.c ports/linux-lcd/frames.c \
+    ports/linux-lcd/lcd_async.c \
     host_tests/stability/stab_table.c host_tests/stability/stab_fuzz_raster.c host_tests/stability/stab_fuzz_clip2d.c
 
 .PHONY: test-options

@@ -163,6 +163,14 @@ static void scan_options(names *out, const char *text, const char *file)
             while (p < line + len && (*p == ' ' || *p == '\t')) p++;
             int test = !strncmp(p, "ifndef", 6) || !strncmp(p, "ifdef", 5);
             int cond = !strncmp(p, "if", 2) || !strncmp(p, "elif", 4);
+            /* "#ifdef OLD_NAME" whose next line is an #error: a removed or
+               renamed option (the build stops), not one that exists */
+            if (!strncmp(p, "ifdef", 5) && end) {
+                const char *q = end + 1;
+                while (*q == ' ' || *q == '\t') q++;
+                if (!strncmp(q, "#error", 6) || !strncmp(q, "# error", 7))
+                    test = 0;
+            }
             for (const char *q = p; q < line + len; q++) {
                 size_t n = name_len(q);
                 if (!n || (q > line && (isalnum((unsigned char)q[-1]) || q[-1] == '_')))
@@ -269,12 +277,14 @@ FXR_TEST(options_scanner_self_test)
     FXR_CHECK("non-option table ignored", !has_name(&u, "FXR_NOT_AN_OPTION_TABLE"));
     FXR_CHECK("prose constant ignored", !has_name(&u, "FXR_Q16_ONE"));
     const char *hdr = "#ifndef FXR_A_OPT\n#define FXR_A_OPT 1\n#endif\n#ifdef FXR_B_OPT\n#endif\n"
-                      "#if defined(FXR_C_OPT) && FXR_A_OPT > 0\n#endif\n#define FXR_CONST 3\n";
+                      "#if defined(FXR_C_OPT) && FXR_A_OPT > 0\n#endif\n#define FXR_CONST 3\n"
+                      "#ifdef FXR_OLD_OPT\n#error \"FXR_OLD_OPT was replaced by FXR_A_OPT\"\n#endif\n";
     scan_options(&o, hdr, "self-test.h");
     FXR_CHECK("#ifndef", has_name(&o, "FXR_A_OPT"));
     FXR_CHECK("#ifdef", has_name(&o, "FXR_B_OPT"));
     FXR_CHECK("defined()", has_name(&o, "FXR_C_OPT"));
     FXR_CHECK("plain #define is not an option", !has_name(&o, "FXR_CONST"));
+    FXR_CHECK("#ifdef + #error: a removed option", !has_name(&o, "FXR_OLD_OPT"));
     FXR_CHECK_EQ_INT("options found in the sample header", o.n, 3);
 }
 
