@@ -8,6 +8,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 /* The core's limits (fxr/mesh.h includes render.h, raster.h, shade.h): the
    parser refuses what the core cannot render, at the line that asks for it,
@@ -124,6 +125,12 @@ uint64_t fxr_host_core_verts(const fxr_host_object *o);
 /* Built-in shapes, generated in doubles (libm), same topology as the core's
    fixed-point generator in core/src/mesh_shapes.c (docs/scene-format.md). */
 int fxr_host_shape(fxr_host_mesh *m, int shape, int a, int b);
+
+/* Opens path for reading ("rb") when it is a regular file.  Returns the
+   stream, or NULL with *why (strerror, or "not a regular file...") for
+   anything else: a device (/dev/zero never ends), a FIFO (opening it
+   would block), a directory. */
+FILE *fxr_host_fopen_regular(const char *path, const char **why);
 
 /* PLY file -> host mesh through the freestanding core reader (ply_file.c).
    Returns 0, or 2 with "FILE: line N: what" / "FILE: byte N: what" in err. */
