@@ -22,6 +22,15 @@ typedef struct {
     fxr_mesh mesh;
 } sphere_mesh;
 
+/* The scenes of these tests are full-form meshes (fxr_mesh.positions): a
+   build that keeps only the compact form (FXR_MESH_FORMS 2) refuses them,
+   which render_compact_meshes checks; the rest skip, counted. */
+#if FXR_MESH_FORMS & 1
+#define NEEDS_FULL_FORM() ((void)0)
+#else
+#define NEEDS_FULL_FORM() FXR_SKIP("full-form meshes compiled out (FXR_MESH_FORMS=2)")
+#endif
+
 static void make_sphere(sphere_mesh *s, int slices, int stacks)
 {
     uint32_t n = 0, t = 0;
@@ -203,6 +212,7 @@ static int render_bands(const fxr_scene *sc, int rows, uint32_t scratch_verts, b
 
 FXR_TEST(render_bands_identical_to_full_frame)
 {
+    NEEDS_FULL_FORM();
     static test_scene ts;
     build_scene(&ts, 320, 240);
     fit_config(&ts);
@@ -235,6 +245,7 @@ FXR_TEST(render_bands_identical_to_full_frame)
 
 FXR_TEST(render_rejects_bad_targets)
 {
+    NEEDS_FULL_FORM();
     static test_scene ts;
     build_scene(&ts, 64, 48);
     fit_config(&ts);
@@ -254,6 +265,7 @@ FXR_TEST(render_rejects_bad_targets)
    FXR_ERR_FORMAT when it is not (the option matrix builds both). */
 FXR_TEST(render_compiled_out_refused)
 {
+    NEEDS_FULL_FORM();
     static test_scene ts;
     static uint8_t cols[3 * 33 * 17];
     const char *what[6] = { "depth test", "flat shading", "Gouraud shading", "per-pixel shading", "line mode",
@@ -286,6 +298,7 @@ FXR_TEST(render_compiled_out_refused)
    (canaries; ASan for the heap), and no sanitizer report. */
 FXR_TEST(render_random_scenes_stay_in_bounds)
 {
+    NEEDS_FULL_FORM();
     static test_scene ts;
     uint64_t seed = 2024;
     enum { W = 97, PAD = 256 };
@@ -358,6 +371,7 @@ static void two_wait(void *user, const void *color)
 
 FXR_TEST(render_two_buffer_bands_match_single_buffer)
 {
+    NEEDS_FULL_FORM();
     static test_scene ts;
     build_scene(&ts, 160, 120);
     fit_config(&ts);
@@ -401,6 +415,7 @@ FXR_TEST(render_two_buffer_bands_match_single_buffer)
    out are errors. */
 FXR_TEST(render_vertex_colors)
 {
+    NEEDS_FULL_FORM();
     for (int c = 0; c < 256; c++) {
         uint32_t want = (uint32_t)((c * 16384 * 2 + 255) / 510);
         if ((((uint32_t)c * 16448u + 128u) >> 8) != want) {
