@@ -89,6 +89,9 @@ static double ndc_area_fxr(const fxr_clip_vert *v, int n)
     return n >= 3 ? ref_area(p, n) : 0;
 }
 
+/* the attributes the tests carry: 4, or fewer where FXR_CLIP_MAX_ATTR is smaller */
+#define TA (FXR_CLIP_MAX_ATTR < 4 ? FXR_CLIP_MAX_ATTR : 4)
+
 static void set_vert(fxr_clip_vert *v, fxr_q16 x, fxr_q16 y, fxr_q16 z, fxr_q16 w)
 {
     v->pos.x = x; v->pos.y = y; v->pos.z = z; v->pos.w = w;
@@ -97,9 +100,10 @@ static void set_vert(fxr_clip_vert *v, fxr_q16 x, fxr_q16 y, fxr_q16 z, fxr_q16 
        Measured against the output position, which snap_inside() may have
        moved by up to (G + 1)/2 LSB after the attributes were interpolated:
        bound G + 2 raw units. */
-    v->attr[0] = x; v->attr[1] = w;
-    v->attr[2] = (int32_t)(((int64_t)y - 2 * (int64_t)z) / 4 + 65536);
-    v->attr[3] = 0x12345;
+    v->attr[0] = x;
+    if (TA > 1) v->attr[1] = w;
+    if (TA > 2) v->attr[2] = (int32_t)(((int64_t)y - 2 * (int64_t)z) / 4 + 65536);
+    if (TA > 3) v->attr[3] = 0x12345;
 }
 
 static const fxr_viewport vp240 = { 0, 0, 240, 240 };
@@ -111,7 +115,7 @@ typedef struct { long tris, out_tris, verts; double max_area_err, max_rel_err, m
 static void check_tri(const char *name, homog_stats *s, const fxr_clip_vert *in, unsigned planes)
 {
     fxr_clip_vert out[FXR_CLIP_MAX_VERTS];
-    int n = fxr_clip_triangle(out, &in[0], &in[1], &in[2], 4, planes);
+    int n = fxr_clip_triangle(out, &in[0], &in[1], &in[2], TA, planes);
     s->tris++;
     FXR_CHECK(name, n >= 0 && n <= FXR_CLIP_MAX_VERTS);
     if (n < 0) return;
@@ -135,11 +139,13 @@ static void check_tri(const char *name, homog_stats *s, const fxr_clip_vert *in,
         FXR_CHECK(name, fxr_project(&win, c, &vp240));
         FXR_CHECK(name, fxr_clip_outcode_guard(c) == 0);
         /* attributes vs the linear function of the position */
-        double e0 = fabs((double)out[i].attr[0] - c->x), e1 = fabs((double)out[i].attr[1] - c->w);
-        double e2 = fabs((double)out[i].attr[2] - (((double)c->y - 2.0 * c->z) / 4 + 65536));
+        double e0 = fabs((double)out[i].attr[0] - c->x);
+        double e1 = TA > 1 ? fabs((double)out[i].attr[1] - c->w) : 0;
+        double e2 = TA > 2 ? fabs((double)out[i].attr[2] - (((double)c->y - 2.0 * c->z) / 4 + 65536)) : 0;
         double e = fmax(e0, fmax(e1, e2));
         if (e > s->max_attr_err) s->max_attr_err = e;
-        FXR_CHECK_EQ_INT(name, out[i].attr[3], 0x12345);
+        if (TA > 3)
+            FXR_CHECK_EQ_INT(name, out[i].attr[3], 0x12345);
     }
     double err = fabs(fa - ra);
     if (err > s->max_area_err) s->max_area_err = err;
@@ -211,19 +217,19 @@ FXR_TEST(clip_homog_behind_eye_cases)
        cuts stay inside |x|,|y| <= w, so the counts hold for any guard band) */
     eye_to_clip(&t[0], &p, -0.2, -0.5, -3); eye_to_clip(&t[1], &p, 0.2, -0.5, -3); eye_to_clip(&t[2], &p, 0, 0.5, 2);
     check_tri("one behind", &s, t, 0);
-    FXR_CHECK_EQ_INT("one behind: count", fxr_clip_triangle(out, &t[0], &t[1], &t[2], 4, 0), 4);
+    FXR_CHECK_EQ_INT("one behind: count", fxr_clip_triangle(out, &t[0], &t[1], &t[2], TA, 0), 4);
     for (int i = 0; i < 4; i++) FXR_CHECK("one behind: w >= near", out[i].pos.w >= Q(0.5) - 2);
     /* two behind: a triangle remains */
     eye_to_clip(&t[0], &p, -0.2, -0.5, 3); eye_to_clip(&t[1], &p, 0.2, -0.5, 3); eye_to_clip(&t[2], &p, 0, 0.5, -2);
     check_tri("two behind", &s, t, 0);
-    FXR_CHECK_EQ_INT("two behind: count", fxr_clip_triangle(out, &t[0], &t[1], &t[2], 4, 0), 3);
+    FXR_CHECK_EQ_INT("two behind: count", fxr_clip_triangle(out, &t[0], &t[1], &t[2], TA, 0), 3);
     /* three behind: nothing */
     eye_to_clip(&t[0], &p, -1, -0.5, 3); eye_to_clip(&t[1], &p, 1, -0.5, 3); eye_to_clip(&t[2], &p, 0, 0.5, 2);
-    FXR_CHECK_EQ_INT("three behind: count", fxr_clip_triangle(out, &t[0], &t[1], &t[2], 4, FXR_CLIP_ALL_PLANES), 0);
+    FXR_CHECK_EQ_INT("three behind: count", fxr_clip_triangle(out, &t[0], &t[1], &t[2], TA, FXR_CLIP_ALL_PLANES), 0);
     /* exactly on the near plane (z = -w): closed volume, kept unchanged */
     set_vert(&t[0], Q(-0.2), Q(-0.2), Q(-0.5), Q(0.5)); set_vert(&t[1], Q(0.2), Q(-0.2), Q(-0.5), Q(0.5));
     set_vert(&t[2], 0, Q(0.2), Q(-0.5), Q(0.5));
-    FXR_CHECK_EQ_INT("on near plane: count", fxr_clip_triangle(out, &t[0], &t[1], &t[2], 4, 0), 3);
+    FXR_CHECK_EQ_INT("on near plane: count", fxr_clip_triangle(out, &t[0], &t[1], &t[2], TA, 0), 3);
     for (int i = 0; i < 3; i++) {
         FXR_CHECK_EQ_INT("on near plane: z unchanged", out[i].pos.z, t[i].pos.z);
         FXR_CHECK_EQ_INT("on near plane: x unchanged", out[i].pos.x, t[i].pos.x);
@@ -239,14 +245,14 @@ FXR_TEST(clip_homog_behind_eye_cases)
     eye_to_clip(&t[1], &p, -1, 0, 0);
     check_tri("w=0 two vertices", &s, t, 0);
     eye_to_clip(&t[2], &p, 0, 1, 0);
-    FXR_CHECK_EQ_INT("w=0 three vertices", fxr_clip_triangle(out, &t[0], &t[1], &t[2], 4, 0), 0);
+    FXR_CHECK_EQ_INT("w=0 three vertices", fxr_clip_triangle(out, &t[0], &t[1], &t[2], TA, 0), 0);
     /* (0,0,0,0) is the one w = 0 "point" inside all six planes -w <= x,y,z
        <= w (it is no homogeneous point at all); the w >= W_MIN plane keeps it
        from the divide.  Its NDC image is undefined, so only the
        postcondition is checked. */
     set_vert(&t[0], 0, 0, 0, 0); set_vert(&t[1], Q(0.5), 0, 0, Q(1)); set_vert(&t[2], 0, Q(0.5), 0, Q(1));
     FXR_CHECK_EQ_INT("(0,0,0,0) outcode is WMIN only", fxr_clip_outcode_guard(&t[0].pos), FXR_CLIP_WMIN);
-    int n = fxr_clip_triangle(out, &t[0], &t[1], &t[2], 4, 0);
+    int n = fxr_clip_triangle(out, &t[0], &t[1], &t[2], TA, 0);
     FXR_CHECK_EQ_INT("(0,0,0,0): count", n, 4);
     for (int i = 0; i < n; i++) {
         fxr_window win;
@@ -254,14 +260,14 @@ FXR_TEST(clip_homog_behind_eye_cases)
         FXR_CHECK("(0,0,0,0): projects", fxr_project(&win, &out[i].pos, &vp240));
     }
     set_vert(&t[0], Q(1), Q(2), Q(-1), Q(-1)); set_vert(&t[1], Q(-1), Q(2), Q(3), Q(-2)); set_vert(&t[2], Q(1), Q(-2), Q(0), Q(-0.5));
-    FXR_CHECK_EQ_INT("all w < 0", fxr_clip_triangle(out, &t[0], &t[1], &t[2], 4, FXR_CLIP_ALL_PLANES), 0);
+    FXR_CHECK_EQ_INT("all w < 0", fxr_clip_triangle(out, &t[0], &t[1], &t[2], TA, FXR_CLIP_ALL_PLANES), 0);
     /* A triangle cut by six planes into a 9-gon (found by a random search
        of 2e7 triangles with the default guard band 4; 9 was the largest
        count seen, FXR_CLIP_MAX_VERTS allows 10 for the w plane). */
     set_vert(&t[0], -6455296, 1769472, -1417216, 846848); set_vert(&t[1], -1794048, -6094848, -638976, 926720);
     set_vert(&t[2], 7782400, 4866048, 2031616, 399360);
 #if FXR_GUARD_BAND == 4
-    FXR_CHECK_EQ_INT("nine-gon", fxr_clip_triangle(out, &t[0], &t[1], &t[2], 4, 0), 9);
+    FXR_CHECK_EQ_INT("nine-gon", fxr_clip_triangle(out, &t[0], &t[1], &t[2], TA, 0), 9);
 #endif
     check_tri("nine-gon", &s, t, 0);
     FXR_CHECK_EQ_INT("bad nattr", fxr_clip_triangle(out, &t[0], &t[1], &t[2], FXR_CLIP_MAX_ATTR + 1, 0), FXR_CLIP_EBADINPUT);
@@ -302,7 +308,7 @@ FXR_TEST(clip_homog_grazing_ground_plane)
                     check_tri("ground", &s, t2, 0);
                     if (h == 0 && pi == 0) {
                         fxr_clip_vert o[FXR_CLIP_MAX_VERTS];
-                        int n = fxr_clip_triangle(o, &t1[0], &t1[1], &t1[2], 4, 0);
+                        int n = fxr_clip_triangle(o, &t1[0], &t1[1], &t1[2], TA, 0);
                         if (n >= 3 && ndc_area_fxr(o, n) == 0) zero_area_edge_on++;
                     }
                 }
@@ -350,15 +356,15 @@ FXR_TEST(clip_homog_lines)
     fxr_clip_vert a, b;
     /* from behind the eye to the middle of the view */
     eye_to_clip(&a, &p, 0.3, 0.2, 2); eye_to_clip(&b, &p, -0.3, -0.2, -10);
-    FXR_CHECK("crosses near plane", fxr_clip_line_homog(&a, &b, 4));
+    FXR_CHECK("crosses near plane", fxr_clip_line_homog(&a, &b, TA));
     FXR_CHECK_LE("a on near plane: |z + w|", fabs((double)a.pos.z + a.pos.w), 2);
     FXR_CHECK_LE("a at w = near", fabs(D(a.pos.w) - 0.5), 4 * LSB);
     FXR_CHECK_EQ_INT("b unchanged", b.pos.w, Q(10));
     FXR_CHECK_LE("attr x at cut", fabs((double)a.attr[0] - a.pos.x), 3);
     eye_to_clip(&a, &p, 0.3, 0.2, 2); eye_to_clip(&b, &p, -0.3, -0.2, 1);
-    FXR_CHECK("both behind rejected", !fxr_clip_line_homog(&a, &b, 4));
+    FXR_CHECK("both behind rejected", !fxr_clip_line_homog(&a, &b, TA));
     set_vert(&a, 0, 0, 0, 0); set_vert(&b, Q(0.5), Q(0.5), 0, Q(1));
-    FXR_CHECK("w = 0 end", fxr_clip_line_homog(&a, &b, 4));
+    FXR_CHECK("w = 0 end", fxr_clip_line_homog(&a, &b, TA));
     FXR_CHECK("w = 0 end raised", a.pos.w >= FXR_CLIP_W_MIN);
     /* random: against the double Liang-Barsky on the same planes */
     uint64_t st = 0x11e;
@@ -378,7 +384,7 @@ FXR_TEST(clip_homog_lines)
             else if (d1 < 0) t1 = fmin(t1, d0 / (d0 - d1));
             if (t0 > t1) ref = false;
         }
-        bool got = fxr_clip_line_homog(&u, &v, 4);
+        bool got = fxr_clip_line_homog(&u, &v, TA);
         if (got != ref) { diff++; continue; }
         if (!got) continue;
         vis++;

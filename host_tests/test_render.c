@@ -470,16 +470,17 @@ FXR_TEST(render_vertex_colors)
 }
 
 /* Full frame, RGB565, into px (w*h). */
-static int render_frame(const fxr_scene *sc, uint16_t *px)
+/* One full frame into px (W x H pixels of the build's format, fmt_in()). */
+static int render_frame(const fxr_scene *sc, void *px)
 {
-    int w = sc->width, h = sc->height;
+    int w = sc->width, h = sc->height, fmt = fmt_in();
     uint16_t *depth = malloc((size_t)w * (size_t)h * 2);
     uint32_t sb = fxr_render_scratch_bytes(sc, h);
     void *scratch = malloc(sb ? sb : 1);
     fxr_target t;
     memset(&t, 0, sizeof t);
     t.band.color = px; t.band.depth = depth; t.band.width = w; t.band.height = h;
-    t.band.stride = w * 2; t.band.format = FXR_FMT_RGB565;
+    t.band.stride = w * fxr_format_bpp(fmt); t.band.format = fmt;
     t.scratch = scratch; t.scratch_bytes = sb;
     int r = fxr_render(sc, &t, NULL);
     free(depth); free(scratch);
@@ -498,8 +499,10 @@ FXR_TEST(render_compact_meshes)
 {
     static test_scene ts;
     static int16_t p16[3 * 33 * 17], n16[3 * 33 * 17];
-    static uint16_t a[160 * 120], b[160 * 120];
+    static uint8_t a[160 * 120 * 4], b[160 * 120 * 4];
     build_scene(&ts, 160, 120);
+    fit_config(&ts);
+    const size_t npx = (size_t)160 * 120, bpp = (size_t)fxr_format_bpp(fmt_in());
     fxr_mesh *m = &ts.sph.mesh;
     for (uint32_t v = 0; v < m->nverts; v++) {
         fxr_vec3 *p = &ts.sph.pos[v];
@@ -526,7 +529,7 @@ FXR_TEST(render_compact_meshes)
     m->positions16 = p16; m->normals16 = n16;
     m->pos_exp[0] = m->pos_exp[1] = m->pos_exp[2] = -16;
     FXR_CHECK_EQ_INT("lossless compact form", render_frame(&ts.scene, b), FXR_OK);
-    int same = !memcmp(a, b, sizeof a);
+    int same = !memcmp(a, b, npx * bpp);
     FXR_CHECK("lossless compact form renders the full form's bytes (flat, Gouraud, per-pixel)", same);
 
     /* offset (0.25, -0.125, 0.5), steps 2^-15, 2^-14, 2^-13 */
@@ -547,8 +550,8 @@ FXR_TEST(render_compact_meshes)
     m->positions = ts.sph.pos; m->normals = ts.sph.nrm;
     FXR_CHECK_EQ_INT("full form of the same positions", render_frame(&ts.scene, a), FXR_OK);
     int diff = 0;
-    for (int i = 0; i < 160 * 120; i++)
-        diff += a[i] != b[i];
+    for (size_t i = 0; i < npx; i++)
+        diff += memcmp(&a[i * bpp], &b[i * bpp], bpp) != 0;
     FXR_CHECK_LE("pixels differing between the compact form and the full form of its positions", diff, 10);
     printf("compact form vs full form of its positions: %d of %d pixels differ\n", diff, 160 * 120);
 
@@ -561,5 +564,9 @@ FXR_TEST(render_compact_meshes)
     m->positions16 = NULL;
     FXR_CHECK_EQ_INT("no positions in either form", render_frame(&ts.scene, b), FXR_ERR_ARG);
     m->positions16 = p16; m->normals16 = NULL;
-    FXR_CHECK_EQ_INT("smooth shading without normals in either form", render_frame(&ts.scene, b), FXR_ERR_ARG);
+    int smooth = 0;                     /* the sphere drawn smooth (a build may have flat only) */
+    for (uint32_t o = 0; o < ts.scene.nobjects; o++)
+        smooth |= ts.scene.objects[o].mesh == m && ts.scene.objects[o].shading != FXR_SHADING_FLAT;
+    if (smooth)
+        FXR_CHECK_EQ_INT("smooth shading without normals in either form", render_frame(&ts.scene, b), FXR_ERR_ARG);
 }
