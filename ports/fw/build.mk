@@ -67,7 +67,7 @@ test-firmware-run: fw-host
 
 firmware-report: fw-host $(FW_PLUGIN) fw-reference-build $(BUILD)/fxr-bench
 	@MAKE="$(MAKE)" JOBS=$(JOBS) FW_SCENES="$(FW_SCENES)" FW_SCENE_SCRATCH=$(FW_SCENE_SCRATCH) FW_BAND_ROWS=$(FW_BAND_ROWS) \
-	    FW_REF_OUT=$(FW_REF_OUT) FW_REF_TARGETS="$(FW_REF_TARGETS)" FW_REF_FULL_TARGETS="$(FW_REF_FULL_TARGETS)" FXR_BENCH=$(BUILD)/fxr-bench \
+	    FW_REF_OUT=$(FW_REF_OUT) FW_REF_TARGETS="$(FW_REF_TARGETS)" FW_REF_COMPACT_TARGETS="$(FW_REF_COMPACT_TARGETS)" FW_REF_FULL_TARGETS="$(FW_REF_FULL_TARGETS)" FXR_BENCH=$(BUILD)/fxr-bench \
 	    FW_REFERENCE=$(FW_REFERENCE) FW_EXAMPLE_SRCS="$(foreach e,$(FW_EXAMPLES),$(e)=$(subst $(fw_space),$(comma),$(strip $(call fw_example_srcs,$(e)))))" scripts/fw-report $(FW_OUT) "$(FW_TARGETS)" "$(FW_EXAMPLES)" $(FW_PLUGIN) > docs/firmware.md.tmp \
 	    || { rm -f docs/firmware.md.tmp; exit 1; }
 	@mv docs/firmware.md.tmp docs/firmware.md

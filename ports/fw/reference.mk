@@ -9,6 +9,9 @@
 #              fastest mode, computed by the example at run time), one frame
 #              (the unrotated scene that
 #              `make bench` counts on x86), on FW_REF_TARGETS;
+#   referencec the same scene baked in compact form (fxr-bake --compact:
+#              int16 positions with per-axis steps, int16 normals), on
+#              FW_REF_COMPACT_TARGETS;
 #   spheres    the firmware spheres example (ports/fw/scenes/spheres.scene,
 #              160 x 120, 16-row bands, 4 frames) with full vertex scratch on
 #              FW_REF_FULL_TARGETS: the same frames the microbit renders with
@@ -25,11 +28,13 @@
 FW_REF_OUT          ?= $(BUILD)/fw-ref
 FW_REF_TARGETS      ?= m4f m0plus m3 m7 rv32imac rv32i
 FW_REF_FULL_TARGETS ?= m0plus
-FW_REF_SUB = $(MAKE) --no-print-directory FW_OUT=$(FW_REF_OUT) FW_SCENES="reference spheres" \
-             FW_EXAMPLES="reference spheres" FW_SCENE_SCRATCH=full
+FW_REF_COMPACT_TARGETS ?= m4f m0plus
+FW_REF_SUB = $(MAKE) --no-print-directory FW_OUT=$(FW_REF_OUT) FW_SCENES="reference referencec spheres" \
+             FW_EXAMPLES="reference referencec spheres" FW_SCENE_SCRATCH=full
 FW_REF_FILES = $(foreach t,$(FW_REF_TARGETS),$(FW_REF_OUT)/$(t)/reference.elf) \
                $(foreach t,$(FW_REF_FULL_TARGETS),$(FW_REF_OUT)/$(t)/spheres.elf) \
-               $(foreach e,reference spheres,$(FW_REF_OUT)/host/$(e) $(FW_REF_OUT)/host/$(e)-b1)
+               $(foreach t,$(FW_REF_COMPACT_TARGETS),$(FW_REF_OUT)/$(t)/referencec.elf) \
+               $(foreach e,reference referencec spheres,$(FW_REF_OUT)/host/$(e) $(FW_REF_OUT)/host/$(e)-b1)
 
 .PHONY: fw-reference-build fw-reference
 fw-reference-build:
@@ -37,4 +42,5 @@ fw-reference-build:
 
 fw-reference: fw-reference-build
 	@scripts/fw-test $(FW_REF_OUT) "$(FW_REF_TARGETS)" reference
+	@scripts/fw-test $(FW_REF_OUT) "$(FW_REF_COMPACT_TARGETS)" referencec
 	@scripts/fw-test $(FW_REF_OUT) "$(FW_REF_FULL_TARGETS)" spheres

@@ -35,8 +35,13 @@ FW_EXAMPLE_DEFS_hud ?= -DFXR_FW_MAX_WIDTH=160 -DFXR_FW_MAX_BPP=1 -DFXR_FW_DEPTH=
 # with FXR_ERR_SCRATCH if that is too small); for the large-RAM boards.
 # Per scene: FW_SCENE_SRC_NAME its scene file, FW_SCENE_ROWS_NAME band rows
 # (default FW_BAND_ROWS; `full`: one band as tall as the frame),
-# FW_SCENE_FRAMES_NAME frames (default FW_FRAMES).
-FW_SCENES        ?= cube spheres
+# FW_SCENE_FRAMES_NAME frames (default FW_FRAMES), FW_SCENE_BAKE_NAME extra
+# fxr-bake options.  spheresc: the spheres example baked in compact form
+# (fxr-bake --compact: int16 positions and normals), so every target checks
+# the compact vertex path against the host's CRC too.
+FW_SCENES        ?= cube spheres spheresc
+FW_SCENE_SRC_spheresc  ?= ports/fw/scenes/spheres.scene
+FW_SCENE_BAKE_spheresc ?= --compact
 FW_SCENE_SCRATCH ?= 1024
 FW_SCENE_ARENA   ?= 1048576
 FW_SCENE_DIR      = $(FW_OUT)/scenes
@@ -47,6 +52,10 @@ FW_SCENE_DIR      = $(FW_OUT)/scenes
 FW_SCENE_SRC_reference    ?= examples/spheres.scene
 FW_SCENE_ROWS_reference   ?= full
 FW_SCENE_FRAMES_reference ?= 1
+FW_SCENE_SRC_referencec    ?= examples/spheres.scene
+FW_SCENE_ROWS_referencec   ?= full
+FW_SCENE_FRAMES_referencec ?= 1
+FW_SCENE_BAKE_referencec   ?= --compact
 fw_scene_src = $(or $(FW_SCENE_SRC_$(1)),ports/fw/scenes/$(1).scene)
 fw_scene_size = $(shell awk '$$1=="size"{print $$2, $$3; exit}' $(call fw_scene_src,$(1)))
 # Objects of a scene (one `object` line each): scene.c's RAM copies of the
@@ -65,7 +74,7 @@ FW_EXAMPLE_CORE_DEFS_$(1) := -I$$(FW_SCENE_DIR) -DFXR_CONFIG_FILE='"$(1)_config.
 FW_EXAMPLE_DEPS_$(1) := $$(FW_SCENE_DIR)/$(1)_config.h
 $$(FW_SCENE_DIR)/$(1)_scene.c $$(FW_SCENE_DIR)/$(1)_config.h &: $(call fw_scene_src,$(1)) $$(BUILD)/fxr-bake
 	@mkdir -p $$(@D)
-	$$(BUILD)/fxr-bake $$< $(1) $$(@D)
+	$$(BUILD)/fxr-bake $(FW_SCENE_BAKE_$(1)) $$< $(1) $$(@D)
 endef
 $(foreach s,$(FW_SCENES),$(eval $(call fw_scene,$(s))))
 
