@@ -63,7 +63,7 @@ static void row_store(vtx_rows *r, int i, const fxr_xf *e)
 /* acc = row . (p, 1): the row's value times 2^(16 + f) */
 static inline int64_t row_acc(const vtx_rows *r, int i, const fxr_vec3 *p)
 {
-    return fxr_smul64(r->m[i][0], p->x) + fxr_smul64(r->m[i][1], p->y) + fxr_smul64(r->m[i][2], p->z)
+    return fxr_sdot3_64(r->m[i][0], p->x, r->m[i][1], p->y, r->m[i][2], p->z)
          + (int64_t)((uint64_t)(int64_t)r->m[i][3] << 16);
 }
 

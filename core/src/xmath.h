@@ -12,7 +12,9 @@
 #define FXR_XMATH_H
 #include "fxr/fixed.h"
 
-#if (defined(__ARM_ARCH_6M__) || (defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M' && __ARM_ARCH < 7)) \
+#ifdef FXR_NO_MUL64
+/* given by the includer (host_tests/test_xmath.c builds the split products on the host) */
+#elif (defined(__ARM_ARCH_6M__) || (defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M' && __ARM_ARCH < 7)) \
     || (defined(__riscv) && !defined(__riscv_mul))
 #define FXR_NO_MUL64 1
 #else
@@ -44,6 +46,28 @@ static inline int64_t fxr_smul64(int32_t a, int32_t b)
     return (int64_t)(((uint64_t)hi << 32) | (uint32_t)p);
 #else
     return (int64_t)a * b;
+#endif
+}
+
+/* a0 b0 + a1 b1 + a2 b2, exact where the sum fits in int64 (always when
+   every |a| < 2^30, as the vertex rows are).  Without a 32x32->64 multiply the
+   three products share one carry chain: split into 16-bit halves, the
+   high x high, cross and low x low terms are summed apart, so three dot
+   products cost what one 64-bit product and two 64-bit adds did. */
+static inline int64_t fxr_sdot3_64(int32_t a0, int32_t b0, int32_t a1, int32_t b1, int32_t a2, int32_t b2)
+{
+#if FXR_NO_MUL64
+    int32_t ah0 = a0 >> 16, bh0 = b0 >> 16, ah1 = a1 >> 16, bh1 = b1 >> 16, ah2 = a2 >> 16, bh2 = b2 >> 16;
+    uint32_t al0 = (uint32_t)a0 & 0xFFFFu, bl0 = (uint32_t)b0 & 0xFFFFu, al1 = (uint32_t)a1 & 0xFFFFu;
+    uint32_t bl1 = (uint32_t)b1 & 0xFFFFu, al2 = (uint32_t)a2 & 0xFFFFu, bl2 = (uint32_t)b2 & 0xFFFFu;
+    /* |ah bh| <= 2^30; |ah bl|, |al bh| < 2^31; al bl < 2^32 */
+    int64_t hh = (int64_t)(ah0 * bh0) + (ah1 * bh1) + (int64_t)(ah2 * bh2);
+    int64_t mid = (int64_t)(ah0 * (int32_t)bl0) + (int64_t)((int32_t)al0 * bh0) + (int64_t)(ah1 * (int32_t)bl1) + (int64_t)((int32_t)al1 * bh1)
+                + (int64_t)(ah2 * (int32_t)bl2) + (int64_t)((int32_t)al2 * bh2);
+    uint64_t ll = (uint64_t)(al0 * bl0) + (al1 * bl1) + (uint64_t)(al2 * bl2);
+    return (int64_t)(((uint64_t)hh << 32) + ((uint64_t)mid << 16) + ll);
+#else
+    return (int64_t)a0 * b0 + (int64_t)a1 * b1 + (int64_t)a2 * b2;
 #endif
 }
 

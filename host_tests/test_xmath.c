@@ -1,0 +1,42 @@
+/* The 16-bit-split products of core/src/xmath.h (what Cortex-M0/M0+ and
+   RV32I run, FXR_NO_MUL64 1), built here on the host and compared with the
+   host's native 64-bit products: they must be the same 64-bit values, or the
+   frames of those targets would differ from every other target's. */
+#define FXR_NO_MUL64 1
+#include "../core/src/xmath.h"
+#include "check.h"
+
+/* random int32 with every magnitude: a random bit length, then random bits */
+static int32_t rnd32(uint64_t *s)
+{
+    uint64_t r = fxr_rand_u64(s);
+    int bits = (int)(r % 33);
+    uint32_t v = bits == 32 ? (uint32_t)(r >> 8) : bits ? (uint32_t)(r >> 8) & ((1u << bits) - 1u) : 0u;
+    return (r >> 6) & 1 ? (int32_t)(0u - v) : (int32_t)v;
+}
+
+FXR_TEST(xmath_split_products_exact)
+{
+    uint64_t s = 0x5eed0f64u;
+    static const int32_t edge[] = { 0, 1, -1, 0xFFFF, 0x10000, -0x10000, 0x7FFF, -0x8000, (1 << 30) - 1, -(1 << 30),
+                                    INT32_MAX, INT32_MIN };
+    const int ne = (int)(sizeof edge / sizeof *edge);
+    long bad_u = 0, bad_s = 0, bad_16 = 0, bad_dot = 0, n = 0;
+    for (long i = 0; i < 400000; i++) {
+        int32_t a = i < ne * ne ? edge[i / ne] : rnd32(&s), b = i < ne * ne ? edge[i % ne] : rnd32(&s);
+        n++;
+        bad_u += fxr_umul64((uint32_t)a, (uint32_t)b) != (uint64_t)(uint32_t)a * (uint32_t)b;
+        bad_s += fxr_smul64(a, b) != (int64_t)a * b;
+        bad_16 += fxr_smul32x16(a, (int16_t)b) != (int64_t)a * (int16_t)b;
+        /* the dot product's stated domain: |a| < 2^30 (the vertex rows), b any int32 */
+        int32_t a0 = a >> 2, a1 = rnd32(&s) >> 2, a2 = rnd32(&s) >> 2, b1 = rnd32(&s), b2 = rnd32(&s);
+        int64_t want = (int64_t)a0 * b + (int64_t)a1 * b1 + (int64_t)a2 * b2;
+        bad_dot += fxr_sdot3_64(a0, b, a1, b1, a2, b2) != want;
+    }
+    printf("xmath split products: %ld pairs (the %d x %d edge values first): umul64 %ld, smul64 %ld, smul32x16 %ld, "
+           "sdot3_64 %ld differ from the native product\n", n, ne, ne, bad_u, bad_s, bad_16, bad_dot);
+    FXR_CHECK_EQ_INT("fxr_umul64 split vs native: pairs differing", bad_u, 0);
+    FXR_CHECK_EQ_INT("fxr_smul64 split vs native: pairs differing", bad_s, 0);
+    FXR_CHECK_EQ_INT("fxr_smul32x16 split vs native: pairs differing", bad_16, 0);
+    FXR_CHECK_EQ_INT("fxr_sdot3_64 split vs native: triples differing", bad_dot, 0);
+}
