@@ -38,29 +38,29 @@ static inline void fxr_pack_px(int format, uint8_t *p, int32_t x, int32_t y, int
 {
     uint32_t v;
     switch (format) {
-#if FXR_FORMATS & (1 << FXR_FMT_RGB565)
+#if FXR_HAS_RGB565
     case FXR_FMT_RGB565:
         ((uint16_t *)(void *)p)[x] = (uint16_t)fxr_pack565(r, g, b, x, y);
         break;
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_RGB565_BE)
+#if FXR_HAS_RGB565_BE
     case FXR_FMT_RGB565_BE:
         v = fxr_pack565(r, g, b, x, y);
         p[2 * x] = (uint8_t)(v >> 8);
         p[2 * x + 1] = (uint8_t)v;
         break;
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_RGB888)
+#if FXR_HAS_RGB888
     case FXR_FMT_RGB888:
         p[3 * x] = (uint8_t)r; p[3 * x + 1] = (uint8_t)g; p[3 * x + 2] = (uint8_t)b;
         break;
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_XRGB8888)
+#if FXR_HAS_XRGB8888
     case FXR_FMT_XRGB8888:
         ((uint32_t *)(void *)p)[x] = ((uint32_t)r << 16) | ((uint32_t)g << 8) | (uint32_t)b;
         break;
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_L8)
+#if FXR_HAS_L8
     case FXR_FMT_L8:
         /* achromatic intensity: Rec. 601 luma weights in Q8 (77, 150, 29) */
         p[x] = (uint8_t)((r * 77 + g * 150 + b * 29 + 128) >> 8);

@@ -5,19 +5,19 @@
 int fxr_format_bpp(int format)
 {
     switch (format) {
-#if FXR_FORMATS & (1 << FXR_FMT_RGB565)
+#if FXR_HAS_RGB565
     case FXR_FMT_RGB565: return 2;
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_RGB565_BE)
+#if FXR_HAS_RGB565_BE
     case FXR_FMT_RGB565_BE: return 2;
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_RGB888)
+#if FXR_HAS_RGB888
     case FXR_FMT_RGB888: return 3;
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_XRGB8888)
+#if FXR_HAS_XRGB8888
     case FXR_FMT_XRGB8888: return 4;
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_L8)
+#if FXR_HAS_L8
     case FXR_FMT_L8: return 1;
 #endif
     default: return 0;

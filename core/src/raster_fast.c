@@ -142,7 +142,7 @@ typedef struct { uint32_t rb, g; } rbg;
 typedef struct { uint32_t r, g, b; } rgb3;
 
 #define NC3 0
-#if FXR_FORMATS & (1 << FXR_FMT_RGB565)
+#if FXR_HAS_RGB565
 static FXR_NOINLINE uint32_t rows_565(const fast_rows *R)
 #if FXR_FAST_565_64
 #define CT uint64_t
@@ -166,7 +166,7 @@ DEF_ROWS_BODY
 #undef STORE
 #endif
 
-#if FXR_FORMATS & (1 << FXR_FMT_RGB565_BE)
+#if FXR_HAS_RGB565_BE
 static FXR_NOINLINE uint32_t rows_565be(const fast_rows *R)
 #define CT rbg
 #define CINIT { v1, v2 }
@@ -180,7 +180,7 @@ DEF_ROWS_BODY
 #undef PXT
 #undef STORE
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_L8)
+#if FXR_HAS_L8
 static FXR_NOINLINE uint32_t rows_l8(const fast_rows *R)
 #define CT uint32_t
 #define CINIT v1
@@ -200,7 +200,7 @@ DEF_ROWS_BODY
 #define CT rgb3
 #define CINIT { v1, v2, v3 }
 #define CSTEP (c.r += g1, c.g += g2, c.b += g3)
-#if FXR_FORMATS & (1 << FXR_FMT_RGB888)
+#if FXR_HAS_RGB888
 static FXR_NOINLINE uint32_t rows_888(const fast_rows *R)
 #define PXT uint8_t
 #define STORE { row[3 * k] = (uint8_t)(c.r >> 16); row[3 * k + 1] = (uint8_t)(c.g >> 16); row[3 * k + 2] = (uint8_t)(c.b >> 16); }
@@ -208,7 +208,7 @@ DEF_ROWS_BODY
 #undef PXT
 #undef STORE
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_XRGB8888)
+#if FXR_HAS_XRGB8888
 static FXR_NOINLINE uint32_t rows_x888(const fast_rows *R)
 #define PXT uint32_t
 #define STORE row[k] = (c.r & 0xFF0000u) | ((c.g >> 8) & 0xFF00u) | (c.b >> 16)
@@ -224,19 +224,19 @@ DEF_ROWS_BODY
 static uint32_t rows(const fast_rows *R, int fmt)
 {
     switch (fmt) {
-#if FXR_FORMATS & (1 << FXR_FMT_RGB565)
+#if FXR_HAS_RGB565
     case FXR_FMT_RGB565: return rows_565(R);
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_RGB565_BE)
+#if FXR_HAS_RGB565_BE
     case FXR_FMT_RGB565_BE: return rows_565be(R);
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_RGB888)
+#if FXR_HAS_RGB888
     case FXR_FMT_RGB888: return rows_888(R);
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_XRGB8888)
+#if FXR_HAS_XRGB8888
     case FXR_FMT_XRGB8888: return rows_x888(R);
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_L8)
+#if FXR_HAS_L8
     case FXR_FMT_L8: return rows_l8(R);
 #endif
     default: (void)R; return 0;
@@ -452,7 +452,7 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
         return -1;
     /* depth: the offset and the rounding half folded in */
     pc[PZ] += (uint32_t)st->zoff + (1u << 13);
-    int is565 = fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE;
+    int is565 = fxr_fmt_565(fmt);
     pc[P3] = pgx[P3] = pgy[P3] = 0;
     R.gx64 = 0;
     if (gouraud && is565) {
@@ -472,7 +472,7 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
         if (!fast_plane(&T, 28, (int32_t)v0->c[0] << 8, (int32_t)v1->c[0] << 8, (int32_t)v2->c[0] << 8, &pc[P1],
                             &pgx[P1], &pgy[P1]))
             return -1;
-        if (fmt == FXR_FMT_L8) {
+        if (fxr_fmt_l8(fmt)) {
             pc[P2] = pgx[P2] = pgy[P2] = 0;
         } else if (!fast_plane(&T, 28, (int32_t)v0->c[1] << 8, (int32_t)v1->c[1] << 8, (int32_t)v2->c[1] << 8,
                                    &pc[P2], &pgx[P2], &pgy[P2]) ||

@@ -13,6 +13,19 @@
 #include "shade_internal.h"
 #include "xmath.h"
 
+/* Format classes with the formats compiled out folded away (fxr_render
+   refuses a band in a format that is not compiled in). */
+#define FXR_HAS_565_ANY (FXR_HAS_RGB565 || FXR_HAS_RGB565_BE)
+#define FXR_HAS_8BIT_ANY (FXR_HAS_RGB888 || FXR_HAS_XRGB8888 || FXR_HAS_L8)
+static inline int fxr_fmt_565(int fmt)
+{
+    return FXR_HAS_565_ANY && (!FXR_HAS_8BIT_ANY || fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE);
+}
+static inline int fxr_fmt_l8(int fmt)
+{
+    return FXR_HAS_L8 && ((FXR_FORMATS) == (1 << 4) || fmt == FXR_FMT_L8);
+}
+
 #define FXR_S FXR_SUBPIXEL_BITS
 #define FXR_HALF (1 << (FXR_S - 1))
 
@@ -91,9 +104,9 @@ static inline int64_t fxr_div255(int64_t v)
 static inline void fxr_to_channels(int fmt, const int32_t *v, int64_t *c)
 {
     int64_t r = v[0], g = v[1], b = v[2];
-    if (fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE) {
+    if (fxr_fmt_565(fmt)) {
         c[0] = fxr_div255(r * 31); c[1] = fxr_div255(g * 63); c[2] = fxr_div255(b * 31);
-    } else if (fmt == FXR_FMT_L8) {
+    } else if (fxr_fmt_l8(fmt)) {
         c[0] = (r * 77 + g * 150 + b * 29) / 256; c[1] = c[2] = 0;
     } else {
         c[0] = r; c[1] = g; c[2] = b;
@@ -155,7 +168,7 @@ static inline int64_t fxr_range3(int64_t a, int64_t b, int64_t c)
    fxr_span_shift: the shift from the Q.16 channel scale to the span format. */
 static inline int fxr_span_shift(int fmt, int ch)
 {
-    if (fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE)
+    if (fxr_fmt_565(fmt))
         return ch == 1 ? 6 : 5;
     return 8;
 }
@@ -164,11 +177,11 @@ static inline int fxr_span_shift(int fmt, int ch)
    Q8.16 colour c * 1020, plus the half, shifted). */
 static inline void fxr_span_from_c14(int fmt, int32_t r, int32_t g, int32_t b, uint16_t *o)
 {
-    if (fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE) {
+    if (fxr_fmt_565(fmt)) {
         o[0] = (uint16_t)(((uint32_t)r * 124u + 32768u) >> 5);
         o[1] = (uint16_t)(((uint32_t)g * 252u + 32768u) >> 6);
         o[2] = (uint16_t)(((uint32_t)b * 124u + 32768u) >> 5);
-    } else if (fmt == FXR_FMT_L8) {
+    } else if (fxr_fmt_l8(fmt)) {
         /* (1020 (77 r + 150 g + 29 b)) / 256 = (255 (...)) / 64 */
         o[0] = (uint16_t)((((255u * (77u * (uint32_t)r + 150u * (uint32_t)g + 29u * (uint32_t)b)) >> 6) + 32768u) >> 8);
         o[1] = o[2] = 128;

@@ -135,10 +135,10 @@ static inline int depth_pass(int func, uint32_t z, uint32_t d)
 static void chan_to_rgb8(int fmt, uint32_t r, uint32_t g, uint32_t b, int32_t *o)
 {
     r >>= 16; g >>= 16; b >>= 16;
-    if (fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE) {
+    if (fxr_fmt_565(fmt)) {
         r = r > 31 ? 31 : r; g = g > 63 ? 63 : g; b = b > 31 ? 31 : b;
         o[0] = (int32_t)((r << 3) | (r >> 2)); o[1] = (int32_t)((g << 2) | (g >> 4)); o[2] = (int32_t)((b << 3) | (b >> 2));
-    } else if (fmt == FXR_FMT_L8) {
+    } else if (fxr_fmt_l8(fmt)) {
         r = r > 255 ? 255 : r;
         o[0] = o[1] = o[2] = (int32_t)r;
     } else {
@@ -239,7 +239,7 @@ static uint32_t span_fast(const fxr_framebuffer *fb, const fxr_raster_state *st,
     uint32_t gr = (uint32_t)gv[0], gg = (uint32_t)gv[1], gb = (uint32_t)gv[2];
     uint32_t drawn = 0;
     switch (fb->format) {
-#if FXR_FORMATS & (1 << FXR_FMT_RGB565)
+#if FXR_HAS_RGB565
     case FXR_FMT_RGB565:
 #define PX_STEP 1
         FXR_SPAN_LOOP(uint16_t *, (uint16_t *)(void *)cp + i,
@@ -247,7 +247,7 @@ static uint32_t span_fast(const fxr_framebuffer *fb, const fxr_raster_state *st,
 #undef PX_STEP
         break;
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_RGB565_BE)
+#if FXR_HAS_RGB565_BE
     case FXR_FMT_RGB565_BE:
 #define PX_STEP 2
         FXR_SPAN_LOOP(uint8_t *, cp + 2 * i,
@@ -256,7 +256,7 @@ static uint32_t span_fast(const fxr_framebuffer *fb, const fxr_raster_state *st,
 #undef PX_STEP
         break;
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_RGB888)
+#if FXR_HAS_RGB888
     case FXR_FMT_RGB888:
 #define PX_STEP 3
         FXR_SPAN_LOOP(uint8_t *, cp + 3 * i,
@@ -264,7 +264,7 @@ static uint32_t span_fast(const fxr_framebuffer *fb, const fxr_raster_state *st,
 #undef PX_STEP
         break;
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_XRGB8888)
+#if FXR_HAS_XRGB8888
     case FXR_FMT_XRGB8888:
 #define PX_STEP 1
         FXR_SPAN_LOOP(uint32_t *, (uint32_t *)(void *)cp + i,
@@ -272,7 +272,7 @@ static uint32_t span_fast(const fxr_framebuffer *fb, const fxr_raster_state *st,
 #undef PX_STEP
         break;
 #endif
-#if FXR_FORMATS & (1 << FXR_FMT_L8)
+#if FXR_HAS_L8
     case FXR_FMT_L8:
 #define PX_STEP 1
         FXR_SPAN_LOOP(uint8_t *, cp + i, *px = (uint8_t)(r >> 16));

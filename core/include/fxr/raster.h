@@ -18,11 +18,23 @@
 
 #include "fxr/transform.h"
 
-/** Framebuffer formats compiled in: a bit mask of 1 << FXR_FMT_*.  Default
-    all.  A per-scene config keeps only the one it uses. */
+/** Framebuffer formats compiled in: a bit mask of 1 << FXR_FMT_* (bit 0
+    RGB565, 1 RGB565_BE, 2 RGB888, 3 XRGB8888, 4 L8).  Default 0x1F (all).
+    A per-scene config keeps only the one it uses; a band in a format that
+    is compiled out makes fxr_render return FXR_ERR_FORMAT. */
 #ifndef FXR_FORMATS
 #define FXR_FORMATS 0x1F
 #endif
+#if (FXR_FORMATS) < 1 || (FXR_FORMATS) > 0x1F
+#error "FXR_FORMATS must be a nonzero mask of the bits 1 << FXR_FMT_* (0x01..0x1F)"
+#endif
+/* The same bits for #if (the FXR_FMT_* enumerators below are 0 to the
+   preprocessor). */
+#define FXR_HAS_RGB565 (((FXR_FORMATS) >> 0) & 1)
+#define FXR_HAS_RGB565_BE (((FXR_FORMATS) >> 1) & 1)
+#define FXR_HAS_RGB888 (((FXR_FORMATS) >> 2) & 1)
+#define FXR_HAS_XRGB8888 (((FXR_FORMATS) >> 3) & 1)
+#define FXR_HAS_L8 (((FXR_FORMATS) >> 4) & 1)
 /** Depth buffer compiled in (1, default) or out (0: scenes draw in painter's
     order and fxr_scene.depth_test must be 0). */
 #ifndef FXR_ENABLE_DEPTH
