@@ -13,6 +13,7 @@
  *   BOTTOM y + G w    TOP    G w - y      (G = FXR_GUARD_BAND)
  */
 #include "clip_internal.h"
+#include "fxr/config_id.h"
 
 #define NPLANES 7
 static const unsigned plane_bit[NPLANES] = {
@@ -128,6 +129,7 @@ static int homog_pass(fxr_clip_vert *dst, const fxr_clip_vert *src, int n, int k
 int fxr_clip_triangle(fxr_clip_vert *out, const fxr_clip_vert *v0, const fxr_clip_vert *v1,
                       const fxr_clip_vert *v2, int nattr, unsigned planes)
 {
+    FXR_CONFIG_REF();
     if (nattr < 0 || nattr > FXR_CLIP_MAX_ATTR) return FXR_CLIP_EBADINPUT;
     unsigned c0 = fxr_clip_outcode_guard(&v0->pos), c1 = fxr_clip_outcode_guard(&v1->pos),
              c2 = fxr_clip_outcode_guard(&v2->pos);

@@ -7,6 +7,7 @@
  * size.
  */
 #include "fxr/shade.h"
+#include "fxr/config_id.h"
 
 static uint64_t uabs64(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
 
@@ -105,6 +106,7 @@ static int32_t add_sat32(int32_t a, int32_t b)
 int fxr_normals_vertex(fxr_vec3q14 *out, const fxr_vec3 *pos, uint32_t nverts,
                        const fxr_index *tri, uint32_t ntris)
 {
+    FXR_CONFIG_REF();
     if (nverts > 0 && out == NULL)
         return -1;
     for (uint32_t i = 0; i < nverts; i++)

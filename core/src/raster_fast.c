@@ -121,7 +121,7 @@ typedef struct {
                 if (!drow) {                                                            \
                     for (int32_t k = cl; k < cr; k++) { STORE; CSTEP; }                 \
                     drawn += (uint32_t)(cr - cl);                                       \
-                } else if (R->leq) {                                                    \
+                } else if (FXR_DEPTH_FUNCS == 2 || (FXR_DEPTH_FUNCS == 3 && R->leq)) {  \
                     SPAN_LOOP(<=)                                                       \
                 } else {                                                                \
                     SPAN_LOOP(<)                                                        \
@@ -394,10 +394,11 @@ void fxr_fast_spans(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t frame_w)
 int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_fast_state *st,
                           const fxr_vrec *a, const fxr_vrec *b, const fxr_vrec *c)
 {
+    FXR_CONFIG_REF();
     fxr_fast_tri T;
     int go = fast_begin(&T, fb, frame_h, a, b, c);
     if (go <= 0)
-        return go;
+        return go < 0 ? -2 : 0;
     const fxr_vrec *v0 = T.v[0], *v1 = T.v[1], *v2 = T.v[2];
     /* entirely beside the framebuffer: nothing to draw */
     int32_t xl = v0->x < v1->x ? v0->x : v1->x, xh = v0->x < v1->x ? v1->x : v0->x;
@@ -433,7 +434,7 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
         }
     }
 #endif
-    if (st->zoff) {
+    if (FXR_ENABLE_OFFSET && st->zoff) {
         /* the offset moves the whole plane: stay here only when every
            vertex stays inside the depth range with margin */
         int32_t z0 = fxr_vrec_z14(v0), z1 = fxr_vrec_z14(v1), z2 = fxr_vrec_z14(v2);
@@ -447,11 +448,11 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
 
     fast_rows R;
     uint32_t *pc = R.c, *pgx = R.gx, *pgy = R.gy;
-    int leq = st->depth_func == FXR_DEPTH_LEQUAL;
+    int leq = FXR_DEPTH_FUNC_LEQ(st->depth_func);
     if (!fast_plane(&T, 30, fxr_vrec_z14(v0), fxr_vrec_z14(v1), fxr_vrec_z14(v2), &pc[PZ], &pgx[PZ], &pgy[PZ]))
         return -1;
     /* depth: the offset and the rounding half folded in */
-    pc[PZ] += (uint32_t)st->zoff + (1u << 13);
+    pc[PZ] += (FXR_ENABLE_OFFSET ? (uint32_t)st->zoff : 0u) + (1u << 13);
     int is565 = fxr_fmt_565(fmt);
     pc[P3] = pgx[P3] = pgy[P3] = 0;
     R.gx64 = 0;
@@ -559,7 +560,7 @@ static uint32_t phong_rows(const fxr_fast_tri *T, const phong_planes *Q, const f
     uint8_t *crow = (uint8_t *)fb->color + (size_t)(T->j0 - fb->y0) * (size_t)fb->stride;
     uint16_t *drow = FXR_ENABLE_DEPTH && st->depth_test && fb->depth
                    ? fb->depth + (size_t)(T->j0 - fb->y0) * (size_t)fb->width : NULL;
-    int leq = st->depth_func == FXR_DEPTH_LEQUAL, fmt = fb->format;
+    int leq = FXR_DEPTH_FUNC_LEQ(st->depth_func), fmt = fb->format;
     const int spec = st->sp->shin != NULL, vcol = st->vcol;
     uint32_t drawn = 0;
     for (int32_t n = 0; n < T->nrows; n++) {
@@ -629,7 +630,7 @@ int32_t fxr_fast_phong(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame
     fxr_fast_tri T;
     int go = fast_begin(&T, fb, frame_h, &a->v, &b->v, &c->v);
     if (go <= 0)
-        return go;
+        return go < 0 ? -2 : 0;
     /* the records behind the sorted vertices */
     const fxr_vrec_pp *p[3];
     for (int k = 0; k < 3; k++)

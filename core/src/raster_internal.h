@@ -225,6 +225,18 @@ typedef struct {
 
 /* Largest bounding box (pixels, both ways) the fast path takes. */
 #define FXR_FAST_MAX_EXTENT 32
+/* The fast path's size test (fxr_fast_begin): true when the bounding box of
+   the three window positions (subpixels) is within FXR_FAST_MAX_EXTENT. */
+static inline int fxr_fast_small(int32_t x0, int32_t y0, int32_t x1, int32_t y1, int32_t x2, int32_t y2)
+{
+    const int32_t ext = FXR_FAST_MAX_EXTENT * FXR_SUBPIXEL_ONE;
+    int32_t xl = x0 < x1 ? x0 : x1, xh = x0 < x1 ? x1 : x0, yl = y0 < y1 ? y0 : y1, yh = y0 < y1 ? y1 : y0;
+    if (x2 < xl) xl = x2;
+    if (x2 > xh) xh = x2;
+    if (y2 < yl) yl = y2;
+    if (y2 > yh) yh = y2;
+    return (int64_t)yh - yl < ext && (int64_t)xh - xl < ext;
+}
 #define FXR_FAST_MAX_ROWS (FXR_FAST_MAX_EXTENT + 1)
 /* a pixel index inside the framebuffer (16 bits unless a frame can be wider) */
 #if (1L << (29 - 2 * FXR_SUBPIXEL_BITS)) < 32768L * (FXR_GUARD_BAND + 1)   /* FXR_MAX_FB_DIM < 2^15 */
@@ -261,11 +273,11 @@ int fxr_fast_plane(const fxr_fast_tri *t, int lg, int32_t a0, int32_t a1, int32_
                    uint32_t *gy);
 void fxr_fast_spans(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t frame_w);
 
-/* Draws the triangle and returns the pixels written, or -1 when it is not
-   for the fast path (larger than FXR_FAST_MAX_EXTENT pixels, a sliver whose
-   planes would need more than 32 bits, colours that need perspective
-   correction, an offset that can leave the depth range): the caller then
-   uses the general path. */
+/* Draws the triangle and returns the pixels written, or -2 when it is
+   larger than FXR_FAST_MAX_EXTENT pixels, -1 when it is not for the fast
+   path for another reason (a sliver whose planes would need more than 32
+   bits, colours that need perspective correction, an offset that can leave
+   the depth range): the caller then uses the general path. */
 int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_fast_state *st,
                           const fxr_vrec *a, const fxr_vrec *b, const fxr_vrec *c);
 
@@ -273,7 +285,9 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
    alldir), the normal and the eye position interpolated and normalised at
    every pixel (fxr_unit14_fast), the light equation of
    fxr_shade_eval_dir.  Returns -1 where the general path is needed (as
-   fxr_fast_triangle, and where the varyings need perspective correction). */
+   fxr_fast_triangle: -2 too large, -1 other reasons, among them lights
+   that are not all directional and varyings that need perspective
+   correction). */
 typedef struct {
     uint8_t depth_test, depth_func;
     uint8_t vcol;                  /* vertex colours: c is the ambient = diffuse colour */
@@ -290,8 +304,12 @@ uint32_t fxr_general_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_
                               const fxr_raster_state *st, const fxr_rvert *a, const fxr_rvert *b,
                               const fxr_rvert *c, int channels);
 /* fxr_raster_triangle with the same choice of varyings: the fast path
-   where it can, else the general one. */
+   where it can, else the general one.  *paths gets FXR_PATH_SMALL when the
+   fast path was tried on a triangle within its size limit, FXR_PATH_GENERAL
+   when the general path was needed (with FXR_ENABLE_GENERAL_PATH 0 the
+   triangle is then not drawn; with FXR_ENABLE_FAST_PATH 0 a small one is
+   drawn by the general path: the caller decides what that means). */
 uint32_t fxr_tri_draw(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_raster_state *st,
-                      const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, int channels);
+                      const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, int channels, unsigned *paths);
 
 #endif

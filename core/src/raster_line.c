@@ -8,6 +8,7 @@
  * along the line.  A point covers the pixel that contains it.
  */
 #include "fxr/raster.h"
+#include "fxr/config_id.h"
 #include "fb_pack.h"
 
 #define S FXR_SUBPIXEL_BITS
@@ -31,7 +32,7 @@ static uint32_t plot(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h
     uint32_t d16 = fxr_depth16((int32_t)z14);
     if (FXR_ENABLE_DEPTH && st->depth_test && fb->depth) {
         uint16_t *dp = fb->depth + (size_t)row * (size_t)fb->width + px;
-        if (!(st->depth_func == FXR_DEPTH_LEQUAL ? d16 <= *dp : d16 < *dp))
+        if (!(FXR_DEPTH_FUNC_LEQ(st->depth_func) ? d16 <= *dp : d16 < *dp))
             return 0;
         if (st->depth_write)
             *dp = (uint16_t)d16;
@@ -51,6 +52,7 @@ static uint32_t plot(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h
 uint32_t fxr_raster_line(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h,
                          const fxr_raster_state *st, const fxr_rvert *a, const fxr_rvert *b, int64_t offset14)
 {
+    FXR_CONFIG_REF();
 #if FXR_ENABLE_LINES
     if (a->x < -FXR_RASTER_COORD_MAX || a->x > FXR_RASTER_COORD_MAX || a->y < -FXR_RASTER_COORD_MAX ||
         a->y > FXR_RASTER_COORD_MAX || b->x < -FXR_RASTER_COORD_MAX || b->x > FXR_RASTER_COORD_MAX ||

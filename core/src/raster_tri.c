@@ -128,7 +128,7 @@ int64_t fxr_polygon_offset_z14(const fxr_rvert *a, const fxr_rvert *b, const fxr
 
 static inline int depth_pass(int func, uint32_t z, uint32_t d)
 {
-    return func == FXR_DEPTH_LEQUAL ? z <= d : z < d;
+    return FXR_DEPTH_FUNC_LEQ(func) ? z <= d : z < d;
 }
 
 /* Colour channel scale: raster_internal.h (fxr_to_channels). */
@@ -232,7 +232,7 @@ static uint32_t span_fast(const fxr_framebuffer *fb, const fxr_raster_state *st,
     /* LEQUAL is LESS on d - 1: pre-subtract one depth unit, compare
        signed (d - 1 = -1 at the near plane passes), add it back on store;
        rounding half pre-added */
-    int32_t leq = st->depth_func == FXR_DEPTH_LEQUAL;
+    int32_t leq = FXR_DEPTH_FUNC_LEQ(st->depth_func);
     uint32_t zz = (uint32_t)(int32_t)z + (1u << 13) - (uint32_t)leq * (1u << 14);
     uint32_t gz = (uint32_t)(int32_t)gz64;
     uint32_t r = (uint32_t)v[0], g = (uint32_t)v[1], b = (uint32_t)v[2];
@@ -364,6 +364,7 @@ uint32_t fxr_general_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_
                               const fxr_raster_state *st, const fxr_rvert *a, const fxr_rvert *b,
                               const fxr_rvert *c, int channels)
 {
+    FXR_CONFIG_REF();
     /* sort by y (top first); ties keep input order, which does not matter:
        coverage depends only on the edges */
     const fxr_rvert *v0 = a, *v1 = b, *v2 = c, *t;
@@ -443,7 +444,7 @@ uint32_t fxr_general_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_
         for (int k = 0; k < nv; k++)
             plane_setup(&pv[k], a0[k], a1[k], a2[k], v0, v1, v2, area, lim);
     int64_t zoff = 0;
-    if (st->offset_on)
+    if (FXR_ENABLE_OFFSET && st->offset_on)
         zoff = fxr_polygon_offset_z14(v0, v1, v2, st->offset_factor, st->offset_units);
     int32_t gv[FXR_MAX_VARYINGS], vv[FXR_MAX_VARYINGS];
     for (int k = 0; k < nv && !use_persp; k++)
@@ -527,12 +528,20 @@ static int vrec_from(fxr_vrec *f, const fxr_rvert *v, int fmt, int channels)
 }
 
 uint32_t fxr_tri_draw(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_raster_state *st,
-                      const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, int channels)
+                      const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, int channels, unsigned *paths)
 {
+    if (!FXR_ENABLE_OFFSET && st->offset_on) {
+        *paths |= FXR_PATH_GENERAL;          /* compiled out: nothing drawn (fxr_render refuses such objects) */
+        return 0;
+    }
     /* Gouraud colours (no per-pixel callback) with a written or absent
        depth buffer take the fast path when the triangle allows it */
     if (!st->frag && st->nvary == 3 && !FXR_DITHER && (st->depth_write || !st->depth_test)) {
+#if FXR_ENABLE_FAST_PATH
+        /* FXR_PATH_SMALL unless the fast path declined it for its size (or
+           more often: a vertex out of its value range) */
         fxr_vrec fa, fbv, fc;
+        unsigned small = FXR_PATH_SMALL;
         if (vrec_from(&fa, a, fb->format, channels) && vrec_from(&fbv, b, fb->format, channels) &&
             vrec_from(&fc, c, fb->format, channels)) {
             fxr_fast_state fs;
@@ -540,19 +549,34 @@ uint32_t fxr_tri_draw(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_
             fs.depth_func = st->depth_func;
             fs.colour = FXR_FAST_GOURAUD;
             fs.flat[0] = fs.flat[1] = fs.flat[2] = 0;
-            int64_t zo = st->offset_on ? fxr_polygon_offset_z14(a, b, c, st->offset_factor, st->offset_units) : 0;
+            int64_t zo = FXR_ENABLE_OFFSET && st->offset_on ? fxr_polygon_offset_z14(a, b, c, st->offset_factor, st->offset_units) : 0;
             fs.zoff = (int32_t)zo;
             int32_t n = fxr_fast_triangle(fb, frame_w, frame_h, &fs, &fa, &fbv, &fc);
-            if (n >= 0)
+            if (n >= 0) {
+                *paths |= small;
                 return (uint32_t)n;
+            }
+            if (n == -2)
+                small = 0;
         }
+        *paths |= small;
+#else
+        if (fxr_fast_small(a->x, a->y, b->x, b->y, c->x, c->y))
+            *paths |= FXR_PATH_SMALL;
+#endif
     }
+    *paths |= FXR_PATH_GENERAL;
+#if FXR_ENABLE_GENERAL_PATH
     return fxr_general_triangle(fb, frame_w, frame_h, st, a, b, c, channels);
+#else
+    return 0;
+#endif
 }
 
 uint32_t fxr_raster_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h,
                              const fxr_raster_state *st,
                              const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c)
 {
-    return fxr_tri_draw(fb, frame_w, frame_h, st, a, b, c, 0);
+    unsigned paths = 0;
+    return fxr_tri_draw(fb, frame_w, frame_h, st, a, b, c, 0, &paths);
 }

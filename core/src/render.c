@@ -20,6 +20,11 @@
 #include "vertex.h"
 #include "raster_internal.h"
 
+/* the memory modes compiled in (FXR_RENDER_MODES) */
+#define HAS_MODE(m) (((FXR_RENDER_MODES) & (m)) != 0)
+#define HAS_FULL_MODE (HAS_MODE(FXR_RENDER_BINNED) || HAS_MODE(FXR_RENDER_FRAME))
+#define HAS_BAND_MODE (HAS_MODE(FXR_RENDER_FRAME) || HAS_MODE(FXR_RENDER_OBJECT) || HAS_MODE(FXR_RENDER_CACHE))
+
 #if FXR_CLIP_MAX_ATTR < FXR_MAX_VARYINGS
 #error "FXR_CLIP_MAX_ATTR must be >= FXR_MAX_VARYINGS (render.c carries up to that many attributes through clipping)"
 #endif
@@ -116,8 +121,10 @@ typedef struct {
     uint32_t stride, mask;
     int full;
     const vtx_prep *P;
+#if HAS_MODE(FXR_RENDER_CACHE)
     vrec_pp tmp[2];         /* triangle vertices whose slots collide */
     vrec_pp own[4];         /* the cache when the caller's scratch is smaller */
+#endif
 } vsource;
 
 static inline vrec *rec_at(const vsource *src, uint32_t slot)
@@ -125,6 +132,7 @@ static inline vrec *rec_at(const vsource *src, uint32_t slot)
     return (vrec *)(void *)(src->base + (size_t)slot * src->stride);
 }
 
+#if HAS_MODE(FXR_RENDER_CACHE)
 static void vsource_cache(vsource *src, uint8_t *mem, uint32_t bytes, const vtx_prep *P)
 {
     src->P = P;
@@ -143,6 +151,7 @@ static void vsource_cache(vsource *src, uint8_t *mem, uint32_t bytes, const vtx_
     for (uint32_t k = 0; k < cap; k++)
         rec_at(src, k)->tag = (fxr_index)~(fxr_index)0;   /* no vertex index reaches this */
 }
+#endif
 
 static void process(const vtx_prep *P, uint32_t i, vrec *r)
 {
@@ -150,6 +159,7 @@ static void process(const vtx_prep *P, uint32_t i, vrec *r)
     r->tag = (fxr_index)i;
 }
 
+#if HAS_MODE(FXR_RENDER_CACHE)
 static vrec *fetch(vsource *src, uint32_t i, const vrec *a, const vrec *b, int k)
 {
     if (src->full)
@@ -165,6 +175,7 @@ static vrec *fetch(vsource *src, uint32_t i, const vrec *a, const vrec *b, int k
         process(src->P, i, c);
     return c;
 }
+#endif
 
 /* ---- triangles ------------------------------------------------------- */
 
@@ -178,7 +189,12 @@ typedef struct {
     phong_ctx pc;
     int nvary;              /* general path varyings: 3 (Gouraud, flat), 6 or 9 (per-pixel) */
     int32_t band_top, band_bot;   /* band rows in subpixels */
+    int err;                /* FXR_ERR_FORMAT: a triangle needed a path compiled out */
+    uint32_t slow;          /* triangles drawn here, not by draw_recs' fast path */
 } draw_ctx;
+
+/* Options that make a frame fail when a triangle needs what they leave out */
+#define RENDER_CAN_FAIL (!FXR_ENABLE_CLIP || !FXR_ENABLE_FAST_PATH || !FXR_ENABLE_GENERAL_PATH)
 
 static void set_state(draw_ctx *d, const fxr_scene *s, const vtx_prep *P)
 {
@@ -187,7 +203,7 @@ static void set_state(draw_ctx *d, const fxr_scene *s, const vtx_prep *P)
     d->st.depth_test = s->depth_test;
     d->st.depth_write = 1;
     d->st.depth_func = s->depth_func;
-    d->st.offset_on = (o->offset_factor != 0 || o->offset_units != 0);
+    d->st.offset_on = FXR_ENABLE_OFFSET && (o->offset_factor != 0 || o->offset_units != 0);
     d->st.offset_factor = o->offset_factor;
     d->st.offset_units = o->offset_units;
     d->pc.sp = &P->sp;
@@ -284,9 +300,10 @@ static void flat_colour(const draw_ctx *d, uint32_t t, const fxr_index *idx, uin
     fxr_vec3q14 n;
     fxr_vec3 e;
     fxr_rgb14 col, kad;
-    if (m->face_normals) {
+    if (!FXR_ENABLE_FACE_CROSS || m->face_normals) {
         fxr_vtx_normal(P, &m->face_normals[t], &n);
     } else {
+#if FXR_ENABLE_FACE_CROSS
         /* cross product in eye space: no normal matrix needed */
         fxr_vec3 p0, p1, p2, e1, e2, cr;
         fxr_vtx_eye(P, &m->positions[idx[0]], &p0);
@@ -296,6 +313,8 @@ static void flat_colour(const draw_ctx *d, uint32_t t, const fxr_index *idx, uin
         fxr_vec3_sub(&e2, &p2, &p0);
         fxr_vec3_cross(&cr, &e1, &e2);
         fxr_vec3_normalize_q14(&n, &cr);
+        d->stats->paths |= FXR_PATH_FACE_CROSS;
+#endif
     }
     if (P->sp.need_pos)
         fxr_vtx_eye(P, &m->positions[idx[2]], &e);
@@ -317,18 +336,32 @@ static void flat_colour(const draw_ctx *d, uint32_t t, const fxr_index *idx, uin
     out[0] = (uint16_t)col.r; out[1] = (uint16_t)col.g; out[2] = (uint16_t)col.b;
 }
 
-/* Draws one projected triangle (already culled) in the object's mode. */
-static void draw_rverts(draw_ctx *d, const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, unsigned edges)
+/* Draws one projected triangle (already culled) in the object's mode;
+   general: draw_recs has made (or ruled out) the fast path's attempt. */
+static void draw_rverts(draw_ctx *d, const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, unsigned edges,
+                        int general)
 {
     const fxr_scene *s = d->s;
     uint32_t n = 0;
     d->stats->triangles_drawn++;
+    d->slow++;
     if (d->P->o->mode == FXR_MODE_FILL) {
-        n = fxr_tri_draw(d->fb, s->width, s->height, &d->st, a, b, c, d->nvary == 3);
+        unsigned paths = 0;
+        if (general) {
+            paths = FXR_PATH_GENERAL;
+#if FXR_ENABLE_GENERAL_PATH
+            n = fxr_general_triangle(d->fb, s->width, s->height, &d->st, a, b, c, d->nvary == 3);
+#endif
+        } else {
+            n = fxr_tri_draw(d->fb, s->width, s->height, &d->st, a, b, c, d->nvary == 3, &paths);
+        }
+        d->stats->paths |= paths;
+        if ((!FXR_ENABLE_GENERAL_PATH && (paths & FXR_PATH_GENERAL)) || (!FXR_ENABLE_FAST_PATH && (paths & FXR_PATH_SMALL)))
+            d->err = FXR_ERR_FORMAT;          /* it needed the rasterizer compiled out */
     } else {
 #if FXR_ENABLE_LINES
         int64_t off = 0;
-        if (d->st.offset_on)
+        if (FXR_ENABLE_OFFSET && d->st.offset_on)
             off = fxr_polygon_offset_z14(a, b, c, d->st.offset_factor, d->st.offset_units);
         if (d->P->o->mode == FXR_MODE_LINE) {
             if (edges & 1u) n += fxr_raster_line(d->fb, s->width, s->height, &d->st, a, b, off);
@@ -352,6 +385,7 @@ static void draw_recs(draw_ctx *d, const vrec *r0, const vrec *r1, const vrec *r
                       unsigned edges)
 {
     const fxr_object *o = d->P->o;
+#if FXR_ENABLE_FAST_PATH
     if (o->mode == FXR_MODE_FILL && d->nvary == 3 && !FXR_DITHER) {
         if (flat) {
             d->fs.colour = FXR_FAST_FLAT;
@@ -360,7 +394,7 @@ static void draw_recs(draw_ctx *d, const vrec *r0, const vrec *r1, const vrec *r
             d->fs.colour = FXR_FAST_GOURAUD;
         }
         d->fs.zoff = 0;
-        if (d->st.offset_on) {
+        if (FXR_ENABLE_OFFSET && d->st.offset_on) {
             fxr_rvert a, b, c;
             to_rvert(&a, r0); to_rvert(&b, r1); to_rvert(&c, r2);
             d->fs.zoff = (int32_t)fxr_polygon_offset_z14(&a, &b, &c, d->st.offset_factor, d->st.offset_units);
@@ -369,8 +403,10 @@ static void draw_recs(draw_ctx *d, const vrec *r0, const vrec *r1, const vrec *r
         if (n >= 0) {
             d->stats->triangles_drawn++;
             d->stats->pixels_drawn += (uint32_t)n;
-            return;
+            return;                     /* FXR_PATH_SMALL: from the counts at the end of the frame */
         }
+        if (n == -1)
+            d->stats->paths |= FXR_PATH_SMALL;   /* declined, but not for its size */
     }
 #if FXR_ENABLE_PERPIXEL
     if (o->mode == FXR_MODE_FILL && d->nvary > 3 && !d->st.offset_on) {
@@ -386,6 +422,18 @@ static void draw_recs(draw_ctx *d, const vrec *r0, const vrec *r1, const vrec *r
             d->stats->pixels_drawn += (uint32_t)n;
             return;
         }
+        if (n == -1)
+            d->stats->paths |= FXR_PATH_SMALL;
+    }
+#endif
+#else
+    /* no fast path: a triangle it would have taken (its attempt below the
+       size limit) could get other pixels from the general path */
+    if (o->mode == FXR_MODE_FILL && ((d->nvary == 3 && !FXR_DITHER) || (d->nvary > 3 && !d->st.offset_on)) &&
+        fxr_fast_small(r0->x, r0->y, r1->x, r1->y, r2->x, r2->y)) {
+        d->stats->paths |= FXR_PATH_SMALL;
+        d->err = FXR_ERR_FORMAT;
+        return;
     }
 #endif
     fxr_rvert a, b, c;
@@ -397,9 +445,11 @@ static void draw_recs(draw_ctx *d, const vrec *r0, const vrec *r1, const vrec *r
     } else {
         rec_vary(d, r0, a.v); rec_vary(d, r1, b.v); rec_vary(d, r2, c.v);
     }
-    draw_rverts(d, &a, &b, &c, edges);
+    /* the fast path was tried above wherever fxr_tri_draw would try it */
+    draw_rverts(d, &a, &b, &c, edges, 1);
 }
 
+#if FXR_ENABLE_CLIP
 /* A triangle with a vertex outside the guard band, behind the eye or beyond
    near/far: Sutherland-Hodgman in clip space, then a fan.  Vertices the
    clipper passes through unchanged keep their records' window positions,
@@ -453,13 +503,14 @@ static void draw_clipped(draw_ctx *d, const fxr_index *idx, const vrec **rs, con
        clipping too, as GL draws a clipped polygon's boundary), the fan's
        inner diagonals are not */
     for (int k = 1; k + 1 < n; k++)
-        draw_rverts(d, &rv[0], &rv[k], &rv[k + 1], (k == 1 ? 1u : 0u) | 2u | (k + 2 == n ? 4u : 0u));
+        draw_rverts(d, &rv[0], &rv[k], &rv[k + 1], (k == 1 ? 1u : 0u) | 2u | (k + 2 == n ? 4u : 0u), 0);
 }
+#endif
 
 /* Lights the records the triangle needs (once: VF_LIT). */
 static inline void light3(const draw_ctx *d, const fxr_index *idx, vrec *r0, vrec *r1, vrec *r2)
 {
-    if (d->P->shading == FXR_SHADING_FLAT)
+    if (!(FXR_ENABLE_GOURAUD || FXR_ENABLE_PERPIXEL) || d->P->shading == FXR_SHADING_FLAT)
         return;
     if (!(vrec_flags(r0) & VF_LIT)) fxr_vtx_light(d->P, idx[0], r0);
     if (!(vrec_flags(r1) & VF_LIT)) fxr_vtx_light(d->P, idx[1], r1);
@@ -471,6 +522,7 @@ enum { TRI_SKIP = 0, TRI_DRAW = 1, TRI_CLIP = 2 };
 /* Outcode of a record: stored for a vertex that is not projectable, from
    the window position otherwise (left, right, bottom, top; a projectable
    vertex is inside near/far). */
+#if FXR_ENABLE_CLIP
 static unsigned rec_outcode(const vtx_prep *P, const vrec *r)
 {
     if (r->zf & VF_NOPROJ)
@@ -482,6 +534,7 @@ static unsigned rec_outcode(const vtx_prep *P, const vrec *r)
     if (r->y < 0) oc |= FXR_CLIP_TOP;
     return oc;
 }
+#endif
 
 /* Reject, cull (counting once per frame: count = 1) and light. */
 static int classify(draw_ctx *d, const fxr_index *idx, vrec *r0, vrec *r1, vrec *r2, int count)
@@ -500,10 +553,16 @@ static int classify(draw_ctx *d, const fxr_index *idx, vrec *r0, vrec *r1, vrec 
         light3(d, idx, r0, r1, r2);
         return TRI_DRAW;
     }
+    d->stats->paths |= FXR_PATH_NOPROJ;
+#if FXR_ENABLE_CLIP
     if (rec_outcode(d->P, r0) & rec_outcode(d->P, r1) & rec_outcode(d->P, r2))
         return TRI_SKIP;                               /* trivially outside */
     light3(d, idx, r0, r1, r2);
     return TRI_CLIP;
+#else
+    d->err = FXR_ERR_FORMAT;                           /* the clipper is compiled out */
+    return TRI_SKIP;
+#endif
 }
 
 static void draw_classified(draw_ctx *d, int kind, uint32_t t, const fxr_index *idx, const vrec *r0, const vrec *r1,
@@ -520,8 +579,12 @@ static void draw_classified(draw_ctx *d, int kind, uint32_t t, const fxr_index *
     if (kind == TRI_DRAW) {
         draw_recs(d, r0, r1, r2, flat, edges);
     } else {
+#if FXR_ENABLE_CLIP
         const vrec *rs[3] = { r0, r1, r2 };
         draw_clipped(d, idx, rs, flat);
+#else
+        d->err = FXR_ERR_FORMAT;
+#endif
     }
 }
 
@@ -535,6 +598,7 @@ static inline void rec_yrange(const vrec *a, const vrec *b, const vrec *c, int32
     *lo = l; *hi = h;
 }
 
+#if HAS_BAND_MODE
 /* Every triangle of the object that reaches the band (frame, object and
    cache modes). */
 static void draw_object_band(draw_ctx *d, vsource *src)
@@ -546,12 +610,14 @@ static void draw_object_band(draw_ctx *d, vsource *src)
     for (uint32_t t = 0; t < m->ntris; t++) {
         const fxr_index *idx = &m->indices[3 * t];
         vrec *r0, *r1, *r2;
-        if (src->full) {
+        if (!HAS_MODE(FXR_RENDER_CACHE) || src->full) {
             r0 = rec_at(src, idx[0]); r1 = rec_at(src, idx[1]); r2 = rec_at(src, idx[2]);
         } else {
+#if HAS_MODE(FXR_RENDER_CACHE)
             r0 = fetch(src, idx[0], NULL, NULL, 0);
             r1 = fetch(src, idx[1], r0, NULL, 0);
             r2 = fetch(src, idx[2], r0, r1, 1);
+#endif
         }
         int count = first_band;
         if (!whole && !((vrec_flags(r0) | vrec_flags(r1) | vrec_flags(r2)) & VF_NOPROJ)) {
@@ -569,6 +635,9 @@ static void draw_object_band(draw_ctx *d, vsource *src)
     }
 }
 
+#endif
+
+#if HAS_MODE(FXR_RENDER_FRAME)
 /* False when no triangle of the object can touch the band: every vertex is
    projectable and all lie above or all below it. */
 static int object_in_band(const vsource *src, uint32_t n, const draw_ctx *d)
@@ -585,6 +654,7 @@ static int object_in_band(const vsource *src, uint32_t n, const draw_ctx *d)
     }
     return n == 0 ? 0 : !(above || below);
 }
+#endif
 
 /* ---- checks --------------------------------------------------------- */
 
@@ -612,6 +682,8 @@ static int check_scene(const fxr_scene *s, const fxr_target *t)
 #endif
     if (s->depth_test && !fb->depth)
         return FXR_ERR_ARG;
+    if (s->depth_test && s->depth_func <= FXR_DEPTH_LEQUAL && !(((FXR_DEPTH_FUNCS) >> s->depth_func) & 1))
+        return FXR_ERR_FORMAT;               /* depth function compiled out (FXR_DEPTH_FUNCS) */
     /* every light the scene uses must be compiled in (fxr_light_check) */
     const fxr_lighting *L = s->lighting;
     if (L->nlights < 0 || L->nlights > FXR_MAX_LIGHTS)
@@ -651,6 +723,14 @@ static int check_scene(const fxr_scene *s, const fxr_target *t)
         if (o->mode != FXR_MODE_FILL)
             return FXR_ERR_FORMAT;            /* built without lines/points */
 #endif
+#if !FXR_ENABLE_OFFSET
+        if (o->offset_factor != 0 || o->offset_units != 0)
+            return FXR_ERR_FORMAT;            /* built without polygon offset */
+#endif
+#if !FXR_ENABLE_FACE_CROSS
+        if (o->shading == FXR_SHADING_FLAT && !o->mesh->face_normals && o->mesh->ntris)
+            return FXR_ERR_FORMAT;            /* flat shading needs face normals in this build */
+#endif
     }
     if (t->scratch_bytes && !t->scratch)
         return FXR_ERR_SCRATCH;
@@ -673,7 +753,9 @@ typedef struct {
 enum { MODE_BINNED, MODE_FRAME, MODE_OBJECT, MODE_CACHE };
 #define NO_TRI 0xFFFFFFFFu
 
-static void frame_setup(frame_mem *F, const fxr_scene *s, const fxr_target *t)
+/* The first compiled-in mode the scratch holds (FXR_RENDER_MODES), or
+   FXR_ERR_SCRATCH. */
+static int frame_setup(frame_mem *F, const fxr_scene *s, const fxr_target *t)
 {
     uintptr_t p = (uintptr_t)t->scratch;
     uint32_t bytes = t->scratch ? t->scratch_bytes : 0;
@@ -688,7 +770,11 @@ static void frame_setup(frame_mem *F, const fxr_scene *s, const fxr_target *t)
     F->mem = mem;
     F->mem_bytes = bytes;
     uint32_t frame = L.recs + L.preps + L.tables;
-    if (mem && bytes >= frame) {
+    /* binned is worth its links only with more than one band (unless frame
+       mode is compiled out) */
+    int binned = HAS_MODE(FXR_RENDER_BINNED) && mem && bytes >= frame && bytes - frame >= L.links &&
+                 (F->nb > 1 || !HAS_MODE(FXR_RENDER_FRAME));
+    if (binned || (HAS_MODE(FXR_RENDER_FRAME) && mem && bytes >= frame)) {
         F->recs = mem;
         F->preps = (vtx_prep *)(void *)(mem + L.recs);
         F->rec_off = (uint32_t *)(void *)(mem + L.recs + L.preps);
@@ -701,7 +787,7 @@ static void frame_setup(frame_mem *F, const fxr_scene *s, const fxr_target *t)
             tb += s->objects[i].mesh->ntris;
         }
         F->tri_base[s->nobjects] = tb;
-        if (bytes >= frame + L.links && F->nb > 1) {
+        if (binned) {
             F->mode = MODE_BINNED;
             F->next = (uint32_t *)(void *)(mem + frame);
             F->head = F->next + tb;
@@ -709,14 +795,20 @@ static void frame_setup(frame_mem *F, const fxr_scene *s, const fxr_target *t)
         } else {
             F->mode = MODE_FRAME;
         }
-        return;
+        return FXR_OK;
     }
     uint32_t need = 0;
     for (uint32_t i = 0; i < s->nobjects; i++) {
         uint32_t b = s->objects[i].mesh->nverts * obj_rec_bytes(&s->objects[i]);
         if (b > need) need = b;
     }
-    F->mode = mem && bytes >= need ? MODE_OBJECT : MODE_CACHE;
+    if (HAS_MODE(FXR_RENDER_OBJECT) && mem && bytes >= need)
+        F->mode = MODE_OBJECT;
+    else if (HAS_MODE(FXR_RENDER_CACHE))
+        F->mode = MODE_CACHE;
+    else
+        return FXR_ERR_SCRATCH;          /* no compiled-in mode fits this scratch */
+    return FXR_OK;
 }
 
 static void vsource_full(vsource *src, uint8_t *base, const vtx_prep *P)
@@ -728,6 +820,7 @@ static void vsource_full(vsource *src, uint8_t *base, const vtx_prep *P)
     src->P = P;
 }
 
+#if HAS_FULL_MODE || HAS_MODE(FXR_RENDER_OBJECT)
 static void position_pass(const vtx_prep *P, uint8_t *base)
 {
     const fxr_mesh *m = P->o->mesh;
@@ -735,7 +828,22 @@ static void position_pass(const vtx_prep *P, uint8_t *base)
     for (uint32_t i = 0; i < m->nverts; i++)
         process(P, i, (vrec *)(void *)(base + (size_t)i * stride));
 }
+#endif
 
+/* What the per-pixel and per-scene options rule out of an object's set-up
+   (FXR_SIMILARITY_ONLY, FXR_ORTHO_ONLY): FXR_ERR_FORMAT, else 0. */
+static inline int prep_check(const vtx_prep *P, fxr_stats *stats)
+{
+    if (P->renorm)
+        stats->paths |= FXR_PATH_RENORM;
+    if (FXR_SIMILARITY_ONLY && P->renorm)
+        return FXR_ERR_FORMAT;           /* not a rotation times a uniform scale */
+    if (FXR_ORTHO_ONLY && (P->win.m[3][0] | P->win.m[3][1] | P->win.m[3][2]) != 0)
+        return FXR_ERR_FORMAT;           /* w varies: a perspective camera */
+    return 0;
+}
+
+#if HAS_MODE(FXR_RENDER_BINNED)
 /* Binned mode, once per frame: reject, cull and light every triangle and
    link it into the list of the first band it reaches. */
 static void bin_pass(frame_mem *F, draw_ctx *d, const fxr_scene *s, int32_t rows)
@@ -775,8 +883,51 @@ static void bin_pass(frame_mem *F, draw_ctx *d, const fxr_scene *s, int32_t rows
     }
 }
 
-int fxr_render(const fxr_scene *s, fxr_target *t, fxr_stats *stats)
+/* Binned mode, one band: merge the carried triangles with the band's own
+   list (both in submission order), draw, and carry what goes on below. */
+static uint32_t draw_binned_band(frame_mem *F, draw_ctx *d, const fxr_scene *s, unsigned nband, uint32_t carry)
 {
+    uint32_t a = carry, b = F->head[nband], ctail = NO_TRI;
+    carry = NO_TRI;
+    uint32_t o = 0;
+    const vtx_prep *P = NULL;
+    vsource src;
+    while (a != NO_TRI || b != NO_TRI) {
+        uint32_t g;
+        if (b == NO_TRI || (a != NO_TRI && a < b)) { g = a; a = F->next[a]; }
+        else { g = b; b = F->next[b]; }
+        if (!P || g >= F->tri_base[o + 1]) {
+            if (!P) o = 0;
+            while (g >= F->tri_base[o + 1]) o++;
+            P = &F->preps[o];
+            vsource_full(&src, F->recs + F->rec_off[o], P);
+            set_state(d, s, P);
+        }
+        uint32_t tt = g - F->tri_base[o];
+        const fxr_index *idx = &P->o->mesh->indices[3 * tt];
+        vrec *r0 = rec_at(&src, idx[0]), *r1 = rec_at(&src, idx[1]), *r2 = rec_at(&src, idx[2]);
+        int kind = ((vrec_flags(r0) | vrec_flags(r1) | vrec_flags(r2)) & VF_NOPROJ) ? TRI_CLIP : TRI_DRAW;
+        int more = 1;
+        if (kind == TRI_DRAW) {
+            int32_t lo, hi;
+            rec_yrange(r0, r1, r2, &lo, &hi);
+            more = hi > d->band_bot;
+        }
+        draw_classified(d, kind, tt, idx, r0, r1, r2);
+        if (more && nband + 1 < F->nb) {
+            F->next[g] = NO_TRI;
+            if (carry == NO_TRI) carry = g;
+            else F->next[ctail] = g;
+            ctail = g;
+        }
+    }
+    return carry;
+}
+#endif
+
+int (fxr_render)(const fxr_scene *s, fxr_target *t, fxr_stats *stats)
+{
+    FXR_CONFIG_REF();
     int err = check_scene(s, t);
     if (err)
         return err;
@@ -785,31 +936,45 @@ int fxr_render(const fxr_scene *s, fxr_target *t, fxr_stats *stats)
         stats = &local;
     stats->triangles_in = stats->triangles_culled = stats->triangles_clipped = 0;
     stats->triangles_drawn = stats->pixels_drawn = 0;
+    stats->paths = 0;
     for (uint32_t i = 0; i < s->nobjects; i++)
         stats->triangles_in += s->objects[i].mesh->ntris;
 
     frame_mem F;
-    frame_setup(&F, s, t);
+    err = frame_setup(&F, s, t);
+    if (err)
+        return err;
+    stats->paths |= (uint32_t)FXR_PATH_BINNED << F.mode;
     draw_ctx d;
     d.s = s;
     d.stats = stats;
+    d.err = 0;
+    d.slow = 0;
+#if HAS_FULL_MODE
     if (F.mode == MODE_BINNED || F.mode == MODE_FRAME) {
         for (uint32_t i = 0; i < s->nobjects; i++) {
             fxr_vtx_prepare(&F.preps[i], s, &s->objects[i], t->band.format);
+            if ((err = prep_check(&F.preps[i], stats)) != 0)
+                return err;
             position_pass(&F.preps[i], F.recs + F.rec_off[i]);
         }
     }
+#endif
     fxr_framebuffer fb;
     fb.color = t->band.color; fb.depth = t->band.depth; fb.width = t->band.width;
     fb.stride = t->band.stride; fb.format = t->band.format;
     fb.y0 = 0; fb.height = t->band.height;
     d.fb = &fb;
     int32_t rows = t->band.height;
+#if HAS_MODE(FXR_RENDER_BINNED)
     if (F.mode == MODE_BINNED) {
         d.band_top = 0; d.band_bot = INT32_MAX;
         bin_pass(&F, &d, s, rows);
+        if (RENDER_CAN_FAIL && d.err)
+            return d.err;                /* before any band is drawn */
     }
     uint32_t carry = NO_TRI;         /* binned: triangles continuing into this band, in order */
+#endif
     unsigned nband = 0;
     for (int32_t y = 0; y < s->height; y += rows, nband++) {
         fb.y0 = y;
@@ -823,70 +988,61 @@ int fxr_render(const fxr_scene *s, fxr_target *t, fxr_stats *stats)
         /* the band's rows in subpixels (a row is drawn when its centre is in) */
         d.band_top = fb.y0 * FXR_SUBPIXEL_ONE;
         d.band_bot = (fb.y0 + fb.height) * FXR_SUBPIXEL_ONE;
-        if (F.mode == MODE_BINNED) {
-            /* merge the carried triangles with the band's own list (both in
-               submission order), draw, and carry what goes on below */
-            uint32_t a = carry, b = F.head[nband], ctail = NO_TRI;
-            carry = NO_TRI;
-            uint32_t o = 0;
-            const vtx_prep *P = NULL;
-            vsource src;
-            while (a != NO_TRI || b != NO_TRI) {
-                uint32_t g;
-                if (b == NO_TRI || (a != NO_TRI && a < b)) { g = a; a = F.next[a]; }
-                else { g = b; b = F.next[b]; }
-                if (!P || g >= F.tri_base[o + 1]) {
-                    if (!P) o = 0;
-                    while (g >= F.tri_base[o + 1]) o++;
-                    P = &F.preps[o];
-                    vsource_full(&src, F.recs + F.rec_off[o], P);
-                    set_state(&d, s, P);
-                }
-                uint32_t tt = g - F.tri_base[o];
-                const fxr_index *idx = &P->o->mesh->indices[3 * tt];
-                vrec *r0 = rec_at(&src, idx[0]), *r1 = rec_at(&src, idx[1]), *r2 = rec_at(&src, idx[2]);
-                int kind = ((vrec_flags(r0) | vrec_flags(r1) | vrec_flags(r2)) & VF_NOPROJ) ? TRI_CLIP : TRI_DRAW;
-                int more = 1;
-                if (kind == TRI_DRAW) {
-                    int32_t lo, hi;
-                    rec_yrange(r0, r1, r2, &lo, &hi);
-                    more = hi > d.band_bot;
-                }
-                draw_classified(&d, kind, tt, idx, r0, r1, r2);
-                if (more && nband + 1 < F.nb) {
-                    F.next[g] = NO_TRI;
-                    if (carry == NO_TRI) carry = g;
-                    else F.next[ctail] = g;
-                    ctail = g;
-                }
-            }
-        } else {
+#if HAS_MODE(FXR_RENDER_BINNED)
+        if (F.mode == MODE_BINNED)
+            carry = draw_binned_band(&F, &d, s, nband, carry);
+#endif
+#if HAS_BAND_MODE
+        if (F.mode != MODE_BINNED) {
             for (uint32_t i = 0; i < s->nobjects; i++) {
                 const fxr_object *o = &s->objects[i];
                 vsource src;
-                vtx_prep localp;
                 const vtx_prep *P;
+#if HAS_MODE(FXR_RENDER_OBJECT) || HAS_MODE(FXR_RENDER_CACHE)
+                vtx_prep localp;
+#endif
+#if HAS_MODE(FXR_RENDER_FRAME)
                 if (F.mode == MODE_FRAME) {
                     P = &F.preps[i];
                     vsource_full(&src, F.recs + F.rec_off[i], P);
                     if (!object_in_band(&src, o->mesh->nverts, &d))
                         continue;
-                } else {
+                }
+#if HAS_MODE(FXR_RENDER_OBJECT) || HAS_MODE(FXR_RENDER_CACHE)
+                else
+#endif
+#endif
+#if HAS_MODE(FXR_RENDER_OBJECT) || HAS_MODE(FXR_RENDER_CACHE)
+                {
                     fxr_vtx_prepare(&localp, s, o, t->band.format);
+                    if ((err = prep_check(&localp, stats)) != 0)
+                        return err;
                     P = &localp;
+#if HAS_MODE(FXR_RENDER_OBJECT)
                     if (F.mode == MODE_OBJECT) {
                         position_pass(P, F.mem);
                         vsource_full(&src, F.mem, P);
-                    } else {
-                        vsource_cache(&src, F.mem, F.mem_bytes, P);
                     }
+#if HAS_MODE(FXR_RENDER_CACHE)
+                    else
+#endif
+#endif
+#if HAS_MODE(FXR_RENDER_CACHE)
+                        vsource_cache(&src, F.mem, F.mem_bytes, P);
+#endif
                 }
+#endif
                 set_state(&d, s, P);
                 draw_object_band(&d, &src);
             }
         }
+#endif
+        if (RENDER_CAN_FAIL && d.err)
+            return d.err;                /* a triangle needed a path compiled out: no more bands */
         if (t->band_ready)
             t->band_ready(t->user, fb.y0, fb.height, &fb);
     }
+    if (stats->triangles_drawn > d.slow)
+        stats->paths |= FXR_PATH_SMALL;  /* the fast path drew some */
     return FXR_OK;
 }

@@ -20,6 +20,7 @@
  * the division is one more 32-bit multiply (unitfix).
  */
 #include "fxr/shade.h"
+#include "fxr/config_id.h"
 #include "shade_internal.h"
 #include "fixed_tables.h"
 #include "xmath.h"
@@ -147,6 +148,7 @@ static int32_t sat_neg(int32_t v) { return v == INT32_MIN ? INT32_MAX : -v; }
 
 void fxr_shade_prepare(fxr_shade_prep *P, const fxr_lighting *L, const fxr_material *m)
 {
+    FXR_CONFIG_REF();
     const int32_t ka[3] = { col(m->ambient.r, FXR_Q14_ONE), col(m->ambient.g, FXR_Q14_ONE), col(m->ambient.b, FXR_Q14_ONE) };
     const int32_t kd[3] = { col(m->diffuse.r, FXR_Q14_ONE), col(m->diffuse.g, FXR_Q14_ONE), col(m->diffuse.b, FXR_Q14_ONE) };
     int32_t ks[3] = { 0, 0, 0 };

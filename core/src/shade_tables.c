@@ -5,6 +5,7 @@
  * multiply and, with FXR_POW_TABLE_LERP, one more for the interpolation.
  */
 #include "fxr/shade.h"
+#include "fxr/config_id.h"
 
 #define Q30_ONE (1u << 30)
 #define Q28_ONE ((int32_t)1 << 28)
@@ -58,6 +59,7 @@ static uint32_t pow30(uint32_t x, fxr_q16 f)
 
 bool fxr_pow_table_build(fxr_pow_table *t, fxr_q16 exponent)
 {
+    FXR_CONFIG_REF();
     if (exponent < 0 || exponent > FXR_Q16_INT(128))
         return false;
     const uint32_t n1 = FXR_POW_TABLE_SIZE - 1;

@@ -83,8 +83,43 @@ static int32_t acc_to32(int64_t acc, int32_t s)
 
 static int32_t bitlen32(uint32_t v) { return v ? 32 - fxr_clz32(v) : 0; }
 
+/* squared lengths of the rows of a 3x3 */
+static void row_norms(fxr_xf (*N)[4], fxr_xf *n2)
+{
+    for (int i = 0; i < 3; i++) {
+        fxr_xf_mul(&n2[i], &N[i][0], &N[i][0]);
+        fxr_xf_madd(&n2[i], &N[i][1], &N[i][1]);
+        fxr_xf_madd(&n2[i], &N[i][2], &N[i][2]);
+    }
+}
+
+/* Rows orthogonal and of equal lengths (a rotation times a uniform scale),
+   to 2^-17 relative in |row|^2. */
+static int rows_similar(fxr_xf (*N)[4], const fxr_xf *n2)
+{
+    int sim = n2[0].m != 0;
+    const int64_t one = (int64_t)1 << 30, tol = (int64_t)1 << 13;
+    fxr_xf t, r;
+    for (int a = 0; a < 3 && sim; a++) {
+        if (a > 0) {
+            fxr_xf_div(&r, &n2[a], &n2[0]);
+            int64_t l = fxr_xf_to_fixed(&r, 30);
+            sim = l > one - tol && l < one + tol;
+        }
+        int b = (a + 1) % 3;
+        fxr_xf_mul(&t, &N[a][0], &N[b][0]);
+        fxr_xf_madd(&t, &N[a][1], &N[b][1]);
+        fxr_xf_madd(&t, &N[a][2], &N[b][2]);
+        fxr_xf_div(&r, &t, &n2[0]);
+        int64_t dr = fxr_xf_to_fixed(&r, 30);
+        sim = sim && dr > -tol && dr < tol;
+    }
+    return sim;
+}
+
 void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int fmt)
 {
+    FXR_CONFIG_REF();
     /* one 4x4 product at a time on the stack (the M0 build runs in a few
        KB): MV, then the rows of P * MV as they are needed */
     xmat MV;
@@ -102,11 +137,15 @@ void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int f
     fxr_xf_set(&K[1], ky, 0);
     fxr_xf_set(&K[2], 65535, 13);
     proj_row(w, &s->proj, 3, &MV);
+#if FXR_ENABLE_CLIP
     row_store(&P->clip, 3, w);
+#endif
     row_store(&P->win, 3, w);
     for (int i = 0; i < 3; i++) {
         proj_row(r, &s->proj, i, &MV);
+#if FXR_ENABLE_CLIP
         row_store(&P->clip, i, r);
+#endif
         for (int j = 0; j < 4; j++) {
             t.m = i == 1 ? -r[j].m : r[j].m;           /* y is flipped: w - y */
             t.e = r[j].e;
@@ -133,48 +172,36 @@ void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int f
     P->wsub = 2 * kx;
     P->hsub = 2 * ky;
 
-    /* normal matrix: the cofactor matrix of MV's 3x3 is det * MV^-T, so
-       it transforms normals like the inverse transpose (the sign of det
-       restored); scaled so its largest row has unit length */
-    fxr_xf C[3][3];
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) {
-            int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
-            fxr_xf_mul(&t, &MV.a[i2][j1], &MV.a[i1][j2]);
-            fxr_xf_neg(&t);
-            fxr_xf_madd(&t, &MV.a[i1][j1], &MV.a[i2][j2]);
-            C[i][j].m = t.m; C[i][j].e = t.e;
-        }
-    fxr_xf det;
-    fxr_xf_mul(&det, &MV.a[0][0], &C[0][0]);
-    fxr_xf_madd(&det, &MV.a[0][1], &C[0][1]);
-    fxr_xf_madd(&det, &MV.a[0][2], &C[0][2]);
+    /* normal matrix.  A rotation times a uniform scale (the rows of MV's
+       3x3 orthogonal, of equal lengths): that 3x3 over its row length,
+       which keeps unit normals unit (to 2^-15), so no per-vertex
+       renormalisation is needed.  Otherwise the cofactor matrix (det *
+       MV^-T: it transforms normals like the inverse transpose, the sign of
+       det restored), scaled so its largest row has unit length. */
     fxr_xf n2[3];
-    for (int i = 0; i < 3; i++) {
-        fxr_xf_mul(&n2[i], &C[i][0], &C[i][0]);
-        fxr_xf_madd(&n2[i], &C[i][1], &C[i][1]);
-        fxr_xf_madd(&n2[i], &C[i][2], &C[i][2]);
+    fxr_xf (*N)[4] = MV.a;            /* the rows to scale: MV's 3x3 or its cofactors */
+    row_norms(N, n2);
+    int sim = rows_similar(N, n2);
+    int neg = 0;
+#if !FXR_SIMILARITY_ONLY
+    fxr_xf C[3][4];
+    if (!sim) {
+        N = C;
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++) {
+                int i1 = (i + 1) % 3, i2 = (i + 2) % 3, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+                fxr_xf_mul(&N[i][j], &MV.a[i2][j1], &MV.a[i1][j2]);
+                fxr_xf_neg(&N[i][j]);
+                fxr_xf_madd(&N[i][j], &MV.a[i1][j1], &MV.a[i2][j2]);
+            }
+        fxr_xf det;
+        fxr_xf_mul(&det, &MV.a[0][0], &N[0][0]);
+        fxr_xf_madd(&det, &MV.a[0][1], &N[0][1]);
+        fxr_xf_madd(&det, &MV.a[0][2], &N[0][2]);
+        neg = det.m < 0;
+        row_norms(N, n2);
     }
-    /* rotation times a uniform scale <=> rows orthogonal, equal lengths:
-       then unit rows keep unit normals unit (to 2^-15) and no per-vertex
-       renormalisation is needed */
-    int sim = n2[0].m != 0;
-    const int64_t one = (int64_t)1 << 30, tol = (int64_t)1 << 13;   /* 2^-17 relative in |row|^2 */
-    for (int a = 0; a < 3 && sim; a++) {
-        fxr_xf r;
-        if (a > 0) {
-            fxr_xf_div(&r, &n2[a], &n2[0]);
-            int64_t l = fxr_xf_to_fixed(&r, 30);
-            sim = l > one - tol && l < one + tol;
-        }
-        int b = (a + 1) % 3;
-        fxr_xf_mul(&t, &C[a][0], &C[b][0]);
-        fxr_xf_madd(&t, &C[a][1], &C[b][1]);
-        fxr_xf_madd(&t, &C[a][2], &C[b][2]);
-        fxr_xf_div(&r, &t, &n2[0]);
-        int64_t dr = fxr_xf_to_fixed(&r, 30);
-        sim = sim && dr > -tol && dr < tol;
-    }
+#endif
     int big = 0;
     for (int i = 1; i < 3; i++)
         if (fxr_xf_log2(&n2[i]) > fxr_xf_log2(&n2[big]) ||
@@ -194,11 +221,11 @@ void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int f
         fxr_xf_set(&rx, r, ex / 2);
         fxr_xf_div(&inv, &one_x, &rx);
     }
-    if (det.m < 0)
+    if (neg)
         fxr_xf_neg(&inv);
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
-            fxr_xf_mul(&t, &C[i][j], &inv);
+            fxr_xf_mul(&t, &N[i][j], &inv);
             int64_t v = fxr_xf_to_fixed(&t, 16);
             P->nm[i][j] = (int32_t)(v > 65536 ? 65536 : v < -65536 ? -65536 : v);
         }
@@ -230,6 +257,7 @@ static inline int fit31(int64_t acc, int32_t s, int32_t *out)
     return 1;
 }
 
+#if FXR_ENABLE_CLIP
 void fxr_vtx_clip(const vtx_prep *P, const fxr_vec3 *pos, fxr_vec4 *clip)
 {
     clip->x = acc_to32(row_acc(&P->clip, 0, pos), P->clip.f[0]);
@@ -237,6 +265,7 @@ void fxr_vtx_clip(const vtx_prep *P, const fxr_vec3 *pos, fxr_vec4 *clip)
     clip->z = acc_to32(row_acc(&P->clip, 2, pos), P->clip.f[2]);
     clip->w = acc_to32(row_acc(&P->clip, 3, pos), P->clip.f[3]);
 }
+#endif
 
 void fxr_vtx_eye(const vtx_prep *P, const fxr_vec3 *pos, fxr_vec3 *eye)
 {
@@ -269,10 +298,14 @@ void fxr_vtx_position(const vtx_prep *P, const fxr_vec3 *pos, vrec *r)
             }
         }
     }
+#if FXR_ENABLE_CLIP
     /* not projectable: the exact outcode from the clip coordinates */
     fxr_vec4 c;
     fxr_vtx_clip(P, pos, &c);
     r->x = (int32_t)fxr_clip_outcode(&c);
+#else
+    r->x = 0;        /* no clipper: fxr_render refuses a triangle with this vertex */
+#endif
     r->y = 0;
     r->zf = VF_NOPROJ;
 }
@@ -288,7 +321,7 @@ void fxr_vtx_normal(const vtx_prep *P, const fxr_vec3q14 *n, fxr_vec3q14 *out)
                    + (uint32_t)P->nm[k][2] * (uint32_t)n->z;
         v[k] = (int32_t)(a + (1u << 15)) >> 16;            /* Q1.14, rounded */
     }
-    if (P->renorm) {
+    if (!FXR_SIMILARITY_ONLY && P->renorm) {
         fxr_vec3 t;
         t.x = v[0]; t.y = v[1]; t.z = v[2];
         fxr_vec3_normalize_q14(out, &t);

@@ -50,7 +50,9 @@ typedef struct {
     int32_t shx, shy, shz;            /* final shifts after the reciprocal */
     int32_t gxlo, gxhi, gylo, gyhi;   /* window range inside the guard band, subpixels */
     int32_t wsub, hsub;               /* framebuffer size, subpixels */
+#if FXR_ENABLE_CLIP
     vtx_rows clip;                    /* P * view * model (clip path), rows x, y, z, w */
+#endif
     vtx_rows eye;                     /* view * model, rows 0..2 (eye positions) */
     int32_t nm[3][3];                 /* normal matrix, Q1.16 (unit rows when !renorm) */
     uint8_t renorm;                   /* transformed normals need renormalising */

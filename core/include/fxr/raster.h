@@ -57,6 +57,45 @@
 #ifndef FXR_ENABLE_LINES
 #define FXR_ENABLE_LINES 1
 #endif
+/** Polygon offset (glPolygonOffset) compiled in (1, default) or out (0: an
+    object with a nonzero offset makes fxr_render return FXR_ERR_FORMAT, and
+    the rasterizers draw nothing for a state with offset_on). */
+#ifndef FXR_ENABLE_OFFSET
+#define FXR_ENABLE_OFFSET 1
+#endif
+/** Depth functions compiled in: a mask of 1 << FXR_DEPTH_LESS (1) and
+    1 << FXR_DEPTH_LEQUAL (2).  Default 3; a scene whose function is
+    compiled out makes fxr_render return FXR_ERR_FORMAT. */
+#ifndef FXR_DEPTH_FUNCS
+#define FXR_DEPTH_FUNCS 3
+#endif
+#if (FXR_DEPTH_FUNCS) < 1 || (FXR_DEPTH_FUNCS) > 3
+#error "FXR_DEPTH_FUNCS must be 1 (LESS), 2 (LEQUAL) or 3 (both)"
+#endif
+/* the only compiled-in function, where there is one: fold the run-time test */
+#define FXR_DEPTH_FUNC_LEQ(func) ((FXR_DEPTH_FUNCS) == 3 ? (func) == FXR_DEPTH_LEQUAL : (FXR_DEPTH_FUNCS) == 2)
+/** The two triangle rasterizers (raster_internal.h): the fast path for small
+    triangles and the general one (large triangles, slivers, perspective-
+    corrected colours, per-pixel callbacks).  Both 1 by default.
+    FXR_ENABLE_FAST_PATH 0: every triangle is drawn by the general path, and
+    fxr_render returns FXR_ERR_FORMAT for a triangle the fast path would
+    have taken (bounding box under FXR_FAST_MAX_EXTENT pixels both ways),
+    whose pixels could differ.  FXR_ENABLE_GENERAL_PATH 0: fxr_render
+    returns FXR_ERR_FORMAT for a triangle the fast path declines, and
+    fxr_raster_triangle draws nothing for it.  fxr-bake proves per scene
+    (every frame of its motion) which one is never taken. */
+#ifndef FXR_ENABLE_FAST_PATH
+#define FXR_ENABLE_FAST_PATH 1
+#endif
+#ifndef FXR_ENABLE_GENERAL_PATH
+#define FXR_ENABLE_GENERAL_PATH 1
+#endif
+#if !FXR_ENABLE_FAST_PATH && !FXR_ENABLE_GENERAL_PATH
+#error "enable at least one of FXR_ENABLE_FAST_PATH, FXR_ENABLE_GENERAL_PATH"
+#endif
+#if !FXR_ENABLE_GENERAL_PATH && FXR_DITHER
+#error "FXR_DITHER 1 needs FXR_ENABLE_GENERAL_PATH 1 (the fast path does not dither)"
+#endif
 
 /** Perspective correction only where it changes a pixel: a triangle whose
     colours, interpolated window-linearly, would be off by at most

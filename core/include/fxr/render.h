@@ -36,6 +36,55 @@
 #define FXR_ENABLE_VERTEX_COLORS 1
 #endif
 
+/** Memory modes of fxr_render compiled in (see fxr_render_scratch_bytes):
+    a mask of FXR_RENDER_BINNED (1), FXR_RENDER_FRAME (2), FXR_RENDER_OBJECT
+    (4), FXR_RENDER_CACHE (8).  fxr_render takes the first compiled-in mode,
+    in that order, that the scratch holds (binned needs more than one band
+    unless frame is compiled out); the pixels are the same in every mode.
+    None holds: FXR_ERR_SCRATCH (cache mode holds in any scratch, even none).
+    Default 15 (all); fxr-bake --scratch keeps the modes a given scratch
+    size and band height leave possible. */
+#define FXR_RENDER_BINNED 1
+#define FXR_RENDER_FRAME 2
+#define FXR_RENDER_OBJECT 4
+#define FXR_RENDER_CACHE 8
+#ifndef FXR_RENDER_MODES
+#define FXR_RENDER_MODES 15
+#endif
+#if (FXR_RENDER_MODES) < 1 || (FXR_RENDER_MODES) > 15
+#error "FXR_RENDER_MODES must be a nonzero mask of FXR_RENDER_BINNED, _FRAME, _OBJECT, _CACHE (1..15)"
+#endif
+/** Homogeneous clipping compiled in (1, default) or out (0: a triangle with
+    a vertex outside the guard band, behind the eye or beyond near/far makes
+    fxr_render return FXR_ERR_FORMAT, even one that would be rejected whole;
+    fxr-bake proves when a scene's vertices never get there). */
+#ifndef FXR_ENABLE_CLIP
+#define FXR_ENABLE_CLIP 1
+#endif
+/** 1: every object's model-view matrix must be a rotation times a uniform
+    scale (else fxr_render returns FXR_ERR_FORMAT): the normal matrix is its
+    3x3 over the scale and no normal is renormalised, so neither the
+    cofactor matrix nor the per-vertex normalisation is compiled in.
+    Default 0 (any invertible model matrix).  The pixels are the same: the
+    default build takes the same branch for such matrices. */
+#ifndef FXR_SIMILARITY_ONLY
+#define FXR_SIMILARITY_ONLY 0
+#endif
+/** Flat shading of a mesh without face normals: the face normal from a
+    cross product in eye space (1, default), or compiled out (0: such an
+    object makes fxr_render return FXR_ERR_FORMAT). */
+#ifndef FXR_ENABLE_FACE_CROSS
+#define FXR_ENABLE_FACE_CROSS 1
+#endif
+/** 1: the camera must be orthographic (else fxr_render returns
+    FXR_ERR_FORMAT): clip w is the same at every vertex, so the perspective
+    correction is compiled out (FXR_PERSPECTIVE must then be 0).  Default 0. */
+#ifndef FXR_ORTHO_ONLY
+#define FXR_ORTHO_ONLY 0
+#endif
+#if FXR_ORTHO_ONLY && FXR_PERSPECTIVE
+#error "FXR_ORTHO_ONLY 1 needs FXR_PERSPECTIVE 0 (an orthographic camera has nothing to correct)"
+#endif
 /* Largest |eye-space coordinate| (units, not raw) of any vertex the core
    renders within the error bounds of docs/: eye-space positions are Q16.16
    and the light equation needs P_l - p in Q16.16 (shade.h).  Hosted loaders
@@ -98,7 +147,23 @@ typedef struct {
     uint32_t triangles_clipped;/* needed clipping (outcode not all zero) */
     uint32_t triangles_drawn;  /* reached the rasterizer (after clipping, per band) */
     uint32_t pixels_drawn;     /* fragments that passed the depth test and were written */
+    uint32_t paths;            /* FXR_PATH_* bits: the optional paths the frame took */
 } fxr_stats;
+
+/* fxr_stats.paths: what a frame needed of the code a per-scene config can
+   compile out (fxr-bake renders every frame of a scene's motion and keeps
+   what any frame needed). */
+enum {
+    FXR_PATH_NOPROJ = 1,       /* a triangle with a vertex outside the guard band or near/far (clipper) */
+    FXR_PATH_GENERAL = 2,      /* a triangle the fast path declined (general path) */
+    FXR_PATH_SMALL = 4,        /* a triangle the fast path did not decline for its size */
+    FXR_PATH_RENORM = 8,       /* a model-view matrix that is not a rotation times a uniform scale */
+    FXR_PATH_FACE_CROSS = 16,  /* a flat face normal by cross product (mesh without face normals) */
+    FXR_PATH_BINNED = 32,      /* the memory mode of fxr_render: binned, frame, object, cache */
+    FXR_PATH_FRAME = 64,
+    FXR_PATH_OBJECT = 128,
+    FXR_PATH_CACHE = 256
+};
 
 /* Called after each band: rows [y0, y0 + rows) are final in band->color.
    The port may start an asynchronous transfer of band->color (DMA) and
@@ -154,5 +219,18 @@ uint32_t fxr_render_scratch_size(uint32_t max_verts);
 int fxr_render(const fxr_scene *s, fxr_target *t, fxr_stats *stats);
 
 enum { FXR_OK = 0, FXR_ERR_ARG = -1, FXR_ERR_SCRATCH = -2, FXR_ERR_FORMAT = -3 };
+
+/* Every call of fxr_render refers to the configuration it was compiled
+   with (fxr/config_id.h): a program whose units disagree on the options
+   that change struct layouts fails to link, naming the configuration. */
+#include "fxr/config_id.h"
+#if FXR_CONFIG_CHECK
+static inline int fxr_render_checked_(const fxr_scene *s, fxr_target *t, fxr_stats *stats)
+{
+    FXR_CONFIG_REF();
+    return (fxr_render)(s, t, stats);
+}
+#define fxr_render(s, t, stats) fxr_render_checked_(s, t, stats)
+#endif
 
 #endif /* FXR_RENDER_H */
