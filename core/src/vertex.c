@@ -93,12 +93,18 @@ static void row_norms(fxr_xf (*N)[4], fxr_xf *n2)
     }
 }
 
+
+
+
 /* Rows orthogonal and of equal lengths (a rotation times a uniform scale),
-   to 2^-17 relative in |row|^2. */
+   to 2^-15 relative in |row|^2 and in the dot products: the Q16.16
+   rounding of a rotation (a look-at view times a spun model leaves up to
+   ~2^-15.5), so a unit normal comes out unit to ~2^-15, the Q1.14 rounding
+   of the renormalised one. */
 static int rows_similar(fxr_xf (*N)[4], const fxr_xf *n2)
 {
     int sim = n2[0].m != 0;
-    const int64_t one = (int64_t)1 << 30, tol = (int64_t)1 << 13;
+    const int64_t one = (int64_t)1 << 30, tol = (int64_t)1 << 15;
     fxr_xf t, r;
     for (int a = 0; a < 3 && sim; a++) {
         if (a > 0) {
