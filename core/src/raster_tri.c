@@ -504,6 +504,7 @@ uint32_t fxr_general_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_
 /* rvert -> fast-path vertex: colours from Q8.16 (channels 0) or already in
    the channel scale with the half (1), into the span format; false when a
    value is out of the fast path's range */
+#if FXR_ENABLE_FAST_PATH
 static int vrec_from(fxr_vrec *f, const fxr_rvert *v, int fmt, int channels)
 {
     int64_t ch[3];
@@ -526,6 +527,7 @@ static int vrec_from(fxr_vrec *f, const fxr_rvert *v, int fmt, int channels)
     }
     return 1;
 }
+#endif
 
 uint32_t fxr_tri_draw(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_raster_state *st,
                       const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, int channels, unsigned *paths)

@@ -811,6 +811,7 @@ static int frame_setup(frame_mem *F, const fxr_scene *s, const fxr_target *t)
     return FXR_OK;
 }
 
+#if HAS_FULL_MODE || HAS_MODE(FXR_RENDER_OBJECT)
 static void vsource_full(vsource *src, uint8_t *base, const vtx_prep *P)
 {
     src->base = base;
@@ -819,6 +820,7 @@ static void vsource_full(vsource *src, uint8_t *base, const vtx_prep *P)
     src->mask = 0;
     src->P = P;
 }
+#endif
 
 #if HAS_FULL_MODE || HAS_MODE(FXR_RENDER_OBJECT)
 static void position_pass(const vtx_prep *P, uint8_t *base)
