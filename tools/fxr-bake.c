@@ -28,6 +28,7 @@
  */
 #define _POSIX_C_SOURCE 200809L
 #include "bridge_build.h"
+#include "bake/spin.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -83,22 +84,6 @@ typedef struct {
     int nrows, rows[8];              /* band heights the caller renders with */
 } bake_opts;
 
-/* The model matrix of object o in motion frame f: f = 0 the scene as
-   baked, f = 1..spin the spin frames k = f - 1, exactly as
-   ports/fw/examples/scene.c computes them. */
-static void frame_model(fxr_mat4 *out, const fxr_mat4 *model, int f, int spin)
-{
-    if (f == 0) {
-        for (int i = 0; i < 16; i++) out->m[i] = model->m[i];
-        return;
-    }
-    fxr_mat4 r;
-    fxr_vec3 y;
-    fxr_vec3_set(&y, 0, FXR_Q16_ONE, 0);
-    fxr_mat4_rotate(&r, (fxr_angle)((uint32_t)(f - 1) * (FXR_ANGLE_TURN / (uint32_t)spin)), &y);
-    fxr_mat4_mul(out, &r, model);
-}
-
 /* Every frame rendered with the full core (this program's libfxr, every
    option on): the OR of fxr_stats.paths.  Returns 0 or an fxr_render error. */
 static int frame_paths(const fxr_scene *s, int spin, uint32_t *paths)
@@ -116,7 +101,7 @@ static int frame_paths(const fxr_scene *s, int spin, uint32_t *paths)
         fxr_scene sc = *s;
         for (uint32_t i = 0; i < s->nobjects; i++) {
             objs[i] = s->objects[i];
-            frame_model(&objs[i].model, &s->objects[i].model, f, spin);
+            fxr_bake_frame_model(&objs[i].model, &s->objects[i].model, f, spin);
         }
         sc.objects = objs;
         fxr_target t;
@@ -213,7 +198,7 @@ static int clip_proof(const fxr_scene *s, int spin, char *why, size_t n)
     for (int f = 0; f <= spin; f++)
         for (uint32_t o = 0; o < s->nobjects; o++) {
             fxr_mat4 Mq;
-            frame_model(&Mq, &s->objects[o].model, f, spin);
+            fxr_bake_frame_model(&Mq, &s->objects[o].model, f, spin);
             /* A = P' V M (2^-64) and B = |P'| |V| |M|, exactly */
             i128 VM[4][4], VMa[4][4], A[4][4], B[4][4], t;
             for (int i = 0; i < 4; i++)
