@@ -1,6 +1,11 @@
 /* fxr-bake: scene file -> C source for firmware.
  *
- *   fxr-bake SCENE NAME OUT_DIR [--spin N] [--scratch BYTES --rows R[,R...]]
+ *   fxr-bake [--compact] SCENE NAME OUT_DIR [--spin N] [--scratch BYTES --rows R[,R...]]
+ *
+ * --compact writes the meshes in the core's compact form (fxr_mesh.
+ * positions16: int16 positions with a per-mesh offset and power-of-two
+ * steps, int16 normals), half the bytes of positions and normals; its error
+ * is measured by make test-golden-compact (docs/performance.md).
  *
  * Writes OUT_DIR/NAME_scene.c (the fixed-point scene as const data: meshes,
  * materials, power tables, eye-space lights, camera; all in flash) and
@@ -51,6 +56,15 @@ static int write_vec3q14(FILE *f, const char *name, const fxr_vec3q14 *v, uint32
         fprintf(f, "    {%d, %d, %d},\n", v[i].x, v[i].y, v[i].z);
     if (!n) fprintf(f, "    {0, 0, 0}\n");
     return fprintf(f, "};\n") < 0;
+}
+
+static int write_i16(FILE *f, const char *name, const int16_t *v, uint32_t n)
+{
+    fprintf(f, "static const int16_t %s[%u] = {", name, n ? n : 1);
+    for (uint32_t i = 0; i < n; i++)
+        fprintf(f, "%s%d,", i % 12 == 0 ? "\n    " : " ", v[i]);
+    if (!n) fprintf(f, "\n    0");
+    return fprintf(f, "\n};\n") < 0;
 }
 
 static void write_rgb14(FILE *f, const fxr_rgb14 *c)
@@ -151,16 +165,16 @@ static int plane_ok(i128 d, i128 t, i128 w, i128 den)
 }
 
 /* Why a vertex is not proven inside: "" when it is. */
-static const char *vertex_inside(const i128 A[4][4], const i128 B[4][4], const fxr_vec3 *p, int32_t kx, int32_t ky)
+static const char *vertex_inside(const i128 A[4][4], const i128 B[4][4], const i128 pv[4], i128 ps, int32_t kx, int32_t ky)
 {
-    /* p~ = (x, y, z, 1) in Q16.16; clip c = A p~ at 2^-80, and the error
-       scale T_i = (row sum of |P| |V| |M|)_i * (sum |p~|), the same scale:
-       every rounding of the core's set-up (31-bit mantissas, 30-bit rows)
-       and of the reciprocal is far below 2^-16 of T */
-    i128 pv[4] = { p->x, p->y, p->z, 65536 }, c[4], T[4];
+    /* p~ = (x, y, z, 1) in Q16.16 (times 2^E for a compact mesh with steps
+       below 2^-16, see clip_proof); clip c = A p~ at 2^-80, and the error
+       scale T_i = (row sum of |P| |V| |M|)_i * ps, ps >= sum |p~|, the same
+       scale: every rounding of the core's set-up (31-bit mantissas, 30-bit
+       rows) and of the reciprocal is far below 2^-16 of T */
+    i128 c[4], T[4];
     if (!mat_vec(c, A, pv))
         return "clip coordinates overflow 128 bits";
-    i128 ps = iabs(pv[0]) + iabs(pv[1]) + iabs(pv[2]) + iabs(pv[3]);
     for (int i = 0; i < 4; i++) {
         i128 rs = B[i][0] + B[i][1] + B[i][2] + B[i][3];
         if (!mul_ok(rs, ps, &T[i]))
@@ -223,8 +237,30 @@ static int clip_proof(const fxr_scene *s, int spin, char *why, size_t n)
                     A[i][j] = a; B[i][j] = b;
                 }
             const fxr_mesh *m = s->objects[o].mesh;
+            /* a compact mesh: p = offset + 2^e p16 per axis, exactly at
+               Q16.16 times 2^E (E lifts the finest step to an integer);
+               the core folds offset and steps into its matrices, so its
+               rounding scales with |offset| + |2^e p16|, which ps takes */
+            int E = 0;
+            if (!m->positions)
+                for (int k = 0; k < 3; k++)
+                    if (-(m->pos_exp[k] + 16) > E) E = -(m->pos_exp[k] + 16);
             for (uint32_t v = 0; v < m->nverts; v++) {
-                const char *r = vertex_inside((const i128 (*)[4])A, (const i128 (*)[4])B, &m->positions[v], kx, ky);
+                i128 pv[4], ps = 0;
+                if (m->positions) {
+                    pv[0] = m->positions[v].x; pv[1] = m->positions[v].y; pv[2] = m->positions[v].z;
+                    for (int k = 0; k < 3; k++) ps += iabs(pv[k]);
+                } else {
+                    const int32_t off[3] = { m->pos_offset.x, m->pos_offset.y, m->pos_offset.z };
+                    for (int k = 0; k < 3; k++) {
+                        i128 st = (i128)m->positions16[3 * (size_t)v + k] * ((i128)1 << (m->pos_exp[k] + 16 + E));
+                        pv[k] = ((i128)off[k] << E) + st;
+                        ps += iabs((i128)off[k] << E) + iabs(st);
+                    }
+                }
+                pv[3] = (i128)65536 << E;
+                ps += pv[3];
+                const char *r = vertex_inside((const i128 (*)[4])A, (const i128 (*)[4])B, pv, ps, kx, ky);
                 if (*r) {
                     if (f == 0)
                         snprintf(why, n, "object %u vertex %u in the scene as baked: %s", o, v, r);
@@ -288,7 +324,7 @@ done:
 
 /* What the scene uses, for the pruned configuration. */
 typedef struct {
-    int spec, dir, point, spot, lines, flat, gouraud, phong, depth, phong_model, blinn_model, vcolors;
+    int spec, dir, point, spot, lines, flat, gouraud, phong, depth, phong_model, blinn_model, vcolors, compact;
     int offset, face_cross, depth_funcs, ortho_only, nlights;
     double max_shininess;
     int clip;                        /* the clipper is needed (not proven otherwise) */
@@ -322,10 +358,12 @@ static int scan(usage *u, const fxr_bridge_scene *b, const fxr_host_scene *s, co
         if (o->shading == FXR_SHADING_PHONG) u->phong = 1;
         if (o->colors == FXR_COLORS_VERTEX) u->vcolors = 1;
         if (o->offset_factor || o->offset_units) u->offset = 1;
-        if (o->shading == FXR_SHADING_FLAT && !o->mesh->face_normals && o->mesh->ntris) u->face_cross = 1;
+        if (o->shading == FXR_SHADING_FLAT && !o->mesh->face_normals && !o->mesh->face_normals16 && o->mesh->ntris)
+            u->face_cross = 1;
     }
     const fxr_scene *sc = &b->scene;
     u->depth = sc->depth_test;
+    u->compact = s->compact;
     u->depth_funcs = sc->depth_test ? 1 << sc->depth_func : 1;
     /* smooth shading under an orthographic camera: w is the same everywhere */
     u->ortho_only = (u->gouraud || u->phong) && sc->proj.ortho &&
@@ -366,9 +404,11 @@ static unsigned long long arrays_bytes(const fxr_bridge_scene *b)
     unsigned long long n = 0;
     for (uint32_t i = 0; i < b->scene.nobjects; i++) {
         const fxr_mesh *m = &b->meshes[i];
-        n += (unsigned long long)m->nverts * sizeof(fxr_vec3) + 3ull * m->ntris * sizeof(fxr_index);
+        n += (unsigned long long)m->nverts * (m->positions ? sizeof(fxr_vec3) : 6u) + 3ull * m->ntris * sizeof(fxr_index);
         if (m->normals) n += (unsigned long long)m->nverts * sizeof(fxr_vec3q14);
+        if (m->normals16) n += 6ull * m->nverts;
         if (m->face_normals) n += (unsigned long long)m->ntris * sizeof(fxr_vec3q14);
+        if (m->face_normals16) n += 6ull * m->ntris;
         if (m->edge_flags) n += m->ntris;
         if (m->colors) n += 3ull * m->nverts;
         if (b->materials[i].shininess) n += sizeof(fxr_pow_table);
@@ -402,6 +442,8 @@ static int write_config(FILE *f, const char *name, const usage *u, const char *s
     fprintf(f, "#define FXR_ENABLE_OFFSET %d   /* an object has a polygon offset */\n", u->offset);
     fprintf(f, "#define FXR_ENABLE_VERTEX_COLORS %d   /* an object has `colors vertex` */\n", u->vcolors);
     fprintf(f, "#define FXR_ENABLE_FACE_CROSS %d   /* a flat object without face normals */\n", u->face_cross);
+    fprintf(f, "#define FXR_MESH_FORMS %d   /* %s meshes (fxr-bake%s) */\n", u->compact ? 2 : 1,
+            u->compact ? "compact" : "full", u->compact ? " --compact" : "");
     if (!u->gouraud && !u->phong) {
         fprintf(f, "#define FXR_PERSPECTIVE 0   /* flat colours are constant: nothing to correct */\n");
     } else if (u->ortho_only) {
@@ -463,14 +505,20 @@ int main(int argc, char **argv)
     bake_opts op;
     memset(&op, 0, sizeof op);
     op.scratch = -1;
-    const char *usage_line = "usage: fxr-bake SCENE NAME OUT_DIR [--spin N] [--scratch BYTES --rows R[,R...]]\n";
-    if (argc < 4) {
-        fputs(usage_line, stderr);
-        return 2;
-    }
-    for (int a = 4; a < argc; a++) {
+    const char *usage_line = "usage: fxr-bake [--compact] SCENE NAME OUT_DIR [--spin N] [--scratch BYTES --rows R[,R...]]\n";
+    const char *pos[3];
+    int npos = 0, compact = 0;
+    for (int a = 1; a < argc; a++) {
         char *end = NULL;
-        if (strcmp(argv[a], "--spin") == 0 && a + 1 < argc) {
+        if (strncmp(argv[a], "--", 2) != 0) {
+            if (npos == 3) {
+                fprintf(stderr, "fxr-bake: unexpected argument '%s'\n%s", argv[a], usage_line);
+                return 2;
+            }
+            pos[npos++] = argv[a];
+        } else if (strcmp(argv[a], "--compact") == 0) {
+            compact = 1;
+        } else if (strcmp(argv[a], "--spin") == 0 && a + 1 < argc) {
             long v = strtol(argv[++a], &end, 10);
             if (*end || v < 1 || v > 65536 || 65536 % v) {
                 fprintf(stderr, "fxr-bake: --spin %s: frames per turn must divide 65536 (1..65536)\n", argv[a]);
@@ -502,11 +550,15 @@ int main(int argc, char **argv)
             return 2;
         }
     }
+    if (npos != 3) {
+        fputs(usage_line, stderr);
+        return 2;
+    }
     if ((op.scratch >= 0) != (op.nrows > 0)) {
         fprintf(stderr, "fxr-bake: --scratch and --rows go together (the memory mode depends on both)\n");
         return 2;
     }
-    const char *path = argv[1], *name = argv[2], *dir = argv[3];
+    const char *path = pos[0], *name = pos[1], *dir = pos[2];
     for (const char *p = name; *p; p++)
         if (!((*p >= 'a' && *p <= 'z') || (*p >= '0' && *p <= '9') || *p == '_')) {
             fprintf(stderr, "fxr-bake: NAME must be a C identifier of [a-z0-9_]: '%s'\n", name);
@@ -519,6 +571,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s\n", err);
         return r;
     }
+    hs.compact = compact;
     fxr_bridge_scene b;
     r = fxr_bridge_build(&b, &hs, path, err, sizeof err);
     if (r) {
@@ -551,16 +604,35 @@ int main(int argc, char **argv)
     fprintf(f, "/* Generated by fxr-bake from %s: do not edit. */\n#include \"fxr/render.h\"\n\n", path);
     char nm[256];
     for (uint32_t i = 0; i < s->nobjects; i++) {
-        const fxr_mesh *m = &b.meshes[i];
-        snprintf(nm, sizeof nm, "o%u_pos", i);
-        write_vec3(f, nm, m->positions, m->nverts);
+        /* what the core reads of this object's mesh: face normals only in
+           flat shading, edge flags only in line and point mode (the rest
+           stays out of flash) */
+        fxr_mesh mesh = b.meshes[i];
+        const fxr_mesh *m = &mesh;
+        if (s->objects[i].shading != FXR_SHADING_FLAT)
+            mesh.face_normals = NULL, mesh.face_normals16 = NULL;
+        if (s->objects[i].mode == FXR_MODE_FILL)
+            mesh.edge_flags = NULL;
+        if (m->positions) {
+            snprintf(nm, sizeof nm, "o%u_pos", i);
+            write_vec3(f, nm, m->positions, m->nverts);
+        } else {
+            snprintf(nm, sizeof nm, "o%u_pos16", i);
+            write_i16(f, nm, m->positions16, 3 * m->nverts);
+        }
         if (m->normals) {
             snprintf(nm, sizeof nm, "o%u_nrm", i);
             write_vec3q14(f, nm, m->normals, m->nverts);
+        } else if (m->normals16) {
+            snprintf(nm, sizeof nm, "o%u_nrm16", i);
+            write_i16(f, nm, m->normals16, 3 * m->nverts);
         }
         if (m->face_normals) {
             snprintf(nm, sizeof nm, "o%u_fnrm", i);
             write_vec3q14(f, nm, m->face_normals, m->ntris);
+        } else if (m->face_normals16) {
+            snprintf(nm, sizeof nm, "o%u_fnrm16", i);
+            write_i16(f, nm, m->face_normals16, 3 * m->ntris);
         }
         fprintf(f, "static const fxr_index o%u_idx[%u] = {", i, m->ntris ? 3 * m->ntris : 1);
         for (uint32_t k = 0; k < 3 * m->ntris; k++)
@@ -582,14 +654,20 @@ int main(int argc, char **argv)
             if (!m->nverts) fprintf(f, "0");
             fprintf(f, "\n};\n");
         }
-        fprintf(f, "static const fxr_mesh o%u_mesh = { o%u_pos, ", i, i);
-        if (m->normals) fprintf(f, "o%u_nrm, ", i); else fprintf(f, "NULL, ");
-        fprintf(f, "o%u_idx, ", i);
-        if (m->face_normals) fprintf(f, "o%u_fnrm, ", i); else fprintf(f, "NULL, ");
-        if (m->edge_flags) fprintf(f, "o%u_edges, ", i); else fprintf(f, "NULL, ");
-        /* fxr_mesh's fields in order: ..., nverts, ntris, colors */
-        fprintf(f, "%u, %u, ", m->nverts, m->ntris);
-        if (m->colors) fprintf(f, "o%u_col };\n", i); else fprintf(f, "NULL };\n");
+        fprintf(f, "static const fxr_mesh o%u_mesh = {\n", i);
+        if (m->positions) fprintf(f, "    .positions = o%u_pos,\n", i);
+        if (m->normals) fprintf(f, "    .normals = o%u_nrm,\n", i);
+        fprintf(f, "    .indices = o%u_idx,\n", i);
+        if (m->face_normals) fprintf(f, "    .face_normals = o%u_fnrm,\n", i);
+        if (m->edge_flags) fprintf(f, "    .edge_flags = o%u_edges,\n", i);
+        fprintf(f, "    .nverts = %u, .ntris = %u,\n", m->nverts, m->ntris);
+        if (m->colors) fprintf(f, "    .colors = o%u_col,\n", i);
+        if (m->positions16)
+            fprintf(f, "    .positions16 = o%u_pos16, .pos_offset = {%d, %d, %d}, .pos_exp = {%d, %d, %d},\n", i,
+                    m->pos_offset.x, m->pos_offset.y, m->pos_offset.z, m->pos_exp[0], m->pos_exp[1], m->pos_exp[2]);
+        if (m->normals16) fprintf(f, "    .normals16 = o%u_nrm16,\n", i);
+        if (m->face_normals16) fprintf(f, "    .face_normals16 = o%u_fnrm16,\n", i);
+        fprintf(f, "};\n");
         const fxr_material *mt = &b.materials[i];
         /* no specular colour: no power table in flash (the bridge leaves
            the pointer NULL too, so both render the same) */

@@ -1,14 +1,16 @@
 /* Renders a baked scene (fxr-bake output) in RGB565 bands and prints the
    CRC-32 of its frames:
-       frame_crc SCRATCH ROWS SPIN LAST [SCENE]
+       frame_crc SCRATCH ROWS SPIN LAST [SCENE [--compact]]
    renders frames 0..LAST (LAST <= SPIN): frame 0 the scene as baked, frame
-   f > 0 the firmware's spin frame f - 1 of SPIN (spin.h), with a SCRATCH-byte vertex scratch and
-   ROWS-row bands, and prints "crc=0x%08x frames=N" (the CRC of every band
-   row of every frame, in order).  Built twice by tools/bake.mk: with the
-   full core and with the scene's pruned config; the two lines must be
-   equal.  With -DFXR_BAKE_COMPARE (full build only) it also loads SCENE
-   through the hosted loader and the bridge and checks that the loaded
-   scene renders the same bytes (every frame) as the baked one. */
+   f > 0 the firmware's spin frame f - 1 of SPIN (spin.h), with a
+   SCRATCH-byte vertex scratch and ROWS-row bands, and prints
+   "crc=0x%08x frames=N" (the CRC of every band row of every frame, in
+   order).  Built twice by scripts/bake-sizes: with the full core and with
+   the scene's pruned config; the two lines must be equal.  With
+   -DFXR_BAKE_COMPARE (full build only) it also loads SCENE through the
+   hosted loader and the bridge (in compact form with --compact, for a scene
+   fxr-bake --compact wrote) and checks that the loaded scene renders the
+   same bytes (every frame) as the baked one. */
 #include "fxr/render.h"
 #include "spin.h"
 #include "../../ports/fw/fw.h"   /* fxr_fw_crc32: the firmware's frame CRC */
@@ -81,11 +83,16 @@ int main(int argc, char **argv)
         return 1;
     printf("crc=0x%08x frames=%d\n", crc, last + 1);
 #ifdef FXR_BAKE_COMPARE
-    if (argc < 6) { fprintf(stderr, "frame_crc: the full build compares with SCENE\n"); return 2; }
+    if (argc < 6 || (argc == 7 && strcmp(argv[6], "--compact")) || argc > 7) {
+        fprintf(stderr, "usage: frame_crc SCRATCH ROWS SPIN LAST SCENE [--compact] (the full build compares with SCENE)\n");
+        return 2;
+    }
     static fxr_host_scene hs;
     char err[512];
     fxr_bridge_scene b;
-    if (fxr_host_scene_load(&hs, argv[5], err, sizeof err) || fxr_bridge_build(&b, &hs, argv[5], err, sizeof err)) {
+    int lr = fxr_host_scene_load(&hs, argv[5], err, sizeof err);
+    hs.compact = argc == 7;     /* as fxr-bake --compact baked it */
+    if (lr || fxr_bridge_build(&b, &hs, argv[5], err, sizeof err)) {
         fprintf(stderr, "%s\n", err);
         return 2;
     }
