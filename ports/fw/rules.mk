@@ -25,7 +25,9 @@ FW_EXAMPLE_DEFS_hud ?= -DFXR_FW_MAX_WIDTH=160 -DFXR_FW_MAX_BPP=1 -DFXR_FW_DEPTH=
 
 # Baked scenes: ports/fw/scenes/NAME.scene (or FW_SCENE_SRC_NAME) -> fxr-bake
 # -> NAME_scene.c + NAME_config.h (the pruned core configuration), rendered by
-# fxr_render() through ports/fw/examples/scene.c.  Vertex scratch:
+# fxr_render() through ports/fw/examples/scene.c (--spin 32: the config is
+# proven for every frame of that example's spin, 1/32 turn a frame, not only
+# the scene as baked).  Vertex scratch:
 # FW_SCENE_SCRATCH bytes on every target (fxr_render works with any size;
 # less means more repeated vertex work), so the targets' instruction counts
 # compare like with like.  FW_SCENE_SCRATCH=full: the core's fastest mode
@@ -65,7 +67,7 @@ FW_EXAMPLE_CORE_DEFS_$(1) := -I$$(FW_SCENE_DIR) -DFXR_CONFIG_FILE='"$(1)_config.
 FW_EXAMPLE_DEPS_$(1) := $$(FW_SCENE_DIR)/$(1)_config.h
 $$(FW_SCENE_DIR)/$(1)_scene.c $$(FW_SCENE_DIR)/$(1)_config.h &: $(call fw_scene_src,$(1)) $$(BUILD)/fxr-bake
 	@mkdir -p $$(@D)
-	$$(BUILD)/fxr-bake $$< $(1) $$(@D)
+	$$(BUILD)/fxr-bake $$< $(1) $$(@D) --spin 32
 endef
 $(foreach s,$(FW_SCENES),$(eval $(call fw_scene,$(s))))
 
