@@ -13,6 +13,19 @@
 #include "shade_internal.h"
 #include "xmath.h"
 
+/* Format classes with the formats compiled out folded away (fxr_render
+   refuses a band in a format that is not compiled in). */
+#define FXR_HAS_565_ANY (FXR_HAS_RGB565 || FXR_HAS_RGB565_BE)
+#define FXR_HAS_8BIT_ANY (FXR_HAS_RGB888 || FXR_HAS_XRGB8888 || FXR_HAS_L8)
+static inline int fxr_fmt_565(int fmt)
+{
+    return FXR_HAS_565_ANY && (!FXR_HAS_8BIT_ANY || fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE);
+}
+static inline int fxr_fmt_l8(int fmt)
+{
+    return FXR_HAS_L8 && ((FXR_FORMATS) == (1 << 4) || fmt == FXR_FMT_L8);
+}
+
 #define FXR_S FXR_SUBPIXEL_BITS
 #define FXR_HALF (1 << (FXR_S - 1))
 
@@ -91,9 +104,9 @@ static inline int64_t fxr_div255(int64_t v)
 static inline void fxr_to_channels(int fmt, const int32_t *v, int64_t *c)
 {
     int64_t r = v[0], g = v[1], b = v[2];
-    if (fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE) {
+    if (fxr_fmt_565(fmt)) {
         c[0] = fxr_div255(r * 31); c[1] = fxr_div255(g * 63); c[2] = fxr_div255(b * 31);
-    } else if (fmt == FXR_FMT_L8) {
+    } else if (fxr_fmt_l8(fmt)) {
         c[0] = (r * 77 + g * 150 + b * 29) / 256; c[1] = c[2] = 0;
     } else {
         c[0] = r; c[1] = g; c[2] = b;
@@ -155,7 +168,7 @@ static inline int64_t fxr_range3(int64_t a, int64_t b, int64_t c)
    fxr_span_shift: the shift from the Q.16 channel scale to the span format. */
 static inline int fxr_span_shift(int fmt, int ch)
 {
-    if (fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE)
+    if (fxr_fmt_565(fmt))
         return ch == 1 ? 6 : 5;
     return 8;
 }
@@ -164,11 +177,11 @@ static inline int fxr_span_shift(int fmt, int ch)
    Q8.16 colour c * 1020, plus the half, shifted). */
 static inline void fxr_span_from_c14(int fmt, int32_t r, int32_t g, int32_t b, uint16_t *o)
 {
-    if (fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE) {
+    if (fxr_fmt_565(fmt)) {
         o[0] = (uint16_t)(((uint32_t)r * 124u + 32768u) >> 5);
         o[1] = (uint16_t)(((uint32_t)g * 252u + 32768u) >> 6);
         o[2] = (uint16_t)(((uint32_t)b * 124u + 32768u) >> 5);
-    } else if (fmt == FXR_FMT_L8) {
+    } else if (fxr_fmt_l8(fmt)) {
         /* (1020 (77 r + 150 g + 29 b)) / 256 = (255 (...)) / 64 */
         o[0] = (uint16_t)((((255u * (77u * (uint32_t)r + 150u * (uint32_t)g + 29u * (uint32_t)b)) >> 6) + 32768u) >> 8);
         o[1] = o[2] = 128;
@@ -212,6 +225,18 @@ typedef struct {
 
 /* Largest bounding box (pixels, both ways) the fast path takes. */
 #define FXR_FAST_MAX_EXTENT 32
+/* The fast path's size test (fxr_fast_begin): true when the bounding box of
+   the three window positions (subpixels) is within FXR_FAST_MAX_EXTENT. */
+static inline int fxr_fast_small(int32_t x0, int32_t y0, int32_t x1, int32_t y1, int32_t x2, int32_t y2)
+{
+    const int32_t ext = FXR_FAST_MAX_EXTENT * FXR_SUBPIXEL_ONE;
+    int32_t xl = x0 < x1 ? x0 : x1, xh = x0 < x1 ? x1 : x0, yl = y0 < y1 ? y0 : y1, yh = y0 < y1 ? y1 : y0;
+    if (x2 < xl) xl = x2;
+    if (x2 > xh) xh = x2;
+    if (y2 < yl) yl = y2;
+    if (y2 > yh) yh = y2;
+    return (int64_t)yh - yl < ext && (int64_t)xh - xl < ext;
+}
 #define FXR_FAST_MAX_ROWS (FXR_FAST_MAX_EXTENT + 1)
 /* a pixel index inside the framebuffer (16 bits unless a frame can be wider) */
 #if (1L << (29 - 2 * FXR_SUBPIXEL_BITS)) < 32768L * (FXR_GUARD_BAND + 1)   /* FXR_MAX_FB_DIM < 2^15 */
@@ -249,11 +274,11 @@ int fxr_fast_plane(const fxr_fast_tri *t, int lg, int32_t a0, int32_t a1, int32_
                    uint32_t *gy);
 void fxr_fast_spans(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t frame_w);
 
-/* Draws the triangle and returns the pixels written, or -1 when it is not
-   for the fast path (larger than FXR_FAST_MAX_EXTENT pixels, a sliver whose
-   planes would need more than 32 bits, colours that need perspective
-   correction, an offset that can leave the depth range): the caller then
-   uses the general path. */
+/* Draws the triangle and returns the pixels written, or -2 when it is
+   larger than FXR_FAST_MAX_EXTENT pixels, -1 when it is not for the fast
+   path for another reason (a sliver whose planes would need more than 32
+   bits, colours that need perspective correction, an offset that can leave
+   the depth range): the caller then uses the general path. */
 int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_fast_state *st,
                           const fxr_vrec *a, const fxr_vrec *b, const fxr_vrec *c);
 
@@ -261,7 +286,9 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
    alldir), the normal and the eye position interpolated and normalised at
    every pixel (fxr_unit14_fast), the light equation of
    fxr_shade_eval_dir.  Returns -1 where the general path is needed (as
-   fxr_fast_triangle, and where the varyings need perspective correction). */
+   fxr_fast_triangle: -2 too large, -1 other reasons, among them lights
+   that are not all directional and varyings that need perspective
+   correction). */
 typedef struct {
     uint8_t depth_test, depth_func;
     uint8_t vcol;                  /* vertex colours: c is the ambient = diffuse colour */
@@ -278,8 +305,12 @@ uint32_t fxr_general_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_
                               const fxr_raster_state *st, const fxr_rvert *a, const fxr_rvert *b,
                               const fxr_rvert *c, int channels);
 /* fxr_raster_triangle with the same choice of varyings: the fast path
-   where it can, else the general one. */
+   where it can, else the general one.  *paths gets FXR_PATH_SMALL when the
+   fast path was tried on a triangle within its size limit, FXR_PATH_GENERAL
+   when the general path was needed (with FXR_ENABLE_GENERAL_PATH 0 the
+   triangle is then not drawn; with FXR_ENABLE_FAST_PATH 0 a small one is
+   drawn by the general path: the caller decides what that means). */
 uint32_t fxr_tri_draw(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_raster_state *st,
-                      const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, int channels);
+                      const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, int channels, unsigned *paths);
 
 #endif
