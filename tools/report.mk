@@ -6,11 +6,13 @@
 #   make report [REPORT_FRAMES=31]
 
 REPORT_FRAMES ?= 31
-PROBE_SRC := tools/report/probe.c ports/hosted/scene.c ports/hosted/shapes_host.c ports/hosted/core_bridge.c \
+PROBE_SRC := tools/report/probe.c ports/hosted/scene.c ports/hosted/shapes_host.c ports/hosted/core_bridge.c ports/hosted/texture_host.c \
              $(wildcard ports/hosted/ply_file.c ports/hosted/mesh_host.c)
 PROBE_OBJ := $(PROBE_SRC:%.c=$(BUILD)/hostport/%.o)
 
-$(BUILD)/fxr-report-probe: $(PROBE_OBJ) $(LIBFXR)
+# no OpenImageIO in this program (valgrind runs it): texture images come
+# from the fxr-imgcat child process
+$(BUILD)/fxr-report-probe: $(PROBE_OBJ) $(LIBFXR) $(BUILD)/fxr-imgcat
 	$(CC) -o $@ $(PROBE_OBJ) $(LIBFXR) -lm
 
 .PHONY: report

@@ -19,6 +19,7 @@
 #include "fxr/clip.h"
 #include "vertex.h"
 #include "raster_internal.h"
+#include "tex_internal.h"
 
 #if FXR_CLIP_MAX_ATTR < FXR_MAX_VARYINGS
 #error "FXR_CLIP_MAX_ATTR must be >= FXR_MAX_VARYINGS (render.c carries up to that many attributes through clipping)"
@@ -26,7 +27,7 @@
 
 uint32_t fxr_render_scratch_size(uint32_t max_verts)
 {
-    return max_verts * (uint32_t)sizeof(vrec_pp) + 8u;
+    return max_verts * (uint32_t)sizeof(vrec_max) + 8u;
 }
 
 /* ---- scratch layout ------------------------------------------------- */
@@ -35,7 +36,7 @@ uint32_t fxr_render_scratch_size(uint32_t max_verts)
 
 static uint32_t obj_rec_bytes(const fxr_object *o)
 {
-    return o->shading == FXR_SHADING_PHONG ? (uint32_t)sizeof(vrec_pp) : (uint32_t)sizeof(vrec);
+    return fxr_vtx_rec_bytes(o);
 }
 
 typedef struct {
@@ -113,8 +114,8 @@ typedef struct {
     uint32_t stride, mask;
     int full;
     const vtx_prep *P;
-    vrec_pp tmp[2];         /* triangle vertices whose slots collide */
-    vrec_pp own[4];         /* the cache when the caller's scratch is smaller */
+    vrec_max tmp[2];        /* triangle vertices whose slots collide */
+    vrec_max own[4];        /* the cache when the caller's scratch is smaller */
 } vsource;
 
 static inline vrec *rec_at(const vsource *src, uint32_t slot)
@@ -145,6 +146,10 @@ static void process(const vtx_prep *P, uint32_t i, vrec *r)
 {
     fxr_vtx_position(P, &P->o->mesh->positions[i], r);
     r->tag = (fxr_index)i;
+#if FXR_ENABLE_TEXTURES
+    if (P->uv_off)
+        fxr_tex_vertex_uv(P->o->texture, &P->o->mesh->texcoords[2 * (size_t)i], (int32_t *)(void *)((uint8_t *)r + P->uv_off));
+#endif
 }
 
 static vrec *fetch(vsource *src, uint32_t i, const vrec *a, const vrec *b, int k)
@@ -154,7 +159,7 @@ static vrec *fetch(vsource *src, uint32_t i, const vrec *a, const vrec *b, int k
     vrec *c = rec_at(src, i & src->mask);
     if ((c == a && a->tag != i) || (c == b && b->tag != i)) {
         /* the slot holds another vertex of this same triangle: keep it */
-        c = &src->tmp[k].v;
+        c = (vrec *)(void *)&src->tmp[k];
         process(src->P, i, c);
         return c;
     }
@@ -175,6 +180,10 @@ typedef struct {
     phong_ctx pc;
     int nvary;              /* general path varyings: 3 (Gouraud, flat), 6 or 9 (per-pixel) */
     int32_t band_top, band_bot;   /* band rows in subpixels */
+#if FXR_ENABLE_TEXTURES
+    int textured;           /* the object has a texture: its triangles go to raster_tex.c */
+    fxr_tex_state ts;
+#endif
 } draw_ctx;
 
 static void set_state(draw_ctx *d, const fxr_scene *s, const vtx_prep *P)
@@ -198,6 +207,22 @@ static void set_state(draw_ctx *d, const fxr_scene *s, const vtx_prep *P)
     d->fs.depth_func = s->depth_func;
     d->fs.colour = FXR_FAST_GOURAUD;
     d->fs.zoff = 0;
+#if FXR_ENABLE_TEXTURES
+    d->textured = o->texture != NULL;
+    if (d->textured) {
+        d->ts.tex = o->texture;
+        d->ts.env = o->tex_env;
+        d->ts.flat = (uint8_t)(o->shading == FXR_SHADING_FLAT);
+        d->ts.nvary = (uint8_t)d->nvary;
+        d->ts.depth_test = s->depth_test;
+        d->ts.depth_func = s->depth_func;
+        d->ts.offset_on = d->st.offset_on;
+        d->ts.offset_factor = o->offset_factor;
+        d->ts.offset_units = o->offset_units;
+        d->ts.frag = d->st.frag;
+        d->ts.frag_user = d->st.frag_user;
+    }
+#endif
 }
 
 /* Face orientation test on window-space area: true when the triangle must
@@ -314,12 +339,27 @@ static void flat_colour(const draw_ctx *d, uint32_t t, const fxr_index *idx, uin
     out[0] = (uint16_t)col.r; out[1] = (uint16_t)col.g; out[2] = (uint16_t)col.b;
 }
 
+#if FXR_ENABLE_TEXTURES
+/* A record's texture coordinates (vertex.h: after the shading record). */
+static inline const int32_t *rec_uv(const draw_ctx *d, const vrec *r)
+{
+    return (const int32_t *)(const void *)((const uint8_t *)r + d->P->uv_off);
+}
+#endif
+
 /* Draws one projected triangle (already culled) in the object's mode. */
 static void draw_rverts(draw_ctx *d, const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, unsigned edges)
 {
     const fxr_scene *s = d->s;
     uint32_t n = 0;
     d->stats->triangles_drawn++;
+#if FXR_ENABLE_TEXTURES
+    if (d->textured) {
+        d->stats->pixels_drawn += fxr_tex_triangle(d->fb, s->width, s->height, &d->ts, a, b, c);
+        (void)edges;
+        return;
+    }
+#endif
     if (d->P->o->mode == FXR_MODE_FILL) {
         n = fxr_tri_draw(d->fb, s->width, s->height, &d->st, a, b, c, d->nvary == 3);
     } else {
@@ -349,6 +389,25 @@ static void draw_recs(draw_ctx *d, const vrec *r0, const vrec *r1, const vrec *r
                       unsigned edges)
 {
     const fxr_object *o = d->P->o;
+#if FXR_ENABLE_TEXTURES
+    if (d->textured) {
+        /* colours (or per-pixel varyings) as the general path takes them,
+           then the texture coordinates */
+        fxr_rvert tv[3];
+        const vrec *rs[3] = { r0, r1, r2 };
+        for (int k = 0; k < 3; k++) {
+            to_rvert(&tv[k], rs[k]);
+            if (flat)
+                flat_vary(d, flat, tv[k].v);
+            else
+                rec_vary(d, rs[k], tv[k].v);
+            tv[k].v[d->nvary] = rec_uv(d, rs[k])[0];
+            tv[k].v[d->nvary + 1] = rec_uv(d, rs[k])[1];
+        }
+        draw_rverts(d, &tv[0], &tv[1], &tv[2], edges);
+        return;
+    }
+#endif
     if (o->mode == FXR_MODE_FILL && d->nvary == 3 && !FXR_DITHER) {
         if (flat) {
             d->fs.colour = FXR_FAST_FLAT;
@@ -390,6 +449,10 @@ static void draw_clipped(draw_ctx *d, const fxr_index *idx, const vrec **rs, con
     const vtx_prep *P = d->P;
     const fxr_mesh *m = P->o->mesh;
     int nv = d->nvary;
+#if FXR_ENABLE_TEXTURES
+    if (d->textured)
+        nv += 2;        /* u, v after the colours (check_scene keeps nv <= FXR_MAX_VARYINGS) */
+#endif
     fxr_clip_vert in[3], out[FXR_CLIP_MAX_VERTS];
     unsigned planes = 0;
     for (int k = 0; k < 3; k++) {
@@ -400,6 +463,12 @@ static void draw_clipped(draw_ctx *d, const fxr_index *idx, const vrec **rs, con
         } else {
             rec_vary(d, rs[k], in[k].attr);
         }
+#if FXR_ENABLE_TEXTURES
+        if (d->textured) {
+            in[k].attr[d->nvary] = rec_uv(d, rs[k])[0];
+            in[k].attr[d->nvary + 1] = rec_uv(d, rs[k])[1];
+        }
+#endif
     }
     d->stats->triangles_clipped++;
     int n = fxr_clip_triangle(out, &in[0], &in[1], &in[2], nv, planes);
@@ -632,6 +701,21 @@ static int check_scene(const fxr_scene *s, const fxr_target *t)
         if (o->mode != FXR_MODE_FILL)
             return FXR_ERR_FORMAT;            /* built without lines/points */
 #endif
+        if (o->texture) {
+#if FXR_ENABLE_TEXTURES
+            int te = fxr_texture_check(o->texture);
+            if (te)
+                return te;
+            if (!o->mesh->texcoords || o->tex_env > FXR_TEX_REPLACE)
+                return FXR_ERR_ARG;
+            /* not implemented: textured lines and points; per-pixel
+               shading with vertex colours (11 varyings) */
+            if (o->mode != FXR_MODE_FILL || (o->shading == FXR_SHADING_PHONG && o->colors == FXR_COLORS_VERTEX))
+                return FXR_ERR_FORMAT;
+#else
+            return FXR_ERR_FORMAT;            /* built without textures */
+#endif
+        }
     }
     if (t->scratch_bytes && !t->scratch)
         return FXR_ERR_SCRATCH;

@@ -204,7 +204,12 @@ void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int f
     P->shading = o->shading;
     P->vcol = (uint8_t)(FXR_ENABLE_VERTEX_COLORS && o->colors == FXR_COLORS_VERTEX);
     P->need_eye = (uint8_t)(P->sp.need_pos || o->shading == FXR_SHADING_PHONG);
-    P->rec_bytes = o->shading == FXR_SHADING_PHONG ? (uint32_t)sizeof(vrec_pp) : (uint32_t)sizeof(vrec);
+    P->rec_bytes = fxr_vtx_rec_bytes(o);
+    P->uv_off = 0;
+#if FXR_ENABLE_TEXTURES
+    if (o->texture)
+        P->uv_off = o->shading == FXR_SHADING_PHONG ? (uint32_t)offsetof(vrec_pptex, uv) : (uint32_t)offsetof(vrec_tex, uv);
+#endif
 }
 
 /* ---- per vertex ----------------------------------------------------- */

@@ -41,6 +41,19 @@ typedef struct {
     int32_t p[3];           /* eye position, Q16.16 */
 } vrec_pp;
 
+/* A textured object's records carry the vertex's texture coordinates
+   after the shading record (vrec or vrec_pp): u, v in level-0 texels,
+   Q16.16 (tex_internal.h), at byte offset uv_off. */
+typedef struct { vrec v; int32_t uv[2]; } vrec_tex;
+typedef struct { vrec_pp p; int32_t uv[2]; } vrec_pptex;
+
+/* The largest record of any object (fxr_render's own small cache). */
+#if FXR_ENABLE_TEXTURES
+typedef vrec_pptex vrec_max;
+#else
+typedef vrec_pp vrec_max;
+#endif
+
 static inline int32_t vrec_z14(const vrec *r) { return fxr_vrec_z14(r); }
 static inline uint32_t vrec_flags(const vrec *r) { return r->zf & (VF_NOPROJ | VF_LIT); }
 
@@ -65,10 +78,21 @@ typedef struct {
     uint8_t shading;                  /* FXR_SHADING_* */
     uint8_t fmt;                      /* framebuffer format (the span format of colours) */
     uint32_t rec_bytes;               /* bytes of one cached vertex of this object */
+    uint32_t uv_off;                  /* textured: byte offset of uv[] in a record (0: untextured) */
     fxr_shade_prep sp;
 } vtx_prep;
 
 void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int fmt);
+/* Bytes of one cached vertex of object o (vtx_prep.rec_bytes). */
+static inline uint32_t fxr_vtx_rec_bytes(const fxr_object *o)
+{
+    int pp = o->shading == FXR_SHADING_PHONG;
+#if FXR_ENABLE_TEXTURES
+    if (o->texture)
+        return pp ? (uint32_t)sizeof(vrec_pptex) : (uint32_t)sizeof(vrec_tex);
+#endif
+    return pp ? (uint32_t)sizeof(vrec_pp) : (uint32_t)sizeof(vrec);
+}
 /* Transform + project vertex `pos` into r (x, y, zf, w; colour not lit). */
 void fxr_vtx_position(const vtx_prep *P, const fxr_vec3 *pos, vrec *r);
 /* Light vertex i of the object into r (Gouraud colour or per-pixel varyings) and set VF_LIT. */

@@ -5,11 +5,12 @@
 # asserts nothing about time.  Included by the top Makefile after
 # ports/host/build.mk (HOST_CFLAGS, the hostport object rule).
 
-BENCH_SRC := ports/host/bench.c ports/fw/crc32.c ports/host/ref_osmesa.c ports/hosted/scene.c ports/hosted/shapes_host.c \
+BENCH_SRC := ports/host/bench.c ports/fw/crc32.c ports/host/ref_osmesa.c ports/hosted/scene.c ports/hosted/shapes_host.c ports/hosted/texture_host.c \
              ports/hosted/core_bridge.c $(wildcard ports/hosted/ply_file.c ports/hosted/mesh_host.c)
 BENCH_OBJ := $(BENCH_SRC:%.c=$(BUILD)/hostport/%.o)
 
-$(BUILD)/fxr-bench: $(BENCH_OBJ) $(LIBFXR)
+# no OpenImageIO (callgrind runs it): textures through fxr-imgcat
+$(BUILD)/fxr-bench: $(BENCH_OBJ) $(LIBFXR) $(BUILD)/fxr-imgcat
 	$(CC) -o $@ $(BENCH_OBJ) $(LIBFXR) -lOSMesa -lGLU -lm
 
 .PHONY: bench bench-quick

@@ -10,6 +10,14 @@
  *                               vertices of each triangle (GL's flat colour is
  *                               the provoking = last vertex's; the core's flat
  *                               uses the face normal)
+ * Textures (docs/textures.md): the host's texels (already in the core's
+ * format) go to glTexImage2D in that format (RGB565 as
+ * GL_UNSIGNED_SHORT_5_6_5, so GL makes its own 5/6-bit conversion; palette
+ * images expanded to RGB8), GL filters them (GL_NEAREST / GL_LINEAR, with
+ * `mipmap` GL_*_MIPMAP_NEAREST over levels GL builds itself with
+ * glGenerateMipmap), wraps them (GL_REPEAT / GL_CLAMP_TO_EDGE) and combines
+ * them with the lit colour (glTexEnvi GL_MODULATE / GL_REPLACE; the GLSL
+ * programs do the same with texture2D); `texscale` is GL's texture matrix.
  * Facts this relies on (Mesa 22.3, Debian 12): -lOSMesa alone exports the
  * gl* entry points; glReadPixels rows are bottom-up; the buffer is complete
  * only after glFinish; an unknown GALLIUM_DRIVER crashes inside
@@ -155,10 +163,20 @@ static const char *vs_vertex =
     "  vec3 n = normalize(gl_NormalMatrix * gl_Normal);\n"
     "  gl_FrontColor = fxr_light(pe.xyz / pe.w, n, gl_Color.rgb);\n"
     "  gl_BackColor = gl_FrontColor;\n"
+    "  gl_TexCoord[0] = gl_TextureMatrix[0] * gl_MultiTexCoord0;\n"
     "  gl_Position = ftransform();\n"
     "}\n";
+/* tex_env: 0 untextured, 1 GL_MODULATE, 2 GL_REPLACE (as glTexEnvi) */
+static const char *glsl_tex =
+    "uniform int tex_env;\n"
+    "uniform sampler2D tex;\n"
+    "vec4 fxr_tex(vec4 c) {\n"
+    "  if (tex_env == 0) return c;\n"
+    "  vec4 t = texture2D(tex, gl_TexCoord[0].st);\n"
+    "  return tex_env == 1 ? vec4(c.rgb * t.rgb, c.a) : vec4(t.rgb, c.a);\n"
+    "}\n";
 static const char *fs_vertex =
-    "void main() { gl_FragColor = gl_Color; }\n";
+    "void main() { gl_FragColor = fxr_tex(gl_Color); }\n";
 static const char *vs_pixel =
     "varying vec3 vpos;\n"
     "varying vec3 vnorm;\n"
@@ -168,19 +186,20 @@ static const char *vs_pixel =
     "  vpos = pe.xyz / pe.w;\n"
     "  vnorm = gl_NormalMatrix * gl_Normal;\n"
     "  vcol = gl_Color.rgb;\n"
+    "  gl_TexCoord[0] = gl_TextureMatrix[0] * gl_MultiTexCoord0;\n"
     "  gl_Position = ftransform();\n"
     "}\n";
 static const char *fs_pixel =
     "varying vec3 vpos;\n"
     "varying vec3 vnorm;\n"
     "varying vec3 vcol;\n"
-    "void main() { gl_FragColor = fxr_light(vpos, normalize(vnorm), vcol); }\n";
+    "void main() { gl_FragColor = fxr_tex(fxr_light(vpos, normalize(vnorm), vcol)); }\n";
 
 static GLuint compile(GLenum type, const char *body, int with_light, char *err, size_t errlen)
 {
-    const char *src[3] = {"#version 120\n", with_light ? glsl_light : "", body};
+    const char *src[4] = {"#version 120\n", with_light ? glsl_light : "", type == GL_FRAGMENT_SHADER ? glsl_tex : "", body};
     GLuint sh = glCreateShader(type);
-    glShaderSource(sh, 3, src, NULL);
+    glShaderSource(sh, 4, src, NULL);
     glCompileShader(sh);
     GLint ok = 0;
     glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
@@ -276,6 +295,7 @@ static double (*vertex_normals(const fxr_host_mesh *m))[3]
 typedef struct {
     GLfloat *pos, *nrm;          /* 3 per vertex */
     GLubyte *col;                /* 3 per vertex, or NULL (colors material) */
+    GLfloat *tc;                 /* 2 per vertex, or NULL (untextured) */
     GLboolean *edge;             /* 1 per vertex: the edge from it is a polygon edge */
     GLsizei n, cap;              /* vertices, room */
 } tri_arrays;
@@ -286,6 +306,7 @@ typedef struct tess_vert {
     GLdouble xyz[3];
     double n[3];
     double col[3];
+    double uv[2];
     struct tess_vert *next;      /* combine pool */
 } tess_vert;
 
@@ -297,7 +318,7 @@ typedef struct {
     tess_vert *pool;             /* vertices made by the combine callback */
 } tess_ctx;
 
-static int put(tri_arrays *t, const double *p, const double *n, const double *col, int boundary)
+static int put(tri_arrays *t, const double *p, const double *n, const double *col, const double *uv, int boundary)
 {
     if (t->n == t->cap) {
         if (t->cap > 0x3fffffff)
@@ -311,7 +332,9 @@ static int put(tri_arrays *t, const double *p, const double *n, const double *co
         if (ne) t->edge = ne;
         GLubyte *nc = ne && t->col ? realloc(t->col, (size_t)cap * 3) : NULL;
         if (nc) t->col = nc;
-        if (!np || !nn || !ne || (t->col && !nc))
+        GLfloat *nt = ne && t->tc ? realloc(t->tc, (size_t)cap * 2 * sizeof *nt) : NULL;
+        if (nt) t->tc = nt;
+        if (!np || !nn || !ne || (t->col && !nc) || (t->tc && !nt))
             return -1;
         t->cap = cap;
     }
@@ -321,6 +344,10 @@ static int put(tri_arrays *t, const double *p, const double *n, const double *co
         t->nrm[3 * k + c] = (GLfloat)n[c];
         if (t->col)
             t->col[3 * k + c] = (GLubyte)floor(col[c] + 0.5);
+    }
+    if (t->tc) {
+        t->tc[2 * k] = (GLfloat)uv[0];
+        t->tc[2 * k + 1] = (GLfloat)uv[1];
     }
     t->edge[k] = boundary ? GL_TRUE : GL_FALSE;
     return 0;
@@ -337,7 +364,7 @@ static void GLAPIENTRY tess_vertex(void *vd, void *user)
 {
     tess_ctx *c = user;
     const tess_vert *v = vd;
-    if (put(c->t, v->xyz, v->n, v->col, c->edge))
+    if (put(c->t, v->xyz, v->n, v->col, v->uv, c->edge))
         c->failed = 1;
 }
 static void GLAPIENTRY tess_combine(GLdouble xyz[3], void *vd[4], GLfloat w[4], void **out, void *user)
@@ -359,6 +386,8 @@ static void GLAPIENTRY tess_combine(GLdouble xyz[3], void *vd[4], GLfloat w[4], 
             v->n[a] += w[i] * s->n[a];
             v->col[a] += w[i] * s->col[a];
         }
+        v->uv[0] += w[i] * s->uv[0];
+        v->uv[1] += w[i] * s->uv[1];
     }
     v->next = c->pool;
     c->pool = v;
@@ -412,9 +441,11 @@ static int build_arrays(tri_arrays *t, const fxr_host_object *o, double (*vn)[3]
     int per_face = o->normals != HS_NORMALS_VERTEX;
     int colors = o->colors == HS_COLORS_VERTEX && m->color;
     int flat = o->shading == HS_SHADE_FLAT;
+    int textured = o->texture >= 0 && (m->uv || m->corner_uv);
     memset(t, 0, sizeof *t);
     t->col = colors ? malloc(1) : NULL;    /* grown by put() */
-    if (colors && !t->col) {
+    t->tc = textured ? malloc(1) : NULL;
+    if ((colors && !t->col) || (textured && !t->tc)) {
         snprintf(err, errlen, "out of memory");
         return -1;
     }
@@ -464,6 +495,11 @@ static int build_arrays(tri_arrays *t, const fxr_host_object *o, double (*vn)[3]
                 if (colors)
                     q->col[a] = m->color[flat ? ix[cnt - 1] : v][a];
             }
+            if (textured) {
+                const double *uv = m->corner_uv ? m->corner_uv[s0 + k] : m->uv[v];
+                q->uv[0] = uv[0];
+                q->uv[1] = uv[1];
+            }
         }
         if (cnt == 3 || convex(m, f)) {
             for (uint32_t k = 0; k + 2 < cnt && !rc; k++) {
@@ -476,7 +512,7 @@ static int build_arrays(tri_arrays *t, const fxr_host_object *o, double (*vn)[3]
                 for (int j = 0; j < 3 && !rc; j++) {
                     uint32_t a = c3[j], b = c3[(j + 1) % 3];
                     int outline = b == (a + 1) % cnt || a == (b + 1) % cnt;
-                    rc = put(t, tv[a].xyz, tv[a].n, tv[a].col, outline);
+                    rc = put(t, tv[a].xyz, tv[a].n, tv[a].col, tv[a].uv, outline);
                 }
             }
             if (rc)
@@ -512,6 +548,7 @@ static void free_arrays(tri_arrays *t)
     free(t->pos);
     free(t->nrm);
     free(t->col);
+    free(t->tc);
     free(t->edge);
     memset(t, 0, sizeof *t);
 }
@@ -527,6 +564,12 @@ static void draw_arrays(const tri_arrays *t, int edges)
         glColorPointer(3, GL_UNSIGNED_BYTE, 0, t->col);
     } else {
         glDisableClientState(GL_COLOR_ARRAY);
+    }
+    if (t->tc) {
+        glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+        glTexCoordPointer(2, GL_FLOAT, 0, t->tc);
+    } else {
+        glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     }
     /* Edge flags only matter in line/point mode; in fill mode they would
        only slow Mesa down. */
@@ -546,7 +589,71 @@ static int force_glsl;
 typedef struct {
     GLuint prog_vertex, prog_pixel;
     tri_arrays *ta;              /* per object */
+    GLuint tex[FXR_HS_MAX_TEXTURES];
 } gl_state;
+
+/* The scene's textures as GL texture objects (see the top of the file). */
+static int make_textures(const fxr_host_scene *s, gl_state *g, char *err, size_t errlen)
+{
+    if (s->ntextures == 0)
+        return 0;
+    glGenTextures(s->ntextures, g->tex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int i = 0; i < s->ntextures; i++) {
+        const fxr_host_texture *t = &s->textures[i];
+        glBindTexture(GL_TEXTURE_2D, g->tex[i]);
+        if (t->mipmap) {
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, t->nlevels - 1);
+        }
+        for (int k = 0; k < t->nlevels; k++) {
+            int wk = t->width >> k ? t->width >> k : 1, hk = t->height >> k ? t->height >> k : 1;
+            const void *px = (const uint8_t *)t->texels + t->level_off[k];
+            uint8_t *rgb = NULL;
+            switch (t->format) {
+            case HS_TEX_RGB565:
+                glTexImage2D(GL_TEXTURE_2D, k, GL_RGB565, wk, hk, 0, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, px);
+                break;
+            case HS_TEX_RGB888:
+                glTexImage2D(GL_TEXTURE_2D, k, GL_RGB8, wk, hk, 0, GL_RGB, GL_UNSIGNED_BYTE, px);
+                break;
+            case HS_TEX_XRGB8888:
+                glTexImage2D(GL_TEXTURE_2D, k, GL_RGB8, wk, hk, 0, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, px);
+                break;
+            case HS_TEX_L8:
+                glTexImage2D(GL_TEXTURE_2D, k, GL_LUMINANCE8, wk, hk, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, px);
+                break;
+            default:
+                /* palette images (one level): GL has no palette textures any
+                   more; the palette's colours, texel by texel */
+                rgb = malloc((size_t)wk * (size_t)hk * 3u);
+                if (!rgb) {
+                    snprintf(err, errlen, "out of memory for texture '%s'", t->name);
+                    return -1;
+                }
+                for (int j = 0; j < hk; j++)
+                    for (int x = 0; x < wk; x++)
+                        fxr_host_texel_rgb(t, x, j, rgb + 3 * ((size_t)j * (size_t)wk + (size_t)x));
+                glTexImage2D(GL_TEXTURE_2D, k, GL_RGB8, wk, hk, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+                free(rgb);
+                break;
+            }
+        }
+        GLint mag = t->filter ? GL_LINEAR : GL_NEAREST;
+        GLint min = t->mipmap ? (t->filter ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST) : mag;
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, mag);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min);
+        GLint wrap = t->wrap ? GL_CLAMP_TO_EDGE : GL_REPEAT;
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrap);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrap);
+    }
+    GLenum e = glGetError();
+    if (e != GL_NO_ERROR) {
+        snprintf(err, errlen, "GL error 0x%04x while making the textures", (unsigned)e);
+        return -1;
+    }
+    return 0;
+}
 
 static void set_lights(const fxr_host_scene *s)
 {
@@ -651,10 +758,24 @@ static void draw_frame(const fxr_host_scene *s, const gl_state *g)
         else if (mt->model == HS_MODEL_PHONG || force_glsl)
             prog = g->prog_vertex;
         glUseProgram(prog);
+        int tex_env = o->texture < 0 ? 0 : o->tex_env == HS_TEXENV_REPLACE ? 2 : 1;
+        if (tex_env) {
+            glEnable(GL_TEXTURE_2D);
+            glBindTexture(GL_TEXTURE_2D, g->tex[o->texture]);
+            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, tex_env == 2 ? GL_REPLACE : GL_MODULATE);
+            glMatrixMode(GL_TEXTURE);
+            glLoadIdentity();
+            glScaled(o->texscale[0], o->texscale[1], 1.0);
+            glMatrixMode(GL_MODELVIEW);
+        } else {
+            glDisable(GL_TEXTURE_2D);
+        }
         if (prog) {
             glUniform1i(glGetUniformLocation(prog, "nlights"), s->nlights);
             glUniform1i(glGetUniformLocation(prog, "phong_model"), mt->model == HS_MODEL_PHONG);
             glUniform1i(glGetUniformLocation(prog, "color_material"), vcol);
+            glUniform1i(glGetUniformLocation(prog, "tex_env"), tex_env);
+            glUniform1i(glGetUniformLocation(prog, "tex"), 0);
         }
         GLenum mode = o->mode == HS_MODE_LINE ? GL_LINE : o->mode == HS_MODE_POINT ? GL_POINT : GL_FILL;
         glPolygonMode(GL_FRONT_AND_BACK, mode);
@@ -763,6 +884,8 @@ int fxr_ref_osmesa_render(const fxr_host_scene *s, int frames, fxr_ref_image *ou
     g.prog_pixel = program(vs_pixel, fs_pixel, 1, err, errlen);
     if (!g.prog_pixel)
         goto done;
+    if (make_textures(s, &g, err, errlen))
+        goto done;
     for (int i = 0; i < s->nobjects; i++) {
         const fxr_host_object *o = &s->objects[i];
         double (*vn)[3] = NULL;
@@ -823,6 +946,8 @@ done:
             glDeleteProgram(g.prog_vertex);
         if (g.prog_pixel)
             glDeleteProgram(g.prog_pixel);
+        if (s->ntextures)
+            glDeleteTextures(s->ntextures, g.tex);
         OSMesaDestroyContext(ctx);
     }
     if (g.ta)

@@ -31,6 +31,13 @@ typedef struct {
     fxr_index **idx;
     uint8_t **edges;
     uint8_t **col;                   /* 3 bytes per vertex, or NULL (colors material) */
+    fxr_q16 **tc;                    /* 2 per vertex (s, t), or NULL (untextured) */
+    /* textures, one per host texture (objects point at them) */
+    int ntextures;
+    fxr_texture *textures;
+    fxr_tex_level (*tex_levels)[FXR_TEX_MAX_LEVELS];
+    uint8_t **tex_data;              /* every level's texels, one allocation per texture */
+    uint8_t (*tex_palette)[768];
     uint32_t max_verts, sum_verts;
 } fxr_bridge_scene;
 

@@ -181,10 +181,15 @@ void fxr_bridge_free(fxr_bridge_scene *b)
     if (b->objects) {
         for (uint32_t i = 0; i < b->scene.nobjects; i++) {
             free(b->pos[i]); free(b->nrm[i]); free(b->fnrm[i]); free(b->idx[i]); free(b->edges[i]); free(b->col[i]);
+            if (b->tc) free(b->tc[i]);
         }
     }
     free(b->objects); free(b->meshes); free(b->materials); free(b->shininess);
-    free(b->pos); free(b->nrm); free(b->fnrm); free(b->idx); free(b->edges); free(b->col);
+    free(b->pos); free(b->nrm); free(b->fnrm); free(b->idx); free(b->edges); free(b->col); free(b->tc);
+    if (b->tex_data)
+        for (int i = 0; i < b->ntextures; i++)
+            free(b->tex_data[i]);
+    free(b->tex_data); free(b->textures); free(b->tex_levels); free(b->tex_palette);
     memset(b, 0, sizeof *b);
 }
 
@@ -252,6 +257,12 @@ static int outline_edge(uint32_t i, uint32_t j, uint32_t n)
     return j == (i + 1) % n || i == (j + 1) % n;
 }
 
+/* (s, t) times texscale -> Q16.16 */
+static int tc_of(fxr_q16 *out, const double *uv, const double *scale)
+{
+    return q16(uv[0] * scale[0], &out[0]) && q16(uv[1] * scale[1], &out[1]);
+}
+
 static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *ho, const mesh_frame *fr,
                       const char *path, char *err, size_t errlen)
 {
@@ -277,6 +288,12 @@ static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *h
     /* face normals with smooth shading: every triangle gets its own three
        vertices carrying the face normal (as the GL reference does) */
     int unshare = smooth && !vertex_normals;
+    /* textured: texture coordinates per vertex (Q16.16, times texscale);
+       per-corner coordinates (the cube) give every polygon corner its own
+       vertex (fxr_host_core_verts counts the same) */
+    int textured = ho->texture >= 0;
+    int corner = textured && hm->corner_uv && !unshare;
+    int shared = !unshare && !corner;
     /* flat shading takes the colour of a triangle's last (provoking)
        vertex: a triangle of a larger polygon gets a copy of its last corner
        carrying the polygon's colour, that of the polygon's last vertex */
@@ -299,9 +316,12 @@ static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *h
         b->nrm[oi] = calloc(nverts ? nverts : 1, sizeof(fxr_vec3q14));
     if (colors)
         b->col[oi] = calloc(nverts ? 3 * (size_t)nverts : 1, 1);
+    if (textured)
+        b->tc[oi] = calloc(nverts ? 2 * (size_t)nverts : 1, sizeof(fxr_q16));
+    uint32_t *src_of = calloc(nverts ? nverts : 1, sizeof *src_of);   /* core vertex -> mesh vertex */
     int e = 0;
     if (!qpos || !ppos || !pidx || !ptri || !scratch || !b->pos[oi] || !b->idx[oi] || !b->fnrm[oi] || !b->edges[oi] ||
-        (smooth && !b->nrm[oi]) || (colors && !b->col[oi])) {
+        (smooth && !b->nrm[oi]) || (colors && !b->col[oi]) || (textured && !b->tc[oi]) || !src_of) {
         e = fail(err, errlen, "%s:%d: out of memory", path, ho->line);
         goto done;
     }
@@ -314,12 +334,25 @@ static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *h
             goto done;
         }
     }
-    if (!unshare) {
+    if (shared) {
         memcpy(b->pos[oi], qpos, hm->nverts * sizeof *qpos);
         if (colors)
             memcpy(b->col[oi], hm->color, 3 * (size_t)hm->nverts);
+        for (uint32_t v = 0; v < hm->nverts; v++) {
+            src_of[v] = v;
+            if (textured && !tc_of(b->tc[oi] + 2 * (size_t)v, hm->uv[v], ho->texscale)) {
+                e = fail(err, errlen, "%s:%d: texture coordinate of vertex %u outside the Q16.16 range", path, ho->line, v);
+                goto done;
+            }
+        }
     }
-    uint32_t t = 0, extra = hm->nverts;
+    uint32_t t = 0, extra = hm->nverts, cbase = 0;
+    if (corner) {
+        extra = 0;
+        for (uint32_t f = 0; f < hm->nfaces; f++)
+            if (hm->face_start[f + 1] - hm->face_start[f] >= 3)
+                extra += hm->face_start[f + 1] - hm->face_start[f];
+    }
     for (uint32_t f = 0; f < hm->nfaces; f++) {
         uint32_t s0 = hm->face_start[f], nv = hm->face_start[f + 1] - s0;
         const uint32_t *fv = hm->face_idx + s0;
@@ -351,24 +384,42 @@ static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *h
             for (int c = 0; c < 3; c++) {
                 uint32_t src = fv[c3[c]];
                 uint32_t dst = src;
+                const double *uv = textured ? (hm->corner_uv ? hm->corner_uv[s0 + c3[c]] : hm->uv[src]) : NULL;
+                int fresh = 0;
                 if (unshare) {
                     dst = 3 * t + (uint32_t)c;
                     b->pos[oi][dst] = qpos[src];
                     b->nrm[oi][dst] = b->fnrm[oi][t];
                     if (colors)
                         memcpy(&b->col[oi][3 * (size_t)dst], hm->color[src], 3);
+                    fresh = 1;
                 } else if (flat_colors && nv > 3 && c == 2) {
                     dst = extra++;
                     b->pos[oi][dst] = qpos[src];
                     memcpy(&b->col[oi][3 * (size_t)dst], fcol, 3);
+                    fresh = 1;
+                } else if (corner) {
+                    dst = cbase + c3[c];
+                    b->pos[oi][dst] = qpos[src];
+                    if (colors)
+                        memcpy(&b->col[oi][3 * (size_t)dst], hm->color[src], 3);
+                    fresh = 1;
+                }
+                if (fresh) {
+                    src_of[dst] = src;
+                    if (textured && !tc_of(b->tc[oi] + 2 * (size_t)dst, uv, ho->texscale)) {
+                        e = fail(err, errlen, "%s:%d: texture coordinate of face %u outside the Q16.16 range", path, ho->line, f);
+                        goto done;
+                    }
                 }
                 b->idx[oi][3 * t + c] = (fxr_index)dst;
             }
         }
+        cbase += nv;
     }
     if (vertex_normals && hm->normal) {
-        for (uint32_t v = 0; v < hm->nverts; v++)
-            unit14(&b->nrm[oi][v], hm->normal[v][0], hm->normal[v][1], hm->normal[v][2]);
+        for (uint32_t v = 0; v < nverts; v++)
+            unit14(&b->nrm[oi][v], hm->normal[src_of[v]][0], hm->normal[src_of[v]][1], hm->normal[src_of[v]][2]);
     } else if (vertex_normals) {
         /* the sum of the unit normals of the polygons at each vertex
            (Newell's, so it does not depend on how a polygon is cut into
@@ -386,8 +437,8 @@ static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *h
                 for (int a = 0; a < 3; a++)
                     vn[hm->face_idx[k]][a] += fn[a];
         }
-        for (uint32_t v = 0; v < hm->nverts; v++)
-            unit14(&b->nrm[oi][v], vn[v][0], vn[v][1], vn[v][2]);
+        for (uint32_t v = 0; v < nverts; v++)
+            unit14(&b->nrm[oi][v], vn[src_of[v]][0], vn[src_of[v]][1], vn[src_of[v]][2]);
         free(vn);
     }
     m->positions = b->pos[oi];
@@ -398,12 +449,62 @@ static int build_mesh(fxr_bridge_scene *b, uint32_t oi, const fxr_host_object *h
     m->nverts = nverts;
     m->ntris = t;
     m->colors = colors ? b->col[oi] : NULL;
+    m->texcoords = textured ? b->tc[oi] : NULL;
     if (nverts > b->max_verts)
         b->max_verts = nverts;
     b->sum_verts += nverts;
 done:
-    free(qpos); free(ppos); free(pidx); free(ptri); free(scratch);
+    free(qpos); free(ppos); free(pidx); free(ptri); free(scratch); free(src_of);
     return e;
+}
+
+/* ---- textures -------------------------------------------------------- */
+
+/* Every host texture as an fxr_texture: the host's levels (texture_host.c),
+   copied into one allocation per texture. */
+static int build_textures(fxr_bridge_scene *b, const fxr_host_scene *s, const char *path, char *err, size_t errlen)
+{
+    int nt = s->ntextures;
+    b->ntextures = nt;
+    b->textures = calloc(nt ? (size_t)nt : 1, sizeof *b->textures);
+    b->tex_levels = calloc(nt ? (size_t)nt : 1, sizeof *b->tex_levels);
+    b->tex_data = calloc(nt ? (size_t)nt : 1, sizeof *b->tex_data);
+    b->tex_palette = calloc(nt ? (size_t)nt : 1, sizeof *b->tex_palette);
+    if (!b->textures || !b->tex_levels || !b->tex_data || !b->tex_palette)
+        return fail(err, errlen, "%s: out of memory", path);
+    static const uint8_t fmt_of[] = { FXR_TEX_RGB565, FXR_TEX_RGB888, FXR_TEX_XRGB8888, FXR_TEX_L8, FXR_TEX_P4, FXR_TEX_P8 };
+    for (int i = 0; i < nt; i++) {
+        const fxr_host_texture *ht = &s->textures[i];
+        fxr_texture *t = &b->textures[i];
+        int fmt = fmt_of[ht->format];
+        uint32_t w = (uint32_t)ht->width, h = (uint32_t)ht->height;
+        int nl = ht->nlevels;
+        size_t total = ht->level_off[nl - 1] + (size_t)ht->level_stride[nl - 1] * ((h >> (nl - 1)) ? (h >> (nl - 1)) : 1u);
+        uint8_t *data = malloc(total ? total : 1);
+        if (!data)
+            return fail(err, errlen, "%s:%d: out of memory for texture '%s'", path, ht->line, ht->name);
+        b->tex_data[i] = data;
+        memcpy(data, ht->texels, total);
+        for (int k = 0; k < nl; k++) {
+            fxr_tex_level *l = &b->tex_levels[i][k];
+            l->texels = data + ht->level_off[k];
+            l->width = (uint16_t)(w >> k ? w >> k : 1);
+            l->height = (uint16_t)(h >> k ? h >> k : 1);
+            l->stride = ht->level_stride[k];
+        }
+        memcpy(b->tex_palette[i], ht->palette, sizeof b->tex_palette[i]);
+        t->levels = b->tex_levels[i];
+        t->palette = (fmt == FXR_TEX_P4 || fmt == FXR_TEX_P8) ? b->tex_palette[i] : NULL;
+        t->format = (uint8_t)fmt;
+        t->nlevels = (uint8_t)nl;
+        t->filter = (uint8_t)(ht->filter ? FXR_TEX_LINEAR : FXR_TEX_NEAREST);
+        t->wrap_s = t->wrap_t = (uint8_t)(ht->wrap ? FXR_TEX_CLAMP : FXR_TEX_REPEAT);
+        int ce = fxr_texture_check(t);
+        if (ce)
+            return fail(err, errlen, "%s:%d: texture '%s': the core cannot sample it (%s)", path, ht->line, ht->name,
+                        ce == FXR_ERR_FORMAT ? "its format, filter or mipmaps are compiled out" : "bad texture");
+    }
+    return 0;
 }
 
 /* Largest |eye-space coordinate| of the object's vertices, in double. */
@@ -442,9 +543,10 @@ int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *p
     b->idx = calloc(n ? n : 1, sizeof *b->idx);
     b->edges = calloc(n ? n : 1, sizeof *b->edges);
     b->col = calloc(n ? n : 1, sizeof *b->col);
+    b->tc = calloc(n ? n : 1, sizeof *b->tc);
     fs->nobjects = n;
     if (!b->objects || !b->meshes || !b->materials || !b->shininess || !b->pos || !b->nrm || !b->fnrm || !b->idx ||
-        !b->edges || !b->col) {
+        !b->edges || !b->col || !b->tc) {
         fxr_bridge_free(b);
         return fail(err, errlen, "%s: out of memory", path);
     }
@@ -531,6 +633,10 @@ int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *p
         fxr_light_to_eye(&L->light[i], &w, &fs->view);
     }
     fs->lighting = L;
+    if (build_textures(b, s, path, err, errlen)) {
+        fxr_bridge_free(b);
+        return 2;
+    }
 
     for (uint32_t i = 0; i < n; i++) {
         const fxr_host_object *ho = &s->objects[i];
@@ -572,6 +678,8 @@ int fxr_bridge_build(fxr_bridge_scene *b, const fxr_host_scene *s, const char *p
         o->shading = ho->shading == HS_SHADE_FLAT ? FXR_SHADING_FLAT : ho->shading == HS_SHADE_PHONG ? FXR_SHADING_PHONG : FXR_SHADING_GOURAUD;
         o->mode = ho->mode == HS_MODE_LINE ? FXR_MODE_LINE : ho->mode == HS_MODE_POINT ? FXR_MODE_POINT : FXR_MODE_FILL;
         o->colors = ho->colors == HS_COLORS_VERTEX ? FXR_COLORS_VERTEX : FXR_COLORS_MATERIAL;
+        o->texture = ho->texture >= 0 ? &b->textures[ho->texture] : NULL;
+        o->tex_env = (uint8_t)(ho->tex_env == HS_TEXENV_REPLACE ? FXR_TEX_REPLACE : FXR_TEX_MODULATE);
         if (!q16(ho->offset_factor, &o->offset_factor) || !q16(ho->offset_units, &o->offset_units)) {
             fxr_bridge_free(b);
             return fail(err, errlen, "%s:%d: polygon offset outside the Q16.16 range", path, ho->line);

@@ -11,6 +11,10 @@ void fxr_host_mesh_free(fxr_host_mesh *m)
     free(m->color);
     free(m->face_start);
     free(m->face_idx);
+    free(m->uv);
+    free(m->corner_uv);
+    m->uv = NULL;
+    m->corner_uv = NULL;
     m->pos = NULL;
     m->normal = NULL;
     m->color = NULL;

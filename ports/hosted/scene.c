@@ -28,6 +28,8 @@
 #if defined(__GNUC__) || defined(__clang__)
 #pragma weak fxr_host_ply_load
 #pragma weak fxr_host_mesh_free
+#pragma weak fxr_host_texture_load
+#pragma weak fxr_host_texture_free
 #endif
 
 /* Limits beyond which a value is "absurd": they keep every later stage (the
@@ -498,6 +500,79 @@ static int resolve_path(parser *p, int line, const char *rel, char *out, size_t 
     return 0;
 }
 
+static int find_texture(const fxr_host_scene *s, const char *name)
+{
+    for (int i = 0; i < s->ntextures; i++)
+        if (strcmp(s->textures[i].name, name) == 0)
+            return i;
+    return -1;
+}
+
+/* texture NAME FILE [filter nearest|linear] [wrap repeat|clamp] [mipmap]
+   [format rgb565|rgb888|xrgb8888|l8|p4|p8] */
+static int d_texture(parser *p)
+{
+    fxr_host_scene *s = p->s;
+    if (!more(p))
+        return fail(p, p->line, "missing value for texture NAME");
+    const char *name = p->tok[p->at];
+    int nl = p->tline[p->at];
+    if (strlen(name) >= sizeof s->textures[0].name)
+        return fail(p, nl, "texture name '%.20s...' is longer than %zu characters", name, sizeof s->textures[0].name - 1);
+    int prev = find_texture(s, name);
+    if (prev >= 0)
+        return fail(p, nl, "texture '%s' already defined at line %d", name, s->textures[prev].line);
+    if (s->ntextures >= FXR_HS_MAX_TEXTURES)
+        return fail(p, nl, "too many textures (at most %d)", FXR_HS_MAX_TEXTURES);
+    p->at++;
+    fxr_host_texture *t = &s->textures[s->ntextures];
+    memset(t, 0, sizeof *t);
+    memcpy(t->name, name, strlen(name) + 1);
+    t->line = p->line;
+    t->format = HS_TEX_RGB565;
+    if (!more(p))
+        return fail(p, cur_line(p), "missing value for texture FILE");
+    int r = resolve_path(p, p->tline[p->at], p->tok[p->at], t->path, sizeof t->path);
+    if (r)
+        return r;
+    p->at++;
+    int line_f = 0, line_w = 0, line_m = 0, line_fmt = 0;
+    while (more(p)) {
+        const char *k = p->tok[p->at];
+        int kl = p->tline[p->at];
+        int *seen;
+        if (!strcmp(k, "filter")) seen = &line_f;
+        else if (!strcmp(k, "wrap")) seen = &line_w;
+        else if (!strcmp(k, "mipmap")) seen = &line_m;
+        else if (!strcmp(k, "format")) seen = &line_fmt;
+        else
+            return fail(p, kl, "unknown texture option '%s' (expected filter, wrap, mipmap or format)", k);
+        if (*seen)
+            return fail(p, kl, "texture option '%s' given twice (first at line %d)", k, *seen);
+        *seen = kl;
+        p->at++;
+        if (seen == &line_f) {
+            static const char *const w[] = {"nearest", "linear", NULL};
+            r = choice(p, "texture filter", w, &t->filter);
+        } else if (seen == &line_w) {
+            static const char *const w[] = {"repeat", "clamp", NULL};
+            r = choice(p, "texture wrap", w, &t->wrap);
+        } else if (seen == &line_m) {
+            t->mipmap = 1;
+        } else {
+            static const char *const w[] = {"rgb565", "rgb888", "xrgb8888", "l8", "p4", "p8", NULL};
+            r = choice(p, "texture format", w, &t->format);
+        }
+        if (r)
+            return r;
+    }
+    if (t->mipmap && (t->format == HS_TEX_P4 || t->format == HS_TEX_P8))
+        return fail(p, line_m, "'mipmap' is not supported with a palette format (the averaged levels need colours "
+                               "outside the palette): use rgb565, rgb888, xrgb8888 or l8");
+    s->ntextures++;
+    return 0;
+}
+
 static int d_object(parser *p)
 {
     fxr_host_scene *s = p->s;
@@ -510,6 +585,8 @@ static int d_object(parser *p)
     o->shading = HS_SHADE_GOURAUD;
     o->mode = HS_MODE_FILL;
     o->scale[0] = o->scale[1] = o->scale[2] = 1.0;
+    o->texture = -1;
+    o->texscale[0] = o->texscale[1] = 1.0;
     int r = 0;
 
     if (!more(p))
@@ -541,6 +618,7 @@ static int d_object(parser *p)
     /* Options.  Transforms must be written in application order: scale,
        then rotates, then translate (M = T * Rn..R1 * S). */
     int line_mat = 0, line_sh = 0, line_nm = 0, line_sc = 0, line_tr = 0, line_off = 0, line_mode = 0, line_col = 0;
+    int line_tex = 0, line_env = 0, line_tsc = 0;
     while (more(p)) {
         const char *k = p->tok[p->at];
         int kl = p->tline[p->at];
@@ -553,6 +631,9 @@ static int d_object(parser *p)
         else if (!strcmp(k, "offset")) seen = &line_off;
         else if (!strcmp(k, "mode")) seen = &line_mode;
         else if (!strcmp(k, "colors")) seen = &line_col;
+        else if (!strcmp(k, "texture")) seen = &line_tex;
+        else if (!strcmp(k, "texenv")) seen = &line_env;
+        else if (!strcmp(k, "texscale")) seen = &line_tsc;
         else if (strcmp(k, "rotate") != 0)
             return fail(p, kl, "unknown object option '%s'", k);
         if (seen && *seen)
@@ -618,6 +699,24 @@ static int d_object(parser *p)
         } else if (!strcmp(k, "offset")) {
             r = num_range(p, "offset FACTOR", -HS_MAX_OFFSET, 0, HS_MAX_OFFSET, 0, &o->offset_factor);
             if (!r) r = num_range(p, "offset UNITS", -HS_MAX_OFFSET, 0, HS_MAX_OFFSET, 0, &o->offset_units);
+        } else if (!strcmp(k, "texture")) {
+            if (!more(p))
+                return fail(p, cur_line(p), "missing value for object texture NAME");
+            const char *name = p->tok[p->at];
+            int ti = find_texture(s, name);
+            if (ti < 0)
+                return fail(p, p->tline[p->at], "unknown texture '%s' (textures must be defined before use)", name);
+            o->texture = ti;
+            o->texture_line = kl;
+            p->at++;
+        } else if (!strcmp(k, "texenv")) {
+            static const char *const w[] = {"modulate", "replace", NULL};
+            r = choice(p, "texenv", w, &o->tex_env);
+        } else if (!strcmp(k, "texscale")) {
+            r = num_range(p, "texscale S", -1024.0, 0, 1024.0, 0, &o->texscale[0]);
+            o->texscale[1] = o->texscale[0];
+            if (!r && more(p) && is_decimal(peek(p)))
+                r = num_range(p, "texscale T", -1024.0, 0, 1024.0, 0, &o->texscale[1]);
         } else if (!strcmp(k, "colors")) {
             static const char *const w[] = {"material", "vertex", NULL};
             int v;
@@ -635,6 +734,14 @@ static int d_object(parser *p)
     }
     if (o->material < 0)
         return fail(p, cur_line(p), "object: missing 'material NAME'");
+    if ((line_env || line_tsc) && o->texture < 0)
+        return fail(p, line_env ? line_env : line_tsc, "'%s' without 'texture NAME'", line_env ? "texenv" : "texscale");
+    if (o->texture >= 0 && o->mode != HS_MODE_FILL)
+        return fail(p, line_tex, "'texture' is not supported with 'mode %s' (textured lines and points are not "
+                                 "implemented)", o->mode == HS_MODE_LINE ? "line" : "point");
+    if (o->texture >= 0 && o->shading == HS_SHADE_PHONG && o->colors == HS_COLORS_VERTEX)
+        return fail(p, line_tex, "'texture' is not supported with 'shading phong' and 'colors vertex' together "
+                                 "(more varyings than the core interpolates)");
     if (!o->normals_given)
         o->normals = o->shading == HS_SHADE_FLAT ? HS_NORMALS_FACE : HS_NORMALS_VERTEX;
     else if (o->shading == HS_SHADE_FLAT && o->normals == HS_NORMALS_VERTEX)
@@ -669,6 +776,7 @@ static int directive(parser *p)
     if (!strcmp(k, "light")) return d_light(p);
     if (!strcmp(k, "material")) return d_material(p);
     if (!strcmp(k, "object")) return d_object(p);
+    if (!strcmp(k, "texture")) return d_texture(p);
     if (!strcmp(k, "fxr-scene"))
         return fail(p, p->line, "'fxr-scene' given twice (first at line %d)", p->line_version);
     return fail(p, p->line, "unknown keyword '%s'", k);
@@ -709,9 +817,17 @@ uint64_t fxr_host_core_verts(const fxr_host_object *o)
     int smooth = o->shading != HS_SHADE_FLAT;
     if (smooth && o->normals != HS_NORMALS_VERTEX)
         return 3 * ntris;
+    uint64_t base = m->nverts;
+    if (o->texture >= 0 && m->corner_uv) {
+        /* textured with per-corner coordinates: every polygon corner its own vertex */
+        base = 0;
+        for (uint32_t f = 0; f < m->nfaces; f++)
+            if (m->face_start[f + 1] - m->face_start[f] >= 3)
+                base += m->face_start[f + 1] - m->face_start[f];
+    }
     if (!smooth && o->colors == HS_COLORS_VERTEX)
-        return (uint64_t)m->nverts + big_tris;
-    return m->nverts;
+        return base + big_tris;
+    return base;
 }
 
 /* What the core cannot draw, refused at the object's line (after its mesh
@@ -735,6 +851,22 @@ static int check_mesh(parser *p, const fxr_host_object *o)
     if (o->colors == HS_COLORS_VERTEX && !m->color)
         return fail(p, o->colors_line, "'colors vertex' needs per-vertex colours, but %s has none%s", what,
                     o->shape == HS_SHAPE_PLY ? " (no red green blue vertex properties)" : "");
+    if (o->texture >= 0) {
+        const fxr_host_texture *t = &p->s->textures[o->texture];
+        if (!m->uv && !m->corner_uv)
+            return fail(p, o->texture_line, "'texture' needs texture coordinates, but %s has none%s", what,
+                        o->shape == HS_SHAPE_PLY ? " (no u v, s t or texture_u texture_v vertex properties)" : "");
+        /* |s * width|, |t * height| within the core's texel range */
+        uint32_t n = m->corner_uv ? m->face_start[m->nfaces] : m->nverts;
+        const double (*uv)[2] = m->corner_uv ? (const double (*)[2])m->corner_uv : (const double (*)[2])m->uv;
+        for (uint32_t i = 0; i < n; i++) {
+            double su = fabs(uv[i][0] * o->texscale[0]) * t->width, sv = fabs(uv[i][1] * o->texscale[1]) * t->height;
+            if (!(su <= FXR_HS_MAX_TEXEL_COORD && sv <= FXR_HS_MAX_TEXEL_COORD))
+                return fail(p, o->texture_line, "%s: texture coordinate (%g, %g) times texscale is %g texels from 0 in "
+                                                "texture '%s' (%dx%d), beyond the core's %d", what, uv[i][0], uv[i][1],
+                            su > sv ? su : sv, t->name, t->width, t->height, FXR_HS_MAX_TEXEL_COORD);
+        }
+    }
     uint64_t nv = fxr_host_core_verts(o);
     if (nv > FXR_HS_MAX_MESH_VERTS) {
         int smooth = o->shading != HS_SHADE_FLAT;
@@ -795,6 +927,8 @@ static void release_mesh(fxr_host_mesh *m)
         free(m->color);
         free(m->face_start);
         free(m->face_idx);
+        free(m->uv);
+        free(m->corner_uv);
     }
     memset(m, 0, sizeof *m);
 }
@@ -806,6 +940,14 @@ void fxr_host_scene_free(fxr_host_scene *s)
     for (int i = 0; i < s->nobjects && i < FXR_HS_MAX_OBJECTS; i++)
         release_mesh(&s->objects[i].mesh);
     s->nobjects = 0;
+    for (int i = 0; i < s->ntextures && i < FXR_HS_MAX_TEXTURES; i++) {
+        if (fxr_host_texture_free)
+            fxr_host_texture_free(&s->textures[i]);
+        else
+            free(s->textures[i].texels);
+        s->textures[i].texels = NULL;
+    }
+    s->ntextures = 0;
 }
 
 int fxr_host_scene_parse(fxr_host_scene *s, const char *text, size_t len, const char *path, char *err, size_t errlen)
@@ -899,6 +1041,14 @@ int fxr_host_scene_parse(fxr_host_scene *s, const char *text, size_t len, const 
         r = fail(&p, line, "no 'size W H' line");
     if (!r && !p.line_camera)
         r = fail(&p, line, "no 'camera' or 'camera-ortho' line");
+    /* textures first: an object's checks need the image size */
+    for (int i = 0; !r && i < s->ntextures; i++) {
+        if (!fxr_host_texture_load)
+            r = fail(&p, s->textures[i].line, "cannot load texture '%s': this program was built without the texture loader",
+                     s->textures[i].name);
+        else
+            r = fxr_host_texture_load(&s->textures[i], p.path, err, errlen);
+    }
     uint32_t total = 0;
     for (int i = 0; !r && i < s->nobjects; i++)
         r = mesh_of(&p, &s->objects[i], &total);

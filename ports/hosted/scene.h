@@ -22,12 +22,19 @@
 #define FXR_HS_MAX_MATERIALS 64
 #define FXR_HS_MAX_OBJECTS 256
 #define FXR_HS_MAX_ROTATES 16
+#define FXR_HS_MAX_TEXTURES 32
+/* Largest |s * width| and |t * height| of any vertex (texels): u, v stay
+   within Q16.16 with room for the rasterizer's differences. */
+#define FXR_HS_MAX_TEXEL_COORD 16384
 
 /* A polygon mesh in doubles (vertex list + face list, as in the notes). */
 typedef struct {
     double (*pos)[3];        /* nverts */
     double (*normal)[3];     /* nverts, or NULL when the file has none */
     uint8_t (*color)[3];     /* nverts, or NULL */
+    double (*uv)[2];         /* nverts texture coordinates (s, t), or NULL (PLY u v, generated shapes) */
+    double (*corner_uv)[2];  /* texture coordinates per face corner (indexed like face_idx), or NULL:
+                                the cube's faces each map the whole image; takes precedence over uv */
     uint32_t nverts;
     uint32_t *face_start;    /* nfaces + 1 offsets into face_idx */
     uint32_t *face_idx;
@@ -45,6 +52,34 @@ enum { HS_CULL_OFF, HS_CULL_BACK, HS_CULL_FRONT };
 enum { HS_DEPTH_LESS, HS_DEPTH_LEQUAL };
 enum { HS_MODEL_BLINN, HS_MODEL_PHONG };
 enum { HS_COLORS_MATERIAL, HS_COLORS_VERTEX };
+enum { HS_TEX_RGB565, HS_TEX_RGB888, HS_TEX_XRGB8888, HS_TEX_L8, HS_TEX_P4, HS_TEX_P8 };
+enum { HS_TEXENV_MODULATE, HS_TEXENV_REPLACE };
+
+/* `texture NAME FILE [filter nearest|linear] [wrap repeat|clamp] [mipmap]
+   [format rgb565|rgb888|xrgb8888|l8|p4|p8]`: the image is decoded (8-bit
+   RGB, rows flipped so row 0 is the image's bottom, GL's t = 0) and
+   converted once into the core's texel format (texels), with `mipmap`
+   followed by its mipmap levels (each the rounded 2x2 box average of the
+   one above, per channel in the texel's own scale): both renderers map
+   exactly these texels and levels (docs/textures.md). */
+typedef struct {
+    char name[64];
+    char path[1024];                 /* resolved */
+    int filter;                      /* 0 nearest, 1 linear */
+    int wrap;                        /* 0 repeat, 1 clamp (s and t) */
+    int mipmap;
+    int format;                      /* HS_TEX_* (default rgb565) */
+    int line;                        /* line of the `texture` directive */
+    int width, height;
+    void *texels;                    /* every level in the core format, rows packed (fxr_tex_bpp bytes per
+                                        texel; p4: (width + 1) / 2 bytes per row), row 0 = image bottom */
+    uint32_t stride;                 /* bytes per row of level 0 */
+    int nlevels;                     /* 1, or with `mipmap` the chain down to 1x1 */
+    size_t level_off[FXR_TEX_MAX_LEVELS];    /* byte offset of each level in texels (4-byte aligned) */
+    uint32_t level_stride[FXR_TEX_MAX_LEVELS];
+    uint8_t palette[256][3];         /* p4 / p8: the image's colours (exact, in first-seen order) */
+    int npalette;
+} fxr_host_texture;
 
 typedef struct {
     int type;
@@ -77,6 +112,10 @@ typedef struct {
     double offset_factor, offset_units;
     int colors;                      /* HS_COLORS_MATERIAL (default) or HS_COLORS_VERTEX */
     int colors_line;                 /* line of the `colors` option (0: not given) */
+    int texture;                     /* index into textures, or -1 */
+    int texture_line;                /* line of the `texture` option */
+    int tex_env;                     /* HS_TEXENV_* (`texenv`, default modulate as GL) */
+    double texscale[2];              /* `texscale S [T]`: texture coordinates multiplied (default 1 1) */
     int line;                        /* line of the `object` keyword, for messages */
     fxr_host_mesh mesh;              /* filled by fxr_host_scene_load (shape generated or PLY read) */
 } fxr_host_object;
@@ -98,6 +137,8 @@ typedef struct {
     fxr_host_material materials[FXR_HS_MAX_MATERIALS];
     int nobjects;
     fxr_host_object objects[FXR_HS_MAX_OBJECTS];
+    int ntextures;
+    fxr_host_texture textures[FXR_HS_MAX_TEXTURES];
 } fxr_host_scene;
 
 /* Parses a scene file and loads/generates every object's mesh.  Returns 0,
@@ -120,6 +161,28 @@ uint64_t fxr_host_core_verts(const fxr_host_object *o);
 /* Built-in shapes, generated in doubles (libm), same topology as the core's
    fixed-point generator in core/src/mesh_shapes.c (docs/scene-format.md). */
 int fxr_host_shape(fxr_host_mesh *m, int shape, int a, int b);
+
+/* Texture images (texture_host.c).  Decoding is done by the image reader
+   the program installs (fxr_host_image_read_oiio in image_read_oiio.cpp
+   for programs linked with OpenImageIO) or else by the fxr-imgcat helper
+   program (run as a child process: programs that must run under valgrind
+   cannot link OpenImageIO).  A reader returns 0 and malloc'ed 8-bit RGB
+   rows, top row first, or 2 with a message "FILE: why". */
+typedef int (*fxr_host_image_reader)(const char *path, int *w, int *h, uint8_t **rgb, char *err, size_t errlen);
+void fxr_host_set_image_reader(fxr_host_image_reader fn);
+int fxr_host_image_read_oiio(const char *path, int *w, int *h, uint8_t **rgb, char *err, size_t errlen);
+/* The image, decoded by the installed reader (or fxr-imgcat) */
+int fxr_host_image_read(const char *path, int *w, int *h, uint8_t **rgb, char *err, size_t errlen);
+/* Loads t->path into t->texels (format, palette, size limits, mipmap
+   sizes): 0, or 2 with "SCENE:LINE: why" (LINE: the texture directive). */
+int fxr_host_texture_load(fxr_host_texture *t, const char *scene_path, char *err, size_t errlen);
+/* Converts 8-bit RGB rows (top first) into t's format: 0, or 2 with a
+   message (too many colours for a palette). */
+int fxr_host_texture_convert(fxr_host_texture *t, const uint8_t *rgb, int w, int h, char *err, size_t errlen);
+void fxr_host_texture_free(fxr_host_texture *t);
+/* 8-bit R, G, B of texel (i, j) of t (GL's unorm conversion of 5/6-bit
+   channels: round(x 255 / max)); i, j in range. */
+void fxr_host_texel_rgb(const fxr_host_texture *t, int i, int j, uint8_t rgb[3]);
 
 /* PLY file -> host mesh through the freestanding core reader (ply_file.c).
    Returns 0, or 2 with "FILE: line N: what" / "FILE: byte N: what" in err. */

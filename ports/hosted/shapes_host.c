@@ -5,8 +5,15 @@
  * same order (docs/scene-format.md, "Built-in shapes").
  *
  * Memory: every array of the mesh is one malloc() of its own (pos, normal,
- * color, face_start, face_idx), NULL when absent, so fxr_host_mesh_free()
- * releases it with free() per array.
+ * color, face_start, face_idx, uv, corner_uv), NULL when absent, so
+ * fxr_host_mesh_free() releases it with free() per array.
+ *
+ * Texture coordinates (docs/textures.md): sphere s = j / SLICES, t = 1 -
+ * i / STACKS (the image's top at the north pole, its seam at the duplicated
+ * column j = SLICES); quad and grid s = (x + 1) / 2, t = (y + 1) / 2; the
+ * cube maps the whole image onto every face (per face corner: (0, 0),
+ * (1, 0), (1, 1), (0, 1) in the face's own CCW order), so a textured cube
+ * has 24 vertices.
  */
 #include "scene.h"
 
@@ -30,6 +37,8 @@ static void shape_release(fxr_host_mesh *m)
     free(m->color);
     free(m->face_start);
     free(m->face_idx);
+    free(m->uv);
+    free(m->corner_uv);
     memset(m, 0, sizeof *m);
 }
 
@@ -42,7 +51,8 @@ static int shape_alloc(fxr_host_mesh *m, uint32_t nverts, int want_normals, uint
     m->normal = want_normals ? malloc((size_t)nverts * sizeof *m->normal) : NULL;
     m->face_start = malloc(((size_t)nfaces + 1) * sizeof *m->face_start);
     m->face_idx = malloc((size_t)nidx * sizeof *m->face_idx);
-    if (!m->pos || (want_normals && !m->normal) || !m->face_start || !m->face_idx) {
+    m->uv = malloc((size_t)nverts * sizeof *m->uv);
+    if (!m->pos || (want_normals && !m->normal) || !m->face_start || !m->face_idx || !m->uv) {
         shape_release(m);
         return -1;
     }
@@ -75,11 +85,25 @@ static int make_cube(fxr_host_mesh *m)
     };
     if (shape_alloc(m, 8, 0, 6, 24))
         return -1;
-    for (int i = 0; i < 8; i++)
+    m->corner_uv = malloc(24 * sizeof *m->corner_uv);
+    if (!m->corner_uv) {
+        shape_release(m);
+        return -1;
+    }
+    static const double cuv[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (int i = 0; i < 8; i++) {
         for (int c = 0; c < 3; c++)
             m->pos[i][c] = v[i][c];
-    for (int i = 0; i < 6; i++)
+        /* per-vertex coordinates are meaningless on the shared cube: 0 */
+        m->uv[i][0] = m->uv[i][1] = 0.0;
+    }
+    for (int i = 0; i < 6; i++) {
         add_face(m, f[i], 4);
+        for (int k = 0; k < 4; k++) {
+            m->corner_uv[4 * i + k][0] = cuv[k][0];
+            m->corner_uv[4 * i + k][1] = cuv[k][1];
+        }
+    }
     return 0;
 }
 
@@ -103,6 +127,8 @@ static int make_sphere(fxr_host_mesh *m, int slices, int stacks)
             m->pos[k][2] = sin(phi) * cos(theta);
             for (int c = 0; c < 3; c++)
                 m->normal[k][c] = m->pos[k][c];
+            m->uv[k][0] = (double)j / slices;
+            m->uv[k][1] = 1.0 - (double)i / stacks;
         }
     }
     for (int i = 0; i < stacks; i++)
@@ -131,9 +157,12 @@ static int make_quad(fxr_host_mesh *m)
     static const uint32_t f[4] = {0, 1, 2, 3};
     if (shape_alloc(m, 4, 0, 1, 4))
         return -1;
-    for (int i = 0; i < 4; i++)
+    for (int i = 0; i < 4; i++) {
         for (int c = 0; c < 3; c++)
             m->pos[i][c] = v[i][c];
+        m->uv[i][0] = (v[i][0] + 1.0) / 2.0;
+        m->uv[i][1] = (v[i][1] + 1.0) / 2.0;
+    }
     add_face(m, f, 4);
     return 0;
 }
@@ -153,6 +182,8 @@ static int make_grid(fxr_host_mesh *m, int nx, int ny)
             m->pos[k][0] = -1.0 + 2.0 * j / nx;
             m->pos[k][1] = -1.0 + 2.0 * i / ny;
             m->pos[k][2] = 0.0;
+            m->uv[k][0] = (double)j / nx;
+            m->uv[k][1] = (double)i / ny;
         }
     for (int i = 0; i < ny; i++)
         for (int j = 0; j < nx; j++) {

@@ -9,7 +9,7 @@ LCD_DIR    := ports/linux-lcd
 LCD_SRC    := $(LCD_DIR)/panel.c $(LCD_DIR)/panel_model.c $(LCD_DIR)/frames.c \
               $(LCD_DIR)/spidev.c $(LCD_DIR)/lcd_gpio_v1.c $(LCD_DIR)/lcd_async.c $(LCD_DIR)/fxr_lcd.c
 # Scene files: the hosted loader and the core bridge (float -> fxr_scene).
-LCD_HOSTED_SRC := ports/hosted/scene.c ports/hosted/shapes_host.c ports/hosted/core_bridge.c \
+LCD_HOSTED_SRC := ports/hosted/scene.c ports/hosted/shapes_host.c ports/hosted/core_bridge.c ports/hosted/texture_host.c \
               ports/hosted/ply_file.c ports/hosted/mesh_host.c
 LCD_HDR    := $(wildcard $(LCD_DIR)/*.h ports/hosted/*.h)
 LCD_OBJ    := $(LCD_SRC:%.c=$(BUILD)/lcd/%.o) $(LCD_HOSTED_SRC:%.c=$(BUILD)/lcd/%.o)

@@ -13,6 +13,7 @@
 #include "fxr/transform.h"
 #include "fxr/shade.h"
 #include "fxr/raster.h"
+#include "fxr/texture.h"
 
 /* fxr_index (FXR_INDEX_BITS) is declared in fxr/shade.h. */
 
@@ -60,6 +61,8 @@ typedef struct {
     uint32_t nverts, ntris;
     const uint8_t *colors;          /* per-vertex R, G, B bytes (3 per vertex, 0..255), or NULL;
                                        used by objects with colors == FXR_COLORS_VERTEX */
+    const fxr_q16 *texcoords;       /* per-vertex s, t (2 per vertex, Q16.16, 1.0 = one period of
+                                       the texture, fxr/texture.h), or NULL; needed by textured objects */
 } fxr_mesh;
 
 enum { FXR_SHADING_FLAT = 0, FXR_SHADING_GOURAUD = 1, FXR_SHADING_PHONG = 2 };
@@ -77,6 +80,10 @@ typedef struct {
     fxr_q16 offset_factor, offset_units;  /* glPolygonOffset; 0,0 = off */
     uint8_t colors;                 /* FXR_COLORS_MATERIAL (0) or FXR_COLORS_VERTEX (mesh->colors,
                                        GL_COLOR_MATERIAL + GL_AMBIENT_AND_DIFFUSE) */
+    const fxr_texture *texture;     /* NULL, or the texture mapped with mesh->texcoords (fill mode;
+                                       not with per-pixel shading and vertex colours together) */
+    uint8_t tex_env;                /* FXR_TEX_MODULATE (0: the lit colour times the texel) or
+                                       FXR_TEX_REPLACE (the texel) */
 } fxr_object;
 
 typedef struct {

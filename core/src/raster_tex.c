@@ -1,0 +1,1114 @@
+/* Textured triangles: a small-triangle path, a general path and the
+ * textured span loops (docs/textures.md; tex_internal.h says what arrives).
+ *
+ * Coverage is the shared exact edge walk (raster_internal.h), so a textured
+ * triangle covers exactly the pixels an untextured one would.
+ *
+ * Small triangles (bounding box below TEX_FAST_EXTENT pixels, affine
+ * texture coordinates within the bound): the 32-bit plane design of
+ * raster_fast.c (one normalised reciprocal of the area, planes V(i, j) =
+ * C + gx i + gy j exact mod 2^32, a span list, then the row loops).
+ * Everything else (large triangles, perspective, per-pixel shading,
+ * clipped polygons): 64-bit planes, each span cut into segments; a segment
+ * starts from values evaluated exactly at its first pixel (affine: the
+ * planes; perspective: perspective-correct barycentrics), steps linearly
+ * to its end, and is drawn by the same row loops as one row.  Affine
+ * segments are at most TEX_AFFINE_SEG pixels (the 32-bit steps then drift
+ * by at most 32 units of 2^-16 texel); perspective segments are as long as
+ * the FXR_TEX_PERSPECTIVE_MAX_ERROR bound allows.
+ *
+ * The fragment (the semantics every loop computes exactly):
+ *   texel factors  m per channel in [0, 4096] (4096 = 1.0): the texel, or
+ *                  the bilinear sum F = sum w_ij t_ij with 8-bit weights in
+ *                  the texture's own channel scale (5, 6 or 8 bits), as
+ *                  m = F * 4096 / (max 2^16) with the rounding of mfac*();
+ *                  m is exact to half a unit and maps back to the texel
+ *                  exactly (a REPLACE of an RGB565 texture on an RGB565
+ *                  framebuffer copies the texel);
+ *   colour         c per channel in the framebuffer's channel scale, Q.16
+ *                  without the rounding half (REPLACE: the channel maximum);
+ *   output         ((c >> 8) m + 2^19) >> 20 per channel, stored as is
+ *                  (L8 framebuffers: the lit luma times the texel's luma
+ *                  factor (77 m_r + 150 m_g + 29 m_b + 128) >> 8);
+ *   per-pixel      the callback's 8-bit colour c8: ((c8 << 8) m + 2^19) >>
+ *                  20, stored through fxr_pack_px.
+ */
+#include "tex_internal.h"
+#include "raster_internal.h"
+#include "fb_pack.h"
+
+#if FXR_ENABLE_TEXTURES
+
+#define S FXR_S
+#define HALF FXR_HALF
+#define TEX_FAST_EXTENT 32
+#define TEX_ROWS (TEX_FAST_EXTENT + 1)
+#define TEX_AFFINE_SEG 64
+#define TEX_MAX_SEG_LOG 6
+#define M_ONE 4096u
+
+#if defined(__GNUC__)
+#define TEX_NOINLINE __attribute__((noinline))
+#else
+#define TEX_NOINLINE
+#endif
+
+/* planes: depth, colour channels (or the per-pixel varyings), u, v */
+enum { QZ = 0, QC = 1 };
+#define NQ (1 + 6 + 2)
+
+/* ---- texel factors --------------------------------------------------- */
+
+/* F (Q.16 in the channel's own scale) -> factor in [0, 4096] */
+static inline uint32_t mfac5(uint32_t F) { return ((F >> 8) * 270600u + (1u << 18)) >> 19; }
+static inline uint32_t mfac6(uint32_t F) { return ((F >> 8) * 133153u + (1u << 18)) >> 19; }
+static inline uint32_t mfac8(uint32_t F) { return ((F >> 8) * 4112u + (1u << 15)) >> 16; }
+
+/* mfac5 / mfac6 of whole texel values (nearest) */
+static const uint16_t m5tab[32] = {
+    0, 132, 264, 396, 529, 661, 793, 925, 1057, 1189, 1321, 1453, 1586, 1718, 1850, 1982,
+    2114, 2246, 2378, 2510, 2643, 2775, 2907, 3039, 3171, 3303, 3435, 3567, 3700, 3832, 3964, 4096
+};
+static const uint16_t m6tab[64] = {
+    0, 65, 130, 195, 260, 325, 390, 455, 520, 585, 650, 715, 780, 845, 910, 975,
+    1040, 1105, 1170, 1235, 1300, 1365, 1430, 1495, 1560, 1625, 1690, 1755, 1820, 1885, 1950, 2015,
+    2081, 2146, 2211, 2276, 2341, 2406, 2471, 2536, 2601, 2666, 2731, 2796, 2861, 2926, 2991, 3056,
+    3121, 3186, 3251, 3316, 3381, 3446, 3511, 3576, 3641, 3706, 3771, 3836, 3901, 3966, 4031, 4096
+};
+
+/* A level as the loops read it. */
+typedef struct {
+    const uint8_t *base;
+    uint32_t stride;      /* bytes per row */
+    int32_t w, h;
+    int32_t lw, lh;       /* log2 of w, h when powers of two, else -1 */
+} tex_lv;
+
+static int32_t log2_pot(int32_t n)
+{
+    if (n < 1 || (n & (n - 1)))
+        return -1;
+    int32_t l = 0;
+    while ((1 << l) < n)
+        l++;
+    return l;
+}
+
+static void lv_set(tex_lv *L, const fxr_texture *t, int level)
+{
+    const fxr_tex_level *l = &t->levels[level];
+    L->base = (const uint8_t *)l->texels;
+    L->stride = l->stride;
+    L->w = l->width;
+    L->h = l->height;
+    L->lw = log2_pot(L->w);
+    L->lh = log2_pot(L->h);
+}
+
+static inline int32_t wrap_i(int32_t i, int32_t n, int32_t ln, int mode)
+{
+    if (mode == FXR_TEX_CLAMP)
+        return i < 0 ? 0 : i >= n ? n - 1 : i;
+    if (ln >= 0)
+        return i & (n - 1);
+    int32_t r = i % n;
+    return r < 0 ? r + n : r;
+}
+
+/* Raw channels of texel (i, j) (already wrapped) and their scale: 5/6/5
+   bits for RGB565, 8 otherwise. */
+static inline void texel_raw(const fxr_texture *t, const tex_lv *L, int32_t i, int32_t j, uint32_t *ch)
+{
+    const uint8_t *row = L->base + (uint32_t)j * L->stride;
+    uint32_t p, idx;
+    switch (t->format) {
+    case FXR_TEX_RGB565:
+        p = ((const uint16_t *)(const void *)row)[i];
+        ch[0] = p >> 11; ch[1] = (p >> 5) & 63u; ch[2] = p & 31u;
+        return;
+    case FXR_TEX_RGB888:
+        ch[0] = row[3 * i]; ch[1] = row[3 * i + 1]; ch[2] = row[3 * i + 2];
+        return;
+    case FXR_TEX_XRGB8888:
+        p = ((const uint32_t *)(const void *)row)[i];
+        ch[0] = (p >> 16) & 255u; ch[1] = (p >> 8) & 255u; ch[2] = p & 255u;
+        return;
+    case FXR_TEX_L8:
+        ch[0] = ch[1] = ch[2] = row[i];
+        return;
+    case FXR_TEX_P4:
+        idx = (row[i >> 1] >> ((i & 1) ? 0 : 4)) & 15u;
+        break;
+    default:
+        idx = row[i];
+        break;
+    }
+    ch[0] = t->palette[3 * idx]; ch[1] = t->palette[3 * idx + 1]; ch[2] = t->palette[3 * idx + 2];
+}
+
+/* The factors of the texture at level coordinates (u, v), Q16.16. */
+static void factors(const fxr_texture *t, const tex_lv *L, int32_t u, int32_t v, uint32_t *m)
+{
+    uint32_t F[3];
+    if (t->filter == FXR_TEX_NEAREST) {
+        uint32_t ch[3];
+        texel_raw(t, L, wrap_i(u >> 16, L->w, L->lw, t->wrap_s), wrap_i(v >> 16, L->h, L->lh, t->wrap_t), ch);
+        for (int k = 0; k < 3; k++)
+            F[k] = ch[k] << 16;
+    } else {
+        int32_t us = (int32_t)((uint32_t)u - 32768u), vs = (int32_t)((uint32_t)v - 32768u);
+        int32_t i0 = us >> 16, j0 = vs >> 16;
+        uint32_t a = ((uint32_t)us >> 8) & 255u, b = ((uint32_t)vs >> 8) & 255u;
+        int32_t ia = wrap_i(i0, L->w, L->lw, t->wrap_s), ib = wrap_i(i0 + 1, L->w, L->lw, t->wrap_s);
+        int32_t ja = wrap_i(j0, L->h, L->lh, t->wrap_t), jb = wrap_i(j0 + 1, L->h, L->lh, t->wrap_t);
+        uint32_t c00[3], c10[3], c01[3], c11[3];
+        texel_raw(t, L, ia, ja, c00);
+        texel_raw(t, L, ib, ja, c10);
+        texel_raw(t, L, ia, jb, c01);
+        texel_raw(t, L, ib, jb, c11);
+        for (int k = 0; k < 3; k++) {
+            uint32_t top = c00[k] * (256u - a) + c10[k] * a, bot = c01[k] * (256u - a) + c11[k] * a;
+            F[k] = top * (256u - b) + bot * b;
+        }
+    }
+    if (t->format == FXR_TEX_RGB565) {
+        m[0] = mfac5(F[0]); m[1] = mfac6(F[1]); m[2] = mfac5(F[2]);
+    } else {
+        m[0] = mfac8(F[0]); m[1] = mfac8(F[1]); m[2] = mfac8(F[2]);
+    }
+}
+
+/* ---- the row loops --------------------------------------------------- */
+
+/* Rows of spans with planes: the value of plane q at pixel k (absolute)
+   of row n is c[q] + gx[q] k + gy[q] n, mod 2^32.  The depth plane holds
+   z14 + 2^13 - leq 2^14: a fragment passes when (z >> 14) < stored and
+   stores (z >> 14) + leq (LEQUAL as LESS on d - 1). */
+typedef struct {
+    int32_t l[TEX_ROWS], r[TEX_ROWS];
+    int32_t nrows;
+    int32_t nq;                  /* planes: depth, nq - 3 colour/varyings, u, v */
+    uint32_t c[NQ], gx[NQ], gy[NQ];
+    uint8_t *crow;
+    uint16_t *drow;              /* NULL: no depth test */
+    int32_t stride, width;
+    int32_t fy;                  /* frame row of the first row */
+    int32_t leq;
+    int32_t zclamp;              /* depth may leave [0, FXR_Z14_FAR]: clamp each fragment */
+    int fmt;
+    const fxr_tex_state *ts;
+    const fxr_texture *tex;
+    tex_lv lv;
+} tex_rows;
+
+typedef uint32_t (*tex_loop)(const tex_rows *R);
+
+/* Any framebuffer, texture, filter, wrap, colour source: per fragment
+   through factors(). */
+static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
+{
+    const fxr_tex_state *ts = R->ts;
+    const fxr_texture *t = R->tex;
+    int fmt = R->fmt, nq = R->nq, qu = nq - 2, frag = nq == 9;
+    uint8_t *crow = R->crow;
+    uint16_t *drow = R->drow;
+    uint32_t drawn = 0, base[NQ], val[NQ];
+    for (int q = 0; q < nq; q++)
+        base[q] = R->c[q];
+    for (int32_t n = 0; n < R->nrows; n++) {
+        int32_t l = R->l[n], r = R->r[n];
+        for (int q = 0; q < nq; q++)
+            val[q] = base[q] + R->gx[q] * (uint32_t)l;
+        for (int32_t k = l; k < r; k++) {
+            int pass = 1;
+            uint32_t d16 = 0;
+            if (drow) {
+                if (R->zclamp) {
+                    int32_t z = (int32_t)(val[QZ] + (uint32_t)R->leq * (1u << 14) - (1u << 13));
+                    z = z < 0 ? 0 : z > FXR_Z14_FAR ? FXR_Z14_FAR : z;
+                    d16 = ((uint32_t)z + (1u << 13)) >> 14;
+                    pass = R->leq ? d16 <= drow[k] : d16 < drow[k];
+                } else {
+                    int32_t d = (int32_t)val[QZ] >> 14;
+                    pass = d < (int32_t)drow[k];
+                    d16 = (uint32_t)(d + R->leq);
+                }
+            }
+            if (pass) {
+                if (drow)
+                    drow[k] = (uint16_t)d16;
+                uint32_t m[3];
+                factors(t, &R->lv, (int32_t)val[qu], (int32_t)val[qu + 1], m);
+                int32_t x = k, y = R->fy + n;
+                if (frag) {
+                    int32_t vv[6], c8[3];
+                    for (int q = 0; q < 6; q++)
+                        vv[q] = (int32_t)val[QC + q];
+                    ts->frag(ts->frag_user, vv, &c8[0], &c8[1], &c8[2]);
+                    for (int q = 0; q < 3; q++) {
+                        int32_t cc = c8[q] < 0 ? 0 : c8[q] > 255 ? 255 : c8[q];
+                        c8[q] = (int32_t)(((uint32_t)(cc << 8) * m[q] + (1u << 19)) >> 20);
+                    }
+                    fxr_pack_px(fmt, crow, x, y, c8[0], c8[1], c8[2]);
+                } else {
+                    /* colour (REPLACE: the constant white planes) in the channel scale */
+                    uint32_t o[3];
+                    if (fmt == FXR_FMT_L8) {
+                        uint32_t ml = (77u * m[0] + 150u * m[1] + 29u * m[2] + 128u) >> 8;
+                        o[0] = (((uint32_t)((int32_t)val[QC] >> 8)) * ml + (1u << 19)) >> 20;
+                        o[1] = o[2] = 0;
+                    } else {
+                        for (int q = 0; q < 3; q++)
+                            o[q] = (((uint32_t)((int32_t)val[QC + q] >> 8)) * m[q] + (1u << 19)) >> 20;
+                    }
+                    switch (fmt) {
+#if FXR_FORMATS & ((1 << FXR_FMT_RGB565) | (1 << FXR_FMT_RGB565_BE))
+                    case FXR_FMT_RGB565:
+                    case FXR_FMT_RGB565_BE: {
+#if FXR_DITHER
+                        o[0] &= 31u; o[1] &= 63u; o[2] &= 31u;
+                        fxr_pack_px(fmt, crow, x, y, (int32_t)((o[0] << 3) | (o[0] >> 2)), (int32_t)((o[1] << 2) | (o[1] >> 4)),
+                                    (int32_t)((o[2] << 3) | (o[2] >> 2)));
+#else
+                        uint32_t p = ((o[0] & 31u) << 11) | ((o[1] & 63u) << 5) | (o[2] & 31u);
+                        if (fmt == FXR_FMT_RGB565) {
+                            ((uint16_t *)(void *)crow)[x] = (uint16_t)p;
+                        } else {
+                            crow[2 * x] = (uint8_t)(p >> 8);
+                            crow[2 * x + 1] = (uint8_t)p;
+                        }
+#endif
+                        break;
+                    }
+#endif
+#if FXR_FORMATS & (1 << FXR_FMT_RGB888)
+                    case FXR_FMT_RGB888:
+                        crow[3 * x] = (uint8_t)o[0]; crow[3 * x + 1] = (uint8_t)o[1]; crow[3 * x + 2] = (uint8_t)o[2];
+                        break;
+#endif
+#if FXR_FORMATS & (1 << FXR_FMT_XRGB8888)
+                    case FXR_FMT_XRGB8888:
+                        ((uint32_t *)(void *)crow)[x] = ((o[0] & 255u) << 16) | ((o[1] & 255u) << 8) | (o[2] & 255u);
+                        break;
+#endif
+#if FXR_FORMATS & (1 << FXR_FMT_L8)
+                    case FXR_FMT_L8:
+                        crow[x] = (uint8_t)o[0];
+                        break;
+#endif
+                    default:
+                        (void)x; (void)y;
+                        break;
+                    }
+                }
+                drawn++;
+            }
+            for (int q = 0; q < nq; q++)
+                val[q] += R->gx[q];
+        }
+        for (int q = 0; q < nq; q++)
+            base[q] += R->gy[q];
+        crow += R->stride;
+        if (drow)
+            drow += R->width;
+    }
+    return drawn;
+}
+
+/* RGB565 framebuffer, RGB565 texture, Gouraud or flat colour (planes 1..3:
+   red Q5.16, green Q6.16, blue Q5.16), or REPLACE.  ADDR: the texel
+   coordinates of a coordinate pair, wrapped (MASK: repeat with power-of-two
+   sizes; CLAMP: clamp to edge, any size). */
+#define TEX565_BODY(NAME, ADDR_DECL, FETCH, SHADE)                                        \
+    static TEX_NOINLINE uint32_t NAME(const tex_rows *R)                                   \
+    {                                                                                      \
+        const uint8_t *tb = R->lv.base;                                                    \
+        const uint32_t ts_ = R->lv.stride;                                                 \
+        ADDR_DECL                                                                          \
+        const uint32_t gz = R->gx[QZ], g1 = R->gx[1], g2 = R->gx[2], g3 = R->gx[3];        \
+        const uint32_t gu = R->gx[4], gv = R->gx[5];                                       \
+        const int32_t leq = R->leq;                                                        \
+        uint32_t cz = R->c[QZ], c1 = R->c[1], c2 = R->c[2], c3 = R->c[3], cu = R->c[4], cv = R->c[5]; \
+        uint8_t *crow = R->crow;                                                           \
+        uint16_t *drow = R->drow;                                                          \
+        uint32_t drawn = 0;                                                                \
+        (void)ts_; (void)tb;                                                               \
+        for (int32_t n = 0; n < R->nrows; n++) {                                           \
+            int32_t cl = R->l[n], cr = R->r[n];                                            \
+            if (cl < cr) {                                                                 \
+                uint32_t z = cz + gz * (uint32_t)cl, u = cu + gu * (uint32_t)cl, v = cv + gv * (uint32_t)cl; \
+                uint32_t r1 = c1 + g1 * (uint32_t)cl, r2 = c2 + g2 * (uint32_t)cl, r3 = c3 + g3 * (uint32_t)cl; \
+                uint16_t *row = (uint16_t *)(void *)crow;                                  \
+                (void)r1; (void)r2; (void)r3;                                              \
+                if (!drow) {                                                               \
+                    for (int32_t k = cl; k < cr; k++) {                                    \
+                        FETCH;                                                             \
+                        row[k] = (uint16_t)(SHADE);                                        \
+                        u += gu; v += gv; r1 += g1; r2 += g2; r3 += g3;                    \
+                    }                                                                      \
+                    drawn += (uint32_t)(cr - cl);                                          \
+                } else {                                                                   \
+                    for (int32_t k = cl; k < cr; k++) {                                    \
+                        int32_t dd = (int32_t)z >> 14;                                     \
+                        if (dd < (int32_t)drow[k]) {                                       \
+                            drow[k] = (uint16_t)(dd + leq);                                \
+                            FETCH;                                                         \
+                            row[k] = (uint16_t)(SHADE);                                    \
+                            drawn++;                                                       \
+                        }                                                                  \
+                        z += gz; u += gu; v += gv; r1 += g1; r2 += g2; r3 += g3;           \
+                    }                                                                      \
+                }                                                                          \
+            }                                                                              \
+            cz += R->gy[QZ]; cu += R->gy[4]; cv += R->gy[5];                               \
+            c1 += R->gy[1]; c2 += R->gy[2]; c3 += R->gy[3];                                \
+            crow += R->stride;                                                             \
+            if (drow) drow += R->width;                                                    \
+        }                                                                                  \
+        return drawn;                                                                      \
+    }
+
+/* repeat, power-of-two: u's texel (u >> 16) & (w - 1); v's row offset
+   ((v >> (16 - lw)) & ((h - 1) << lw)) texels, rows packed (stride = 2 w) */
+#define ADDR_MASK                                                                          \
+    const uint32_t mw = (uint32_t)R->lv.w - 1u, sv = 16u - (uint32_t)R->lv.lw;             \
+    const uint32_t mv = ((uint32_t)R->lv.h - 1u) << R->lv.lw;                              \
+    const uint32_t mw1 = mw, mh1 = (uint32_t)R->lv.h - 1u;                                 \
+    (void)mw1; (void)mh1; (void)sv; (void)mv;
+#define ADDR_CLAMP                                                                         \
+    const int32_t wmax = R->lv.w - 1, hmax = R->lv.h - 1;
+
+static inline int32_t clampi(int32_t i, int32_t hi) { return i < 0 ? 0 : i > hi ? hi : i; }
+
+/* nearest texel p */
+#define FETCH_N_MASK uint32_t p = ((const uint16_t *)(const void *)tb)[((u >> 16) & mw) | ((v >> sv) & mv)]
+#define FETCH_N_CLAMP                                                                      \
+    uint32_t p = ((const uint16_t *)(const void *)(tb + (uint32_t)clampi((int32_t)v >> 16, hmax) * ts_)) \
+                     [clampi((int32_t)u >> 16, wmax)]
+
+/* bilinear: the three channel sums F (Q5.16, Q6.16, Q5.16) */
+#if UINTPTR_MAX > 0xFFFFFFFFu
+/* 64-bit hosts: the 5:6:5 channels spread to fields at bits 0, 21 and 43
+   (blue, green, red) by one multiply, so each weight multiplies all three;
+   the fields never carry (the sums stay below 2^21, 2^22, 2^21), so F is
+   exactly the per-channel sum of the 32-bit targets. */
+#define SPREAD(t) (((uint64_t)(t) * 0x100010001u) & 0x0000F80007E0001Fu)
+#define BILIN(P00, P10, P01, P11)                                                          \
+    uint64_t top_ = SPREAD(P00) * (256u - a_) + SPREAD(P10) * a_;                          \
+    uint64_t bot_ = SPREAD(P01) * (256u - a_) + SPREAD(P11) * a_;                          \
+    uint64_t f_ = top_ * (256u - b_) + bot_ * b_;                                          \
+    uint32_t Fr = (uint32_t)(f_ >> 43), Fg = (uint32_t)(f_ >> 21) & 0x3FFFFFu, Fb = (uint32_t)f_ & 0x1FFFFFu
+#else
+#define CH565(P, SH, M) (((P) >> (SH)) & (M))
+#define BILIN(P00, P10, P01, P11)                                                          \
+    uint32_t Fr = (CH565(P00, 11, 31u) * (256u - a_) + CH565(P10, 11, 31u) * a_) * (256u - b_) + \
+                  (CH565(P01, 11, 31u) * (256u - a_) + CH565(P11, 11, 31u) * a_) * b_;      \
+    uint32_t Fg = (CH565(P00, 5, 63u) * (256u - a_) + CH565(P10, 5, 63u) * a_) * (256u - b_) + \
+                  (CH565(P01, 5, 63u) * (256u - a_) + CH565(P11, 5, 63u) * a_) * b_;        \
+    uint32_t Fb = (CH565(P00, 0, 31u) * (256u - a_) + CH565(P10, 0, 31u) * a_) * (256u - b_) + \
+                  (CH565(P01, 0, 31u) * (256u - a_) + CH565(P11, 0, 31u) * a_) * b_
+#endif
+
+#define FETCH_L_MASK                                                                       \
+    uint32_t us_ = u - 32768u, vs_ = v - 32768u;                                           \
+    uint32_t a_ = (us_ >> 8) & 255u, b_ = (vs_ >> 8) & 255u;                               \
+    uint32_t i0_ = (us_ >> 16) & mw1, i1_ = ((us_ >> 16) + 1u) & mw1;                      \
+    const uint16_t *ra_ = (const uint16_t *)(const void *)tb + (((vs_ >> 16) & mh1) << R->lv.lw); \
+    const uint16_t *rb_ = (const uint16_t *)(const void *)tb + ((((vs_ >> 16) + 1u) & mh1) << R->lv.lw); \
+    BILIN(ra_[i0_], ra_[i1_], rb_[i0_], rb_[i1_])
+#define FETCH_L_CLAMP                                                                      \
+    int32_t us_ = (int32_t)(u - 32768u), vs_ = (int32_t)(v - 32768u);                      \
+    uint32_t a_ = ((uint32_t)us_ >> 8) & 255u, b_ = ((uint32_t)vs_ >> 8) & 255u;           \
+    int32_t i0_ = clampi(us_ >> 16, wmax), i1_ = clampi((us_ >> 16) + 1, wmax);            \
+    const uint16_t *ra_ = (const uint16_t *)(const void *)(tb + (uint32_t)clampi(vs_ >> 16, hmax) * ts_); \
+    const uint16_t *rb_ = (const uint16_t *)(const void *)(tb + (uint32_t)clampi((vs_ >> 16) + 1, hmax) * ts_); \
+    BILIN(ra_[i0_], ra_[i1_], rb_[i0_], rb_[i1_])
+
+/* output pixel */
+#define MODCH(C, M) ((((uint32_t)((int32_t)(C) >> 8)) * (M) + (1u << 19)) >> 20)
+#define SHADE_N_MOD ((MODCH(r1, m5tab[p >> 11]) << 11) | (MODCH(r2, m6tab[(p >> 5) & 63u]) << 5) | MODCH(r3, m5tab[p & 31u]))
+#define SHADE_N_REP p
+#define SHADE_L_MOD ((MODCH(r1, mfac5(Fr)) << 11) | (MODCH(r2, mfac6(Fg)) << 5) | MODCH(r3, mfac5(Fb)))
+#define SHADE_L_REP ((MODCH(31u << 16, mfac5(Fr)) << 11) | (MODCH(63u << 16, mfac6(Fg)) << 5) | MODCH(31u << 16, mfac5(Fb)))
+
+#if FXR_FORMATS & (1 << FXR_FMT_RGB565)
+#if FXR_TEX_FORMATS & (1 << FXR_TEX_RGB565)
+TEX565_BODY(rows565_n_mask_mod, ADDR_MASK, FETCH_N_MASK, SHADE_N_MOD)
+TEX565_BODY(rows565_n_mask_rep, ADDR_MASK, FETCH_N_MASK, SHADE_N_REP)
+TEX565_BODY(rows565_n_clamp_mod, ADDR_CLAMP, FETCH_N_CLAMP, SHADE_N_MOD)
+TEX565_BODY(rows565_n_clamp_rep, ADDR_CLAMP, FETCH_N_CLAMP, SHADE_N_REP)
+#if FXR_ENABLE_TEX_LINEAR
+TEX565_BODY(rows565_l_mask_mod, ADDR_MASK, FETCH_L_MASK, SHADE_L_MOD)
+TEX565_BODY(rows565_l_mask_rep, ADDR_MASK, FETCH_L_MASK, SHADE_L_REP)
+TEX565_BODY(rows565_l_clamp_mod, ADDR_CLAMP, FETCH_L_CLAMP, SHADE_L_MOD)
+TEX565_BODY(rows565_l_clamp_rep, ADDR_CLAMP, FETCH_L_CLAMP, SHADE_L_REP)
+#endif
+#define TEX_HAVE_565 1
+#endif
+#endif
+
+/* The loop for a span set-up.  The specialised loops compute exactly what
+   rows_generic does (host_tests/test_texture.c compares them). */
+static tex_loop pick_loop(const tex_rows *R)
+{
+#if defined(TEX_HAVE_565) && !FXR_DITHER
+    const fxr_texture *t = R->tex;
+    if (R->fmt == FXR_FMT_RGB565 && t->format == FXR_TEX_RGB565 && !R->zclamp && R->nq == 6) {
+        int rep = R->ts->env == FXR_TEX_REPLACE;
+        int lin = t->filter == FXR_TEX_LINEAR;
+        if (t->wrap_s == FXR_TEX_REPEAT && t->wrap_t == FXR_TEX_REPEAT && R->lv.lw >= 0 && R->lv.lh >= 0 &&
+            R->lv.stride == 2u * (uint32_t)R->lv.w) {
+#if FXR_ENABLE_TEX_LINEAR
+            if (lin) return rep ? rows565_l_mask_rep : rows565_l_mask_mod;
+#endif
+            return rep ? rows565_n_mask_rep : rows565_n_mask_mod;
+        }
+        if (t->wrap_s == FXR_TEX_CLAMP && t->wrap_t == FXR_TEX_CLAMP) {
+#if FXR_ENABLE_TEX_LINEAR
+            if (lin) return rep ? rows565_l_clamp_rep : rows565_l_clamp_mod;
+#endif
+            return rep ? rows565_n_clamp_rep : rows565_n_clamp_mod;
+        }
+        (void)lin;
+    }
+#endif
+    return rows_generic;
+}
+
+/* ---- shared set-up ----------------------------------------------------- */
+
+static int32_t bitlen32(uint32_t v) { return v ? 32 - fxr_clz32(v) : 0; }
+static int32_t bitlen64(uint64_t v) { return v ? 64 - fxr_clz64(v) : 0; }
+static uint32_t uabs32(int32_t v) { return v < 0 ? 0u - (uint32_t)v : (uint32_t)v; }
+static uint64_t uabs64(int64_t v) { return v < 0 ? 0u - (uint64_t)v : (uint64_t)v; }
+
+/* The colour channel maxima of the framebuffer (REPLACE's white), Q.16. */
+static void white_of(int fmt, int32_t *w)
+{
+    int is565 = fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE;
+    w[0] = (is565 ? 31 : 255) << 16;
+    w[1] = (is565 ? 63 : 255) << 16;
+    w[2] = (is565 ? 31 : 255) << 16;
+}
+
+/* GL's level for the texel-per-pixel derivatives (level-0 Q16.16), with
+   the scale factor rho = max(|du/dx|, |dv/dx|, |du/dy|, |dv/dy|): the
+   lower bound the GL specification allows for rho (3.8.8), which llvmpipe
+   uses too. */
+static int level_of(const fxr_texture *t, int64_t ux, int64_t vx, int64_t uy, int64_t vy)
+{
+    if (t->nlevels <= 1)
+        return 0;
+    uint64_t m = uabs64(ux), k;
+    k = uabs64(vx); if (k > m) m = k;
+    k = uabs64(uy); if (k > m) m = k;
+    k = uabs64(vy); if (k > m) m = k;
+    if (m > ((uint64_t)1 << 31))
+        m = (uint64_t)1 << 31;            /* far past the last level anyway */
+    return fxr_tex_level_of_rho2(fxr_umul64((uint32_t)m, (uint32_t)m), t->nlevels);
+}
+
+/* Whether texture coordinates with a range of `range` (Q16.16 texels of
+   the level) need perspective correction: range (w_max / w_min - 1) / 4 >
+   MAX_ERROR / 256 texel, as 32 x 32 -> 64-bit products. */
+static int tex_persp(int32_t wlo, int32_t whi, uint32_t range)
+{
+    if (wlo < 1) wlo = 1;
+    if (whi <= wlo || range == 0)
+        return 0;
+    return fxr_umul64((uint32_t)whi - (uint32_t)wlo, range) >
+           fxr_umul64((uint32_t)FXR_TEX_PERSPECTIVE_MAX_ERROR << 10, (uint32_t)wlo);
+}
+
+/* ---- small triangles ---------------------------------------------------- */
+
+static inline void walk(tex_rows *R, fxr_edge *a, fxr_edge *b, int32_t j, int32_t jend, int32_t xmax)
+{
+    int32_t ai = a->i, ae = a->e, aD = a->D, asq = a->sq, asr = a->sr;
+    int32_t bi = b->i, be = b->e, bD = b->D, bsq = b->sq, bsr = b->sr;
+    int32_t n = R->nrows;
+    for (; j < jend; j++, n++) {
+        R->l[n] = ai < 0 ? 0 : ai;
+        R->r[n] = bi > xmax ? xmax : bi;
+        ae += asr; ai += asq;
+        if (ae > aD) { ae -= aD; ai++; }
+        be += bsr; bi += bsq;
+        if (be > bD) { be -= bD; bi++; }
+    }
+    a->i = ai; a->e = ae; b->i = bi; b->e = be;
+    R->nrows = n;
+}
+
+/* One 32-bit plane (raster_fast.c's PLANE): false when a gradient reaches
+   2^lg per pixel. */
+typedef struct {
+    int32_t b1x, b2x, b1y, b2y, T, ox, oy;
+    int64_t half;
+} bary32;
+
+static int plane32(const bary32 *B, int32_t a0, int32_t a1, int32_t a2, int lg, uint32_t *C, uint32_t *GX, uint32_t *GY)
+{
+    int32_t d1 = (int32_t)((uint32_t)a1 - (uint32_t)a0), d2 = (int32_t)((uint32_t)a2 - (uint32_t)a0);
+    int64_t x = (fxr_smul64(d1, B->b1x) + fxr_smul64(d2, B->b2x) + B->half) >> B->T;
+    int64_t y = (fxr_smul64(d1, B->b1y) + fxr_smul64(d2, B->b2y) + B->half) >> B->T;
+    if ((uint64_t)(x + ((int64_t)1 << lg)) >= ((uint64_t)2 << lg) || (uint64_t)(y + ((int64_t)1 << lg)) >= ((uint64_t)2 << lg))
+        return 0;
+    *C = (uint32_t)((int64_t)a0 + ((fxr_smul64((int32_t)x, B->ox) + fxr_smul64((int32_t)y, B->oy)) >> S));
+    *GX = (uint32_t)(int32_t)x;
+    *GY = (uint32_t)(int32_t)y;
+    return 1;
+}
+
+/* -1: not for this path (the general one draws it). */
+static int32_t tex_small(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_tex_state *ts,
+                         const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, int32_t zoff)
+{
+    const fxr_rvert *v0 = a, *v1 = b, *v2 = c, *t;
+    if (v1->y < v0->y) { t = v0; v0 = v1; v1 = t; }
+    if (v2->y < v1->y) { t = v1; v1 = v2; v2 = t; }
+    if (v1->y < v0->y) { t = v0; v0 = v1; v1 = t; }
+    const int32_t ext = TEX_FAST_EXTENT * FXR_SUBPIXEL_ONE;
+    int32_t xl = v0->x < v1->x ? v0->x : v1->x, xh = v0->x < v1->x ? v1->x : v0->x;
+    if (v2->x < xl) xl = v2->x;
+    if (v2->x > xh) xh = v2->x;
+    if (xl < -FXR_RASTER_COORD_MAX || xh > FXR_RASTER_COORD_MAX || v0->y < -FXR_RASTER_COORD_MAX ||
+        v2->y > FXR_RASTER_COORD_MAX)
+        return 0;
+    if (v2->y - v0->y >= ext || xh - xl >= ext)
+        return -1;
+    int32_t jtop = (v0->y - HALF + (1 << S) - 1) >> S;
+    int32_t jmid = (v1->y - HALF + (1 << S) - 1) >> S;
+    int32_t jbot = (v2->y - HALF + (1 << S) - 1) >> S;
+    int32_t band_lo = fb->y0, band_hi = fb->y0 + fb->height;
+    if (band_hi > frame_h) band_hi = frame_h;
+    if (band_lo < 0) band_lo = 0;
+    int32_t j0 = jtop > band_lo ? jtop : band_lo;
+    int32_t j1 = jbot < band_hi ? jbot : band_hi;
+    if (j0 >= j1)
+        return 0;
+    int32_t io = xl >> S, jo = v0->y >> S;
+    int32_t xo = io * (1 << S), yo = jo * (1 << S);
+    int32_t X0 = v0->x - xo, Y0 = v0->y - yo, X1 = v1->x - xo, Y1 = v1->y - yo, X2 = v2->x - xo, Y2 = v2->y - yo;
+    int32_t x10 = X1 - X0, y10 = Y1 - Y0, x20 = X2 - X0, y20 = Y2 - Y0;
+    int32_t area = x10 * y20 - x20 * y10;
+    if (area == 0)
+        return 0;
+    /* depth with the offset well inside the range (else the general path clamps) */
+    {
+        int32_t zl = v0->z14 < v1->z14 ? v0->z14 : v1->z14, zh = v0->z14 < v1->z14 ? v1->z14 : v0->z14;
+        if (v2->z14 < zl) zl = v2->z14;
+        if (v2->z14 > zh) zh = v2->z14;
+        if ((int64_t)zl + zoff < (1 << 13) || (int64_t)zh + zoff > FXR_Z14_FAR - (1 << 13))
+            return -1;
+    }
+    const fxr_texture *tex = ts->tex;
+    int fmt = fb->format;
+    int replace = ts->env == FXR_TEX_REPLACE;
+    int32_t wlo = v0->w, whi = v0->w;
+    if (v1->w < wlo) wlo = v1->w;
+    if (v1->w > whi) whi = v1->w;
+    if (v2->w < wlo) wlo = v2->w;
+    if (v2->w > whi) whi = v2->w;
+    /* Gouraud colours: the untextured policy (raster_internal.h) */
+    if (!replace && !ts->flat && whi != wlo) {
+        int64_t range = 0;
+        for (int k = 0; k < 3; k++) {
+            int64_t rg = fxr_range3(v0->v[k], v1->v[k], v2->v[k]);
+            if (rg > range) range = rg;
+        }
+        if (fxr_persp_colour(wlo, whi, whi, range))
+            return -1;
+    }
+
+    /* barycentric gradients from one reciprocal of |A| (raster_fast.c) */
+    uint32_t aa = uabs32(area);
+    int32_t ea = 1 - fxr_clz32(aa);
+    uint32_t am = ea >= 0 ? aa >> ea : aa << -ea;
+    int32_t r = (int32_t)fxr_recip31(am);
+    if (area < 0) r = -r;
+    int32_t sb = bitlen32(uabs32(x10) | uabs32(y10) | uabs32(x20) | uabs32(y20));
+    bary32 B;
+    B.b1x = (int32_t)(fxr_smul64(y20, r) >> sb);
+    B.b2x = (int32_t)(fxr_smul64(-y10, r) >> sb);
+    B.b1y = (int32_t)(fxr_smul64(-x20, r) >> sb);
+    B.b2y = (int32_t)(fxr_smul64(x10, r) >> sb);
+    B.T = 61 + ea - sb - S;
+    B.half = (int64_t)1 << (B.T - 1);
+    B.ox = HALF - X0;
+    B.oy = HALF - Y0;
+
+    tex_rows R;
+    uint32_t pc[NQ], pgx[NQ], pgy[NQ];
+    R.nq = 6;
+    if (!plane32(&B, v0->z14, v1->z14, v2->z14, 30, &pc[QZ], &pgx[QZ], &pgy[QZ]))
+        return -1;
+    R.leq = ts->depth_func == FXR_DEPTH_LEQUAL;
+    pc[QZ] += (uint32_t)zoff + (1u << 13) - (uint32_t)R.leq * (1u << 14);
+    if (replace) {
+        int32_t w[3];
+        white_of(fmt, w);
+        for (int k = 0; k < 3; k++) {
+            pc[QC + k] = (uint32_t)w[k];
+            pgx[QC + k] = pgy[QC + k] = 0;
+        }
+    } else {
+        for (int k = 0; k < 3; k++)
+            if (!plane32(&B, v0->v[k] - 32768, v1->v[k] - 32768, v2->v[k] - 32768, 28, &pc[QC + k], &pgx[QC + k], &pgy[QC + k]))
+                return -1;
+    }
+    /* texture coordinates: level-0 gradients choose the level; its planes
+       come from the vertex values at that level */
+    int uvi = ts->nvary;
+    int32_t u0 = v0->v[uvi], u1 = v1->v[uvi], u2 = v2->v[uvi], w0 = v0->v[uvi + 1], w1 = v1->v[uvi + 1], w2 = v2->v[uvi + 1];
+    if (fxr_range3(u0, u1, u2) >= ((int64_t)1 << 30) || fxr_range3(w0, w1, w2) >= ((int64_t)1 << 30))
+        return -1;
+    int level = 0;
+    if (tex->nlevels > 1) {
+        if (!plane32(&B, u0, u1, u2, 30, &pc[4], &pgx[4], &pgy[4]) ||
+            !plane32(&B, w0, w1, w2, 30, &pc[5], &pgx[5], &pgy[5]))
+            return -1;
+        level = level_of(tex, (int32_t)pgx[4], (int32_t)pgx[5], (int32_t)pgy[4], (int32_t)pgy[5]);
+        u0 >>= level; u1 >>= level; u2 >>= level;
+        w0 >>= level; w1 >>= level; w2 >>= level;
+    }
+    if (FXR_PERSPECTIVE && whi != wlo && (tex_persp(wlo, whi, (uint32_t)fxr_range3(u0, u1, u2)) ||
+                       tex_persp(wlo, whi, (uint32_t)fxr_range3(w0, w1, w2))))
+        return -1;
+    if (!plane32(&B, u0, u1, u2, 30, &pc[4], &pgx[4], &pgy[4]) || !plane32(&B, w0, w1, w2, 30, &pc[5], &pgx[5], &pgy[5]))
+        return -1;
+    for (int q = 0; q < 6; q++) {
+        R.c[q] = pc[q] - pgx[q] * (uint32_t)io + pgy[q] * (uint32_t)(j0 - jo);
+        R.gx[q] = pgx[q];
+        R.gy[q] = pgy[q];
+    }
+
+    int32_t jr0 = j0 - jo;
+    int32_t xmax = frame_w < fb->width ? frame_w : fb->width;
+    fxr_edge longe, shorte;
+    int long_left = area > 0;
+    int upper = j0 < jmid;
+    fxr_edge_init32(&longe, X0, Y0, X2, Y2, jr0);
+    longe.i += io;
+    if (upper) fxr_edge_init32(&shorte, X0, Y0, X1, Y1, jr0);
+    else fxr_edge_init32(&shorte, X1, Y1, X2, Y2, jr0);
+    shorte.i += io;
+    R.nrows = 0;
+    fxr_edge *le = long_left ? &longe : &shorte, *re = long_left ? &shorte : &longe;
+    if (upper) {
+        int32_t jm = jmid < j1 ? jmid : j1;
+        walk(&R, le, re, j0, jm, xmax);
+        if (jmid < j1) {
+            fxr_edge_init32(&shorte, X1, Y1, X2, Y2, jmid - jo);
+            shorte.i += io;
+            walk(&R, le, re, jmid, j1, xmax);
+        }
+    } else {
+        walk(&R, le, re, j0, j1, xmax);
+    }
+    R.stride = fb->stride;
+    R.width = fb->width;
+    R.fy = j0;
+    R.zclamp = 0;
+    R.fmt = fmt;
+    R.ts = ts;
+    R.tex = tex;
+    lv_set(&R.lv, tex, level);
+    R.crow = (uint8_t *)fb->color + (size_t)(j0 - fb->y0) * (size_t)fb->stride;
+    R.drow = FXR_ENABLE_DEPTH && ts->depth_test && fb->depth ? fb->depth + (size_t)(j0 - fb->y0) * (size_t)fb->width : NULL;
+    return (int32_t)pick_loop(&R)(&R);
+}
+
+/* ---- the general path --------------------------------------------------- */
+
+typedef struct {
+    int64_t base, gx, gy;   /* value at vertex 0; per pixel */
+} plane64;
+
+static int64_t grad64(int64_t d1, int64_t d2, int64_t m1, int64_t m2, int64_t area, int64_t lim)
+{
+    int64_t g = fxr_div64_round((d1 * m2 - d2 * m1) * (1 << S), area);
+    return g > lim ? lim : g < -lim ? -lim : g;
+}
+
+static void plane64_setup(plane64 *p, int64_t a0, int64_t a1, int64_t a2, const fxr_rvert *v0, const fxr_rvert *v1,
+                          const fxr_rvert *v2, int64_t area, int64_t lim)
+{
+    int64_t x10 = (int64_t)v1->x - v0->x, y10 = (int64_t)v1->y - v0->y;
+    int64_t x20 = (int64_t)v2->x - v0->x, y20 = (int64_t)v2->y - v0->y;
+    p->base = a0;
+    p->gx = grad64(a1 - a0, a2 - a0, y10, y20, area, lim);
+    p->gy = grad64(a2 - a0, a1 - a0, x20, x10, area, lim);
+}
+
+static inline int64_t plane64_at(const plane64 *p, const fxr_rvert *v0, int32_t i, int32_t j)
+{
+    int64_t dx = (int64_t)i * (1 << S) + HALF - v0->x;
+    int64_t dy = (int64_t)j * (1 << S) + HALF - v0->y;
+    return p->base + ((dx * p->gx + dy * p->gy) >> S);
+}
+
+static int in_range(const fxr_rvert *v)
+{
+    return v->x >= -FXR_RASTER_COORD_MAX && v->x <= FXR_RASTER_COORD_MAX &&
+           v->y >= -FXR_RASTER_COORD_MAX && v->y <= FXR_RASTER_COORD_MAX;
+}
+
+/* round(2^24 / k), k = 1..64: per-pixel steps of a perspective segment */
+static uint32_t rstep24(int32_t k)
+{
+    static const uint32_t tab[TEX_AFFINE_SEG + 1] = {
+        0, 16777216, 8388608, 5592405, 4194304, 3355443, 2796203, 2396745, 2097152, 1864135, 1677722,
+        1525201, 1398101, 1290555, 1198373, 1118481, 1048576, 986895, 932068, 883011, 838861, 798915,
+        762601, 729444, 699051, 671089, 645278, 621378, 599186, 578525, 559241, 541201, 524288, 508400,
+        493448, 479349, 466034, 453438, 441506, 430185, 419430, 409200, 399458, 390168, 381300, 372827,
+        364722, 356962, 349525, 342392, 335544, 328965, 322639, 316551, 310689, 305040, 299593, 294337,
+        289262, 284359, 279620, 275036, 270601, 266305, 262144
+    };
+    return tab[k];
+}
+
+/* Perspective-correct barycentrics (raster_tri.c's scheme, with a 31-bit
+   reciprocal): q_i = w_min / w_i (Q0.30); the window-linear planes
+   U = l1 q1, V = l2 q2, Q = sum l_i q_i give b1 = U / Q, b2 = V / Q
+   (Q0.30), and every attribute is a0 + b1 d1 + b2 d2. */
+typedef struct {
+    plane64 pu, pv, pq;
+    int64_t a0[NQ], d1[NQ], d2[NQ];
+    int na;
+} persp64;
+
+/* At pixel centres of the triangle the barycentrics are clamped to it (a
+   centre on an edge: rounding); outside_ok (the helper pixels of a 2x2
+   quad) extrapolates them, as GL's derivatives do. */
+static void persp_eval_x(const persp64 *P, const fxr_rvert *v0, int32_t i, int32_t j, int64_t *out, int outside_ok)
+{
+    int64_t U = plane64_at(&P->pu, v0, i, j), V = plane64_at(&P->pv, v0, i, j), Q = plane64_at(&P->pq, v0, i, j);
+    if (Q < 1) Q = 1;
+    if (!outside_ok) {
+        if (U < 0) U = 0;
+        if (V < 0) V = 0;
+        if (U > Q) U = Q;
+        if (V > Q - U) V = Q - U;
+    } else {
+        /* extrapolated barycentrics within +-2 (the quad is next to the triangle) */
+        int64_t lim = 2 * Q;
+        U = U < -lim ? -lim : U > lim ? lim : U;
+        V = V < -lim ? -lim : V > lim ? lim : V;
+    }
+    if (Q > INT32_MAX) { U >>= 1; V >>= 1; Q >>= 1; }
+    /* Q = m 2^-s with m in [2^30, 2^31): b = U 2^30 / Q = U R 2^(s - 31), R ~ 2^61 / m */
+    int32_t s = fxr_clz32((uint32_t)Q) - 1;
+    uint32_t R = fxr_recip31((uint32_t)Q << s);
+    uint64_t au = (uint64_t)(U < 0 ? -U : U), av = (uint64_t)(V < 0 ? -V : V);
+    int64_t b1 = (int64_t)((fxr_umul64((uint32_t)(au >> 1), R) >> (30 - s)));
+    int64_t b2 = (int64_t)((fxr_umul64((uint32_t)(av >> 1), R) >> (30 - s)));
+    if (!outside_ok) {
+        b1 = (int64_t)((fxr_umul64((uint32_t)U, R) >> (31 - s)));
+        b2 = (int64_t)((fxr_umul64((uint32_t)V, R) >> (31 - s)));
+    } else {
+        if (U < 0) b1 = -b1;
+        if (V < 0) b2 = -b2;
+    }
+    for (int k = 0; k < P->na; k++)
+        out[k] = P->a0[k] + ((b1 * P->d1[k] + b2 * P->d2[k]) >> 30);
+}
+
+static void persp_eval(const persp64 *P, const fxr_rvert *v0, int32_t i, int32_t j, int64_t *out)
+{
+    persp_eval_x(P, v0, i, j, out, 0);
+}
+
+/* The level GL uses for pixel (x, y) of a mipmapped perspective triangle:
+   the scale factor of the 2x2 pixel quad holding it (even x, y corner),
+   from the differences of u, v across the quad, as GL's implementations
+   take their derivatives. */
+static int quad_level(const persp64 *P, const fxr_texture *t, const fxr_rvert *v0, int iu, int32_t x, int32_t y)
+{
+    int64_t a[NQ], b[NQ], c[NQ];
+    int32_t qx = x & ~1, qy = y & ~1;
+    persp_eval_x(P, v0, qx, qy, a, 1);
+    persp_eval_x(P, v0, qx + 1, qy, b, 1);
+    persp_eval_x(P, v0, qx, qy + 1, c, 1);
+    return level_of(t, b[iu] - a[iu], b[iu + 1] - a[iu + 1], c[iu] - a[iu], c[iu + 1] - a[iu + 1]);
+}
+
+static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_tex_state *ts,
+                            const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, int64_t zoff)
+{
+    const fxr_rvert *v0 = a, *v1 = b, *v2 = c, *t;
+    if (!in_range(a) || !in_range(b) || !in_range(c))
+        return 0;
+    if (v1->y < v0->y) { t = v0; v0 = v1; v1 = t; }
+    if (v2->y < v1->y) { t = v1; v1 = v2; v2 = t; }
+    if (v1->y < v0->y) { t = v0; v0 = v1; v1 = t; }
+    int64_t area = ((int64_t)v1->x - v0->x) * ((int64_t)v2->y - v0->y) - ((int64_t)v2->x - v0->x) * ((int64_t)v1->y - v0->y);
+    if (area == 0)
+        return 0;
+    int32_t jtop = (int32_t)fxr_floordiv64((int64_t)v0->y - HALF + (1 << S) - 1, 1 << S);
+    int32_t jmid = (int32_t)fxr_floordiv64((int64_t)v1->y - HALF + (1 << S) - 1, 1 << S);
+    int32_t jbot = (int32_t)fxr_floordiv64((int64_t)v2->y - HALF + (1 << S) - 1, 1 << S);
+    int32_t band_lo = fb->y0, band_hi = fb->y0 + fb->height;
+    if (band_hi > frame_h) band_hi = frame_h;
+    if (band_lo < 0) band_lo = 0;
+    int32_t j0 = jtop > band_lo ? jtop : band_lo;
+    int32_t j1 = jbot < band_hi ? jbot : band_hi;
+    if (j0 >= j1)
+        return 0;
+    int32_t xmax = frame_w < fb->width ? frame_w : fb->width;
+    const fxr_texture *tex = ts->tex;
+    int fmt = fb->format;
+    int replace = ts->env == FXR_TEX_REPLACE;
+    int frag = ts->frag && !replace;
+    int nv = frag ? 6 : 3;          /* colour / varyings before u, v */
+    int uvi = ts->nvary;            /* where u, v are in the vertices */
+    int nq = 1 + nv + 2, na = nq - 1;
+
+    /* attribute values at the vertices: colour (no half) or varyings, u, v */
+    int64_t A[3][NQ];
+    const fxr_rvert *vs[3] = { v0, v1, v2 };
+    int32_t white[3];
+    white_of(fmt, white);
+    for (int i = 0; i < 3; i++) {
+        for (int k = 0; k < nv; k++)
+            A[i][k] = replace ? white[k] : frag ? vs[i]->v[k] : (int64_t)vs[i]->v[k] - 32768;
+        A[i][nv] = vs[i]->v[uvi];
+        A[i][nv + 1] = vs[i]->v[uvi + 1];
+    }
+    int64_t lim;
+    {
+        int32_t xl = v0->x, xh = v0->x, yl = v0->y, yh = v2->y;
+        if (v1->x < xl) xl = v1->x;
+        if (v1->x > xh) xh = v1->x;
+        if (v2->x < xl) xl = v2->x;
+        if (v2->x > xh) xh = v2->x;
+        int64_t e = (int64_t)xh - xl > (int64_t)yh - yl ? (int64_t)xh - xl : (int64_t)yh - yl;
+        lim = ((int64_t)1 << 61) / (e + 2 * (1 << S));
+    }
+    plane64 pz, pl[NQ];
+    plane64_setup(&pz, v0->z14, v1->z14, v2->z14, v0, v1, v2, area, lim);
+    int32_t wlo = v0->w, whi = v0->w;
+    if (v1->w < wlo) wlo = v1->w;
+    if (v1->w > whi) whi = v1->w;
+    if (v2->w < wlo) wlo = v2->w;
+    if (v2->w > whi) whi = v2->w;
+
+    /* level (affine: from the planes) and the perspective decision */
+    plane64_setup(&pl[nv], A[0][nv], A[1][nv], A[2][nv], v0, v1, v2, area, lim);
+    plane64_setup(&pl[nv + 1], A[0][nv + 1], A[1][nv + 1], A[2][nv + 1], v0, v1, v2, area, lim);
+    int level = level_of(tex, pl[nv].gx, pl[nv + 1].gx, pl[nv].gy, pl[nv + 1].gy);
+    int64_t ru = fxr_range3(A[0][nv], A[1][nv], A[2][nv]) >> level;
+    int64_t rv = fxr_range3(A[0][nv + 1], A[1][nv + 1], A[2][nv + 1]) >> level;
+    int use_persp = 0;
+    if (FXR_PERSPECTIVE && whi != wlo) {
+        uint32_t rmax = (uint32_t)(ru > rv ? (ru > INT32_MAX ? INT32_MAX : ru) : (rv > INT32_MAX ? INT32_MAX : rv));
+        use_persp = tex_persp(wlo, whi, rmax);
+        if (!use_persp && !replace && !ts->flat && !frag) {
+            int64_t range = 0;
+            for (int k = 0; k < 3; k++) {
+                int64_t rg = fxr_range3(A[0][k], A[1][k], A[2][k]);
+                if (rg > range) range = rg;
+            }
+            use_persp = fxr_persp_colour(wlo, whi, whi, range);
+        }
+        if (!use_persp && frag)
+            use_persp = fxr_persp_vary(wlo, whi, whi);
+    }
+    persp64 P;
+    int32_t seg_log = 6;
+    if (use_persp) {
+        int64_t wmin = wlo < 1 ? 1 : wlo;
+        int64_t q[3];
+        for (int i = 0; i < 3; i++)
+            q[i] = fxr_div64_round(wmin << 30, vs[i]->w > 0 ? vs[i]->w : 1);
+        plane64_setup(&P.pu, 0, q[1], 0, v0, v1, v2, area, lim);
+        plane64_setup(&P.pv, 0, 0, q[2], v0, v1, v2, area, lim);
+        plane64_setup(&P.pq, q[0], q[1], q[2], v0, v1, v2, area, lim);
+        P.na = na;
+        for (int k = 0; k < na; k++) {
+            P.a0[k] = A[0][k];
+            P.d1[k] = A[1][k] - A[0][k];
+            P.d2[k] = A[2][k] - A[0][k];
+        }
+        /* segment length: linear between exact ends is off by at most
+           L^2 D |Qx| / (4 Q_min) texels, D = max |du/dx| <= (|d1| (|Ux| +
+           |Qx|) + |d2| (|Vx| + |Qx|)) / Q_min; the largest power of two
+           within the bound (exponents by bit length: conservative) */
+        int64_t qmin = q[0] < q[1] ? q[0] : q[1];
+        if (q[2] < qmin) qmin = q[2];
+        if (qmin < 1) qmin = 1;
+        uint64_t qx = uabs64(P.pq.gx), ux = uabs64(P.pu.gx) + qx, vx = uabs64(P.pv.gx) + qx;
+        int32_t lt = 0;
+        for (int k = nv; k < nv + 2; k++) {
+            uint64_t d1 = uabs64(P.d1[k]) >> level, d2 = uabs64(P.d2[k]) >> level;
+            int32_t l1 = bitlen64(d1) + bitlen64(ux), l2 = bitlen64(d2) + bitlen64(vx);
+            int32_t lk = (l1 > l2 ? l1 : l2) + 1;
+            if (lk > lt) lt = lk;
+        }
+        /* E' = MAX_ERROR 2^8 (Q16.16 texels): 4 E' = MAX_ERROR 2^10 */
+        int32_t le = bitlen32((uint32_t)FXR_TEX_PERSPECTIVE_MAX_ERROR) - 1 + 10;
+        int32_t lq = bitlen64((uint64_t)qmin) - 1;
+        int32_t room = le + 2 * lq - lt - bitlen64(qx);
+        seg_log = qx == 0 ? TEX_MAX_SEG_LOG : room < 0 ? 0 : room / 2;
+        if (seg_log > TEX_MAX_SEG_LOG) seg_log = TEX_MAX_SEG_LOG;
+    } else {
+        for (int k = 0; k < nv; k++)
+            plane64_setup(&pl[k], A[0][k], A[1][k], A[2][k], v0, v1, v2, area, lim);
+    }
+    int32_t seg = 1 << seg_log;
+
+    tex_rows R;
+    R.nq = nq;
+    R.nrows = 1;
+    R.stride = fb->stride;
+    R.width = fb->width;
+    R.leq = ts->depth_func == FXR_DEPTH_LEQUAL;
+    R.fmt = fmt;
+    R.ts = ts;
+    R.tex = tex;
+    for (int q = 0; q < nq; q++)
+        R.gy[q] = 0;
+    int cur_level = -1;
+    tex_loop loop = 0;
+    int depth = FXR_ENABLE_DEPTH && ts->depth_test && fb->depth;
+    uint32_t zbias = (1u << 13) - (uint32_t)R.leq * (1u << 14);
+
+    fxr_edge longe, shorte;
+    int long_left = area > 0;
+    fxr_edge_init64(&longe, v0->x, v0->y, v2->x, v2->y, j0);
+    int upper = j0 < jmid;
+    if (upper)
+        fxr_edge_init64(&shorte, v0->x, v0->y, v1->x, v1->y, j0);
+    else
+        fxr_edge_init64(&shorte, v1->x, v1->y, v2->x, v2->y, j0);
+    uint32_t drawn = 0;
+    int64_t va[NQ], vb[NQ], sv[NQ], sg[NQ];
+    for (int32_t j = j0; j < j1; j++) {
+        if (upper && j == jmid) {
+            fxr_edge_init64(&shorte, v1->x, v1->y, v2->x, v2->y, j);
+            upper = 0;
+        }
+        int32_t il = long_left ? longe.i : shorte.i;
+        int32_t ir = long_left ? shorte.i : longe.i;
+        if (il < 0) il = 0;
+        if (ir > xmax) ir = xmax;
+        R.crow = (uint8_t *)fb->color + (size_t)(j - fb->y0) * (size_t)fb->stride;
+        R.drow = depth ? fb->depth + (size_t)(j - fb->y0) * (size_t)fb->width : NULL;
+        R.fy = j;
+        int have_a = 0;
+        for (int32_t x = il; x < ir;) {
+            int32_t L = ir - x < seg ? ir - x : seg;
+            int64_t zs = plane64_at(&pz, v0, x, j) + zoff;
+            int64_t ze = zs + pz.gx * (L - 1);
+            int zclamp = zs < 0 || zs > FXR_Z14_FAR || ze < 0 || ze > FXR_Z14_FAR;
+            int lvl = level;
+            if (use_persp) {
+                int32_t xt = x + L < ir ? x + L : ir - 1, steps = xt - x;
+                if (!have_a)
+                    persp_eval(&P, v0, x, j, va);
+                persp_eval(&P, v0, xt, j, vb);
+                for (int k = 0; k < na; k++) {
+                    int64_t d = steps > 0 ? ((vb[k] - va[k]) * (int64_t)rstep24(steps)) >> 24 : 0;
+                    R.gx[1 + k] = (uint32_t)(int32_t)d;
+                }
+                for (int k = 0; k < na; k++) {
+                    sv[k] = va[k];
+                    sg[k] = (int32_t)R.gx[1 + k];
+                }
+                if (xt == x + L) {
+                    for (int k = 0; k < na; k++)
+                        va[k] = vb[k];
+                    have_a = 1;
+                }
+            } else {
+                for (int k = 0; k < na; k++) {
+                    int64_t g = pl[k].gx;
+                    sv[k] = plane64_at(&pl[k], v0, x, j);
+                    sg[k] = g > INT32_MAX ? INT32_MAX : g < INT32_MIN ? INT32_MIN : g;
+                }
+            }
+            int64_t gz = pz.gx > INT32_MAX ? INT32_MAX : pz.gx < INT32_MIN ? INT32_MIN : pz.gx;
+            /* depth outside [0, FXR_Z14_FAR] (offsets, faces clipped at the
+               near/far planes): clamped fragment by fragment; stepped in 32
+               bits while the segment's values stay within +-2^30 */
+            int huge = zs < -((int64_t)1 << 30) || zs > ((int64_t)1 << 30) || ze < -((int64_t)1 << 30) ||
+                       ze > ((int64_t)1 << 30);
+            R.gx[QZ] = (uint32_t)(int32_t)gz;
+            R.c[QZ] = (uint32_t)zs + zbias - R.gx[QZ] * (uint32_t)x;
+            R.zclamp = zclamp;
+            /* sub-ranges of one level: the whole segment, or (perspective,
+               mipmapped) the runs of quads GL gives the same level; the
+               level at both ends equal means one run (along a row the
+               scale factor of a plane is monotonic but where a derivative
+               changes sign) */
+            int32_t xa = x, xend = x + L;
+            while (xa < xend) {
+                int32_t xb = xend;
+                if (use_persp && tex->nlevels > 1) {
+                    int32_t qa = xa >> 1, qe = (xend - 1) >> 1;
+                    lvl = quad_level(&P, tex, v0, nv, 2 * qa, j);
+                    if (qe > qa && quad_level(&P, tex, v0, nv, 2 * qe, j) != lvl) {
+                        /* level(lo) == lvl != level(hi): the first quad of another level */
+                        int32_t lo = qa, hi = qe;
+                        while (hi - lo > 1) {
+                            int32_t mid = lo + ((hi - lo) >> 1);
+                            if (quad_level(&P, tex, v0, nv, 2 * mid, j) == lvl) lo = mid;
+                            else hi = mid;
+                        }
+                        xb = 2 * hi;
+                    }
+                }
+                for (int k = 0; k < na; k++) {
+                    int64_t v = sv[k], g = sg[k];
+                    if (k >= nv) { v >>= lvl; g >>= lvl; }
+                    R.gx[1 + k] = (uint32_t)(int32_t)g;
+                    R.c[1 + k] = (uint32_t)v - (uint32_t)(int32_t)g * (uint32_t)x;
+                }
+                if (lvl != cur_level || !loop || zclamp) {
+                    lv_set(&R.lv, tex, lvl);
+                    cur_level = lvl;
+                    loop = pick_loop(&R);
+                }
+                if (zclamp && huge) {
+                    for (int32_t k = xa; k < xb; k++) {
+                        int64_t zk = zs + pz.gx * (k - x);
+                        zk = zk < -((int64_t)1 << 30) ? -((int64_t)1 << 30) : zk > ((int64_t)1 << 30) ? ((int64_t)1 << 30) : zk;
+                        R.gx[QZ] = 0;
+                        R.c[QZ] = (uint32_t)zk + zbias;
+                        R.l[0] = k;
+                        R.r[0] = k + 1;
+                        drawn += loop(&R);
+                    }
+                } else {
+                    R.l[0] = xa;
+                    R.r[0] = xb;
+                    drawn += loop(&R);
+                }
+                xa = xb;
+            }
+            if (zclamp)
+                loop = 0;
+            x += L;
+        }
+        fxr_edge_step(&longe);
+        fxr_edge_step(&shorte);
+    }
+    return drawn;
+}
+
+uint32_t fxr_tex_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_tex_state *ts,
+                          const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c)
+{
+    int64_t zoff = 0;
+    if (ts->offset_on)
+        zoff = fxr_polygon_offset_z14(a, b, c, ts->offset_factor, ts->offset_units);
+    if (!ts->frag || ts->env == FXR_TEX_REPLACE) {
+        int32_t n = tex_small(fb, frame_w, frame_h, ts, a, b, c, (int32_t)zoff);
+        if (n >= 0)
+            return (uint32_t)n;
+    }
+    return tex_general(fb, frame_w, frame_h, ts, a, b, c, zoff);
+}
+
+#else
+typedef int fxr_raster_tex_unused;
+#endif
