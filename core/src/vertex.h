@@ -33,13 +33,7 @@
    per-pixel shading: the vertex colour, Q1.14). */
 typedef fxr_vrec vrec;
 
-/* Per-pixel shading adds the eye-space normal and position. */
-typedef struct {
-    vrec v;
-    int16_t n[3];           /* unit eye normal, Q1.14 */
-    int16_t pad;
-    int32_t p[3];           /* eye position, Q16.16 */
-} vrec_pp;
+typedef fxr_vrec_pp vrec_pp;
 
 /* A textured object's records carry the vertex's texture coordinates
    after the shading record (vrec or vrec_pp): u, v in level-0 texels,
