@@ -3,7 +3,9 @@
  *   fxr-bake SCENE NAME OUT_DIR
  *
  * Writes OUT_DIR/NAME_scene.c (the fixed-point scene as const data: meshes,
- * materials, power tables, eye-space lights, camera; all in flash) and
+ * texture coordinates, textures (every level's texels in the format the
+ * scene's `texture ... format` chose), materials, power tables, eye-space
+ * lights, camera; all in flash) and
  * OUT_DIR/NAME_config.h (an FXR_CONFIG_FILE that compiles out what the scene
  * does not use).  The data is exactly what fxr-render renders (both come
  * from fxr_bridge_build), so a baked scene gives the same pixels.
@@ -59,10 +61,59 @@ static void write_mat4(FILE *f, const fxr_mat4 *m)
     fprintf(f, "}}");
 }
 
+/* Texture i: every level's texels (uint16_t RGB565 and uint32_t XRGB8888
+   as numbers, so the C is endian-neutral; bytes otherwise), the level table,
+   the palette, the fxr_texture. */
+static void write_texture(FILE *f, int i, const fxr_texture *t, const char *name)
+{
+    fprintf(f, "/* texture '%s' */\n", name);
+    for (int k = 0; k < t->nlevels; k++) {
+        const fxr_tex_level *l = &t->levels[k];
+        const uint8_t *px = (const uint8_t *)l->texels;
+        size_t bytes = (size_t)l->stride * l->height;
+        if (t->format == FXR_TEX_RGB565) {
+            fprintf(f, "static const uint16_t tex%d_l%d[%zu] = {", i, k, bytes / 2);
+            for (size_t q = 0; q < bytes / 2; q++) {
+                uint16_t v;
+                memcpy(&v, px + 2 * q, 2);
+                fprintf(f, "%s0x%04x,", q % 12 == 0 ? "\n    " : " ", v);
+            }
+        } else if (t->format == FXR_TEX_XRGB8888) {
+            fprintf(f, "static const uint32_t tex%d_l%d[%zu] = {", i, k, bytes / 4);
+            for (size_t q = 0; q < bytes / 4; q++) {
+                uint32_t v;
+                memcpy(&v, px + 4 * q, 4);
+                fprintf(f, "%s0x%06x,", q % 8 == 0 ? "\n    " : " ", v);
+            }
+        } else {
+            fprintf(f, "static const uint8_t tex%d_l%d[%zu] = {", i, k, bytes);
+            for (size_t q = 0; q < bytes; q++)
+                fprintf(f, "%s%u,", q % 20 == 0 ? "\n    " : " ", px[q]);
+        }
+        fprintf(f, "\n};\n");
+    }
+    fprintf(f, "static const fxr_tex_level tex%d_levels[%d] = {\n", i, t->nlevels);
+    for (int k = 0; k < t->nlevels; k++)
+        fprintf(f, "    { tex%d_l%d, %u, %u, %u },\n", i, k, t->levels[k].width, t->levels[k].height, t->levels[k].stride);
+    fprintf(f, "};\n");
+    if (t->palette) {
+        int n = t->format == FXR_TEX_P4 ? 16 : 256;
+        fprintf(f, "static const uint8_t tex%d_pal[%d] = {", i, 3 * n);
+        for (int q = 0; q < 3 * n; q++)
+            fprintf(f, "%s%u,", q % 24 == 0 ? "\n    " : " ", t->palette[q]);
+        fprintf(f, "\n};\n");
+    }
+    /* fxr_texture's fields in order: levels, palette, format, nlevels, filter, wrap_s, wrap_t */
+    fprintf(f, "static const fxr_texture tex%d = { tex%d_levels, ", i, i);
+    if (t->palette) fprintf(f, "tex%d_pal, ", i); else fprintf(f, "NULL, ");
+    fprintf(f, "%u, %u, %u, %u, %u };\n\n", t->format, t->nlevels, t->filter, t->wrap_s, t->wrap_t);
+}
+
 /* What the scene uses, for the pruned configuration. */
 typedef struct {
     int spec, dir, point, spot, lines, flat, gouraud, phong, depth, phong_model, blinn_model, vcolors;
     int nlights;
+    int textures, tex_formats, tex_linear, tex_mipmap;   /* what the textured objects' textures use */
     double max_shininess;
 } usage;
 
@@ -89,6 +140,12 @@ static void scan(usage *u, const fxr_bridge_scene *b, const fxr_host_scene *s)
         if (o->shading == FXR_SHADING_GOURAUD) u->gouraud = 1;
         if (o->shading == FXR_SHADING_PHONG) u->phong = 1;
         if (o->colors == FXR_COLORS_VERTEX) u->vcolors = 1;
+        if (o->texture) {
+            u->textures = 1;
+            u->tex_formats |= 1 << o->texture->format;
+            if (o->texture->filter == FXR_TEX_LINEAR) u->tex_linear = 1;
+            if (o->texture->nlevels > 1) u->tex_mipmap = 1;
+        }
     }
     u->depth = b->scene.depth_test;
 }
@@ -105,14 +162,22 @@ static int write_config(FILE *f, const char *name, const usage *u, const char *s
             u->flat, u->gouraud, u->phong);
     fprintf(f, "#define FXR_ENABLE_DEPTH %d\n", u->depth);
     fprintf(f, "#define FXR_ENABLE_VERTEX_COLORS %d   /* an object has `colors vertex` */\n", u->vcolors);
-    if (!u->gouraud && !u->phong)
+    if (!u->gouraud && !u->phong && !u->textures)
         fprintf(f, "#define FXR_PERSPECTIVE 0   /* flat colours are constant: nothing to correct */\n");
+    fprintf(f, "#define FXR_ENABLE_TEXTURES %d   /* an object has a texture */\n", u->textures);
+    if (u->textures)
+        fprintf(f, "#define FXR_TEX_FORMATS 0x%02x   /* the textures' formats */\n#define FXR_ENABLE_TEX_LINEAR %d\n"
+                   "#define FXR_ENABLE_TEX_MIPMAP %d\n", u->tex_formats, u->tex_linear, u->tex_mipmap);
     fprintf(f, "#define FXR_FORMATS (1 << 0)   /* RGB565 only: the firmware band format */\n");
     fprintf(f, "#define FXR_MAX_LIGHTS %d   /* the scene's lights (each costs ~90 bytes of lighting set-up) */\n",
             u->nlights > 0 ? u->nlights : 1);
     int vary = u->phong ? (u->vcolors ? 9 : 6) : 3;
-    fprintf(f, "#define FXR_MAX_VARYINGS %d   /* %s */\n#define FXR_CLIP_MAX_ATTR %d\n", vary,
-            u->phong ? "per-pixel lighting: normal and position" : "colours only", vary);
+    if (u->textures)
+        vary = u->phong ? 8 : vary + 2 > 5 ? vary + 2 : 5;   /* u, v after the colours (never with both phong and vcolors) */
+    if (vary > 9)
+        vary = 9;
+    fprintf(f, "#define FXR_MAX_VARYINGS %d   /* %s%s */\n#define FXR_CLIP_MAX_ATTR %d\n", vary,
+            u->phong ? "per-pixel lighting: normal and position" : "colours only", u->textures ? ", texture u, v" : "", vary);
     return ferror(f);
 }
 
@@ -159,6 +224,14 @@ int main(int argc, char **argv)
     const fxr_scene *s = &b.scene;
     fprintf(f, "/* Generated by fxr-bake from %s: do not edit. */\n#include \"fxr/render.h\"\n\n", path);
     char nm[256];
+    /* textures used by an object (an unused one is not baked) */
+    int tex_used[FXR_HS_MAX_TEXTURES] = {0};
+    for (int i = 0; i < hs.nobjects; i++)
+        if (hs.objects[i].texture >= 0)
+            tex_used[hs.objects[i].texture] = 1;
+    for (int i = 0; i < b.ntextures; i++)
+        if (tex_used[i])
+            write_texture(f, i, &b.textures[i], hs.textures[i].name);
     for (uint32_t i = 0; i < s->nobjects; i++) {
         const fxr_mesh *m = &b.meshes[i];
         snprintf(nm, sizeof nm, "o%u_pos", i);
@@ -191,14 +264,23 @@ int main(int argc, char **argv)
             if (!m->nverts) fprintf(f, "0");
             fprintf(f, "\n};\n");
         }
+        if (m->texcoords) {
+            /* s, t per vertex, Q16.16 */
+            fprintf(f, "static const fxr_q16 o%u_tc[%u] = {", i, m->nverts ? 2 * m->nverts : 1);
+            for (uint32_t k = 0; k < 2 * m->nverts; k++)
+                fprintf(f, "%s%d,", k % 12 == 0 ? "\n    " : " ", m->texcoords[k]);
+            if (!m->nverts) fprintf(f, "0");
+            fprintf(f, "\n};\n");
+        }
         fprintf(f, "static const fxr_mesh o%u_mesh = { o%u_pos, ", i, i);
         if (m->normals) fprintf(f, "o%u_nrm, ", i); else fprintf(f, "NULL, ");
         fprintf(f, "o%u_idx, ", i);
         if (m->face_normals) fprintf(f, "o%u_fnrm, ", i); else fprintf(f, "NULL, ");
         if (m->edge_flags) fprintf(f, "o%u_edges, ", i); else fprintf(f, "NULL, ");
-        /* fxr_mesh's fields in order: ..., nverts, ntris, colors */
+        /* fxr_mesh's fields in order: ..., nverts, ntris, colors, texcoords */
         fprintf(f, "%u, %u, ", m->nverts, m->ntris);
-        if (m->colors) fprintf(f, "o%u_col };\n", i); else fprintf(f, "NULL };\n");
+        if (m->colors) fprintf(f, "o%u_col, ", i); else fprintf(f, "NULL, ");
+        if (m->texcoords) fprintf(f, "o%u_tc };\n", i); else fprintf(f, "NULL };\n");
         const fxr_material *mt = &b.materials[i];
         /* no specular colour: no power table in flash (the bridge leaves
            the pointer NULL too, so both render the same) */
@@ -238,8 +320,10 @@ int main(int argc, char **argv)
         const fxr_object *o = &s->objects[i];
         fprintf(f, "    { &o%u_mesh, &o%u_mat, ", i, i);
         write_mat4(f, &o->model);
-        /* fxr_object's fields in order: ..., offset_factor, offset_units, colors */
-        fprintf(f, ", %u, %u, %d, %d, %u },\n", o->shading, o->mode, o->offset_factor, o->offset_units, o->colors);
+        /* fxr_object's fields in order: ..., offset_factor, offset_units, colors, texture, tex_env */
+        fprintf(f, ", %u, %u, %d, %d, %u, ", o->shading, o->mode, o->offset_factor, o->offset_units, o->colors);
+        if (o->texture) fprintf(f, "&tex%d, %u },\n", (int)(o->texture - b.textures), o->tex_env);
+        else fprintf(f, "NULL, 0 },\n");
     }
     if (!s->nobjects) fprintf(f, "    { 0 }\n");
     fprintf(f, "};\n\nconst fxr_scene fxr_scene_%s = {\n    %d, %d, {%u, %u, %u},\n    ", name, s->width, s->height,

@@ -41,8 +41,6 @@
 
 #define S FXR_S
 #define HALF FXR_HALF
-#define TEX_FAST_EXTENT 32
-#define TEX_ROWS (TEX_FAST_EXTENT + 1)
 #define TEX_AFFINE_SEG 64
 #define TEX_MAX_SEG_LOG 6
 #define M_ONE 4096u
@@ -185,7 +183,7 @@ static void factors(const fxr_texture *t, const tex_lv *L, int32_t u, int32_t v,
    z14 + 2^13 - leq 2^14: a fragment passes when (z >> 14) < stored and
    stores (z >> 14) + leq (LEQUAL as LESS on d - 1). */
 typedef struct {
-    int32_t l[TEX_ROWS], r[TEX_ROWS];
+    const fxr_fast_px *l, *r;    /* span [l, r) of each row */
     int32_t nrows;
     int32_t nq;                  /* planes: depth, nq - 3 colour/varyings, u, v */
     uint32_t c[NQ], gx[NQ], gy[NQ];
@@ -479,7 +477,6 @@ static tex_loop pick_loop(const tex_rows *R)
 
 static int32_t bitlen32(uint32_t v) { return v ? 32 - fxr_clz32(v) : 0; }
 static int32_t bitlen64(uint64_t v) { return v ? 64 - fxr_clz64(v) : 0; }
-static uint32_t uabs32(int32_t v) { return v < 0 ? 0u - (uint32_t)v : (uint32_t)v; }
 static uint64_t uabs64(int64_t v) { return v < 0 ? 0u - (uint64_t)v : (uint64_t)v; }
 
 /* The colour channel maxima of the framebuffer (REPLACE's white), Q.16. */
@@ -522,77 +519,34 @@ static int tex_persp(int32_t wlo, int32_t whi, uint32_t range)
 
 /* ---- small triangles ---------------------------------------------------- */
 
-static inline void walk(tex_rows *R, fxr_edge *a, fxr_edge *b, int32_t j, int32_t jend, int32_t xmax)
-{
-    int32_t ai = a->i, ae = a->e, aD = a->D, asq = a->sq, asr = a->sr;
-    int32_t bi = b->i, be = b->e, bD = b->D, bsq = b->sq, bsr = b->sr;
-    int32_t n = R->nrows;
-    for (; j < jend; j++, n++) {
-        R->l[n] = ai < 0 ? 0 : ai;
-        R->r[n] = bi > xmax ? xmax : bi;
-        ae += asr; ai += asq;
-        if (ae > aD) { ae -= aD; ai++; }
-        be += bsr; bi += bsq;
-        if (be > bD) { be -= bD; bi++; }
-    }
-    a->i = ai; a->e = ae; b->i = bi; b->e = be;
-    R->nrows = n;
-}
-
-/* One 32-bit plane (raster_fast.c's PLANE): false when a gradient reaches
-   2^lg per pixel. */
-typedef struct {
-    int32_t b1x, b2x, b1y, b2y, T, ox, oy;
-    int64_t half;
-} bary32;
-
-static int plane32(const bary32 *B, int32_t a0, int32_t a1, int32_t a2, int lg, uint32_t *C, uint32_t *GX, uint32_t *GY)
-{
-    int32_t d1 = (int32_t)((uint32_t)a1 - (uint32_t)a0), d2 = (int32_t)((uint32_t)a2 - (uint32_t)a0);
-    int64_t x = (fxr_smul64(d1, B->b1x) + fxr_smul64(d2, B->b2x) + B->half) >> B->T;
-    int64_t y = (fxr_smul64(d1, B->b1y) + fxr_smul64(d2, B->b2y) + B->half) >> B->T;
-    if ((uint64_t)(x + ((int64_t)1 << lg)) >= ((uint64_t)2 << lg) || (uint64_t)(y + ((int64_t)1 << lg)) >= ((uint64_t)2 << lg))
-        return 0;
-    *C = (uint32_t)((int64_t)a0 + ((fxr_smul64((int32_t)x, B->ox) + fxr_smul64((int32_t)y, B->oy)) >> S));
-    *GX = (uint32_t)(int32_t)x;
-    *GY = (uint32_t)(int32_t)y;
-    return 1;
-}
-
-/* -1: not for this path (the general one draws it). */
+/* The set-up of raster_fast.c (fxr_fast_begin / bary / plane / spans: the
+   same coverage and 32-bit planes as the untextured fast path).  -1: not
+   for this path (the general one draws it). */
 static int32_t tex_small(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_tex_state *ts,
                          const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, int32_t zoff)
 {
-    const fxr_rvert *v0 = a, *v1 = b, *v2 = c, *t;
-    if (v1->y < v0->y) { t = v0; v0 = v1; v1 = t; }
-    if (v2->y < v1->y) { t = v1; v1 = v2; v2 = t; }
-    if (v1->y < v0->y) { t = v0; v0 = v1; v1 = t; }
-    const int32_t ext = TEX_FAST_EXTENT * FXR_SUBPIXEL_ONE;
-    int32_t xl = v0->x < v1->x ? v0->x : v1->x, xh = v0->x < v1->x ? v1->x : v0->x;
-    if (v2->x < xl) xl = v2->x;
-    if (v2->x > xh) xh = v2->x;
-    if (xl < -FXR_RASTER_COORD_MAX || xh > FXR_RASTER_COORD_MAX || v0->y < -FXR_RASTER_COORD_MAX ||
-        v2->y > FXR_RASTER_COORD_MAX)
-        return 0;
-    if (v2->y - v0->y >= ext || xh - xl >= ext)
-        return -1;
-    int32_t jtop = (v0->y - HALF + (1 << S) - 1) >> S;
-    int32_t jmid = (v1->y - HALF + (1 << S) - 1) >> S;
-    int32_t jbot = (v2->y - HALF + (1 << S) - 1) >> S;
-    int32_t band_lo = fb->y0, band_hi = fb->y0 + fb->height;
-    if (band_hi > frame_h) band_hi = frame_h;
-    if (band_lo < 0) band_lo = 0;
-    int32_t j0 = jtop > band_lo ? jtop : band_lo;
-    int32_t j1 = jbot < band_hi ? jbot : band_hi;
-    if (j0 >= j1)
-        return 0;
-    int32_t io = xl >> S, jo = v0->y >> S;
-    int32_t xo = io * (1 << S), yo = jo * (1 << S);
-    int32_t X0 = v0->x - xo, Y0 = v0->y - yo, X1 = v1->x - xo, Y1 = v1->y - yo, X2 = v2->x - xo, Y2 = v2->y - yo;
-    int32_t x10 = X1 - X0, y10 = Y1 - Y0, x20 = X2 - X0, y20 = Y2 - Y0;
-    int32_t area = x10 * y20 - x20 * y10;
-    if (area == 0)
-        return 0;
+    const fxr_rvert *rv[3] = { a, b, c };
+    fxr_vrec vr[3];
+    for (int k = 0; k < 3; k++) {
+        if (rv[k]->z14 < 0 || rv[k]->z14 > FXR_Z14_FAR)
+            return -1;
+        vr[k].x = rv[k]->x; vr[k].y = rv[k]->y; vr[k].w = rv[k]->w;
+        vr[k].zf = (uint32_t)rv[k]->z14;
+        vr[k].c[0] = vr[k].c[1] = vr[k].c[2] = 0;
+        vr[k].tag = 0;
+    }
+    fxr_fast_tri T;
+    int go = fxr_fast_begin(&T, fb, frame_h, &vr[0], &vr[1], &vr[2]);
+    if (go <= 0)
+        return go;
+    const fxr_rvert *v0 = rv[T.v[0] - vr], *v1 = rv[T.v[1] - vr], *v2 = rv[T.v[2] - vr];
+    {
+        int32_t xl = v0->x < v1->x ? v0->x : v1->x, xh = v0->x < v1->x ? v1->x : v0->x;
+        if (v2->x < xl) xl = v2->x;
+        if (v2->x > xh) xh = v2->x;
+        if (xh < 0 || xl >= (frame_w < fb->width ? frame_w : fb->width) * FXR_SUBPIXEL_ONE)
+            return 0;
+    }
     /* depth with the offset well inside the range (else the general path clamps) */
     {
         int32_t zl = v0->z14 < v1->z14 ? v0->z14 : v1->z14, zh = v0->z14 < v1->z14 ? v1->z14 : v0->z14;
@@ -619,28 +573,16 @@ static int32_t tex_small(const fxr_framebuffer *fb, int32_t frame_w, int32_t fra
         if (fxr_persp_colour(wlo, whi, whi, range))
             return -1;
     }
-
-    /* barycentric gradients from one reciprocal of |A| (raster_fast.c) */
-    uint32_t aa = uabs32(area);
-    int32_t ea = 1 - fxr_clz32(aa);
-    uint32_t am = ea >= 0 ? aa >> ea : aa << -ea;
-    int32_t r = (int32_t)fxr_recip31(am);
-    if (area < 0) r = -r;
-    int32_t sb = bitlen32(uabs32(x10) | uabs32(y10) | uabs32(x20) | uabs32(y20));
-    bary32 B;
-    B.b1x = (int32_t)(fxr_smul64(y20, r) >> sb);
-    B.b2x = (int32_t)(fxr_smul64(-y10, r) >> sb);
-    B.b1y = (int32_t)(fxr_smul64(-x20, r) >> sb);
-    B.b2y = (int32_t)(fxr_smul64(x10, r) >> sb);
-    B.T = 61 + ea - sb - S;
-    B.half = (int64_t)1 << (B.T - 1);
-    B.ox = HALF - X0;
-    B.oy = HALF - Y0;
+    int uvi = ts->nvary;
+    int32_t u0 = v0->v[uvi], u1 = v1->v[uvi], u2 = v2->v[uvi], w0 = v0->v[uvi + 1], w1 = v1->v[uvi + 1], w2 = v2->v[uvi + 1];
+    if (fxr_range3(u0, u1, u2) >= ((int64_t)1 << 30) || fxr_range3(w0, w1, w2) >= ((int64_t)1 << 30))
+        return -1;
+    fxr_fast_bary(&T);
 
     tex_rows R;
-    uint32_t pc[NQ], pgx[NQ], pgy[NQ];
+    uint32_t *pc = R.c, *pgx = R.gx, *pgy = R.gy;
     R.nq = 6;
-    if (!plane32(&B, v0->z14, v1->z14, v2->z14, 30, &pc[QZ], &pgx[QZ], &pgy[QZ]))
+    if (!fxr_fast_plane(&T, 30, v0->z14, v1->z14, v2->z14, &pc[QZ], &pgx[QZ], &pgy[QZ]))
         return -1;
     R.leq = ts->depth_func == FXR_DEPTH_LEQUAL;
     pc[QZ] += (uint32_t)zoff + (1u << 13) - (uint32_t)R.leq * (1u << 14);
@@ -653,68 +595,42 @@ static int32_t tex_small(const fxr_framebuffer *fb, int32_t frame_w, int32_t fra
         }
     } else {
         for (int k = 0; k < 3; k++)
-            if (!plane32(&B, v0->v[k] - 32768, v1->v[k] - 32768, v2->v[k] - 32768, 28, &pc[QC + k], &pgx[QC + k], &pgy[QC + k]))
+            if (!fxr_fast_plane(&T, 28, v0->v[k] - 32768, v1->v[k] - 32768, v2->v[k] - 32768, &pc[QC + k], &pgx[QC + k],
+                                &pgy[QC + k]))
                 return -1;
     }
     /* texture coordinates: level-0 gradients choose the level; its planes
        come from the vertex values at that level */
-    int uvi = ts->nvary;
-    int32_t u0 = v0->v[uvi], u1 = v1->v[uvi], u2 = v2->v[uvi], w0 = v0->v[uvi + 1], w1 = v1->v[uvi + 1], w2 = v2->v[uvi + 1];
-    if (fxr_range3(u0, u1, u2) >= ((int64_t)1 << 30) || fxr_range3(w0, w1, w2) >= ((int64_t)1 << 30))
-        return -1;
     int level = 0;
     if (tex->nlevels > 1) {
-        if (!plane32(&B, u0, u1, u2, 30, &pc[4], &pgx[4], &pgy[4]) ||
-            !plane32(&B, w0, w1, w2, 30, &pc[5], &pgx[5], &pgy[5]))
+        if (!fxr_fast_plane(&T, 30, u0, u1, u2, &pc[4], &pgx[4], &pgy[4]) ||
+            !fxr_fast_plane(&T, 30, w0, w1, w2, &pc[5], &pgx[5], &pgy[5]))
             return -1;
         level = level_of(tex, (int32_t)pgx[4], (int32_t)pgx[5], (int32_t)pgy[4], (int32_t)pgy[5]);
         u0 >>= level; u1 >>= level; u2 >>= level;
         w0 >>= level; w1 >>= level; w2 >>= level;
     }
     if (FXR_PERSPECTIVE && whi != wlo && (tex_persp(wlo, whi, (uint32_t)fxr_range3(u0, u1, u2)) ||
-                       tex_persp(wlo, whi, (uint32_t)fxr_range3(w0, w1, w2))))
+                                          tex_persp(wlo, whi, (uint32_t)fxr_range3(w0, w1, w2))))
         return -1;
-    if (!plane32(&B, u0, u1, u2, 30, &pc[4], &pgx[4], &pgy[4]) || !plane32(&B, w0, w1, w2, 30, &pc[5], &pgx[5], &pgy[5]))
+    if (!fxr_fast_plane(&T, 30, u0, u1, u2, &pc[4], &pgx[4], &pgy[4]) ||
+        !fxr_fast_plane(&T, 30, w0, w1, w2, &pc[5], &pgx[5], &pgy[5]))
         return -1;
-    for (int q = 0; q < 6; q++) {
-        R.c[q] = pc[q] - pgx[q] * (uint32_t)io + pgy[q] * (uint32_t)(j0 - jo);
-        R.gx[q] = pgx[q];
-        R.gy[q] = pgy[q];
-    }
 
-    int32_t jr0 = j0 - jo;
-    int32_t xmax = frame_w < fb->width ? frame_w : fb->width;
-    fxr_edge longe, shorte;
-    int long_left = area > 0;
-    int upper = j0 < jmid;
-    fxr_edge_init32(&longe, X0, Y0, X2, Y2, jr0);
-    longe.i += io;
-    if (upper) fxr_edge_init32(&shorte, X0, Y0, X1, Y1, jr0);
-    else fxr_edge_init32(&shorte, X1, Y1, X2, Y2, jr0);
-    shorte.i += io;
-    R.nrows = 0;
-    fxr_edge *le = long_left ? &longe : &shorte, *re = long_left ? &shorte : &longe;
-    if (upper) {
-        int32_t jm = jmid < j1 ? jmid : j1;
-        walk(&R, le, re, j0, jm, xmax);
-        if (jmid < j1) {
-            fxr_edge_init32(&shorte, X1, Y1, X2, Y2, jmid - jo);
-            shorte.i += io;
-            walk(&R, le, re, jmid, j1, xmax);
-        }
-    } else {
-        walk(&R, le, re, j0, j1, xmax);
-    }
+    fxr_fast_spans(&T, fb, frame_w);
+    R.l = T.l;
+    R.r = T.r;
+    R.nrows = T.nrows;
     R.stride = fb->stride;
     R.width = fb->width;
-    R.fy = j0;
+    R.fy = T.j0;
     R.zclamp = 0;
     R.fmt = fmt;
     R.ts = ts;
     R.tex = tex;
     lv_set(&R.lv, tex, level);
-    R.crow = (uint8_t *)fb->color + (size_t)(j0 - fb->y0) * (size_t)fb->stride;
-    R.drow = FXR_ENABLE_DEPTH && ts->depth_test && fb->depth ? fb->depth + (size_t)(j0 - fb->y0) * (size_t)fb->width : NULL;
+    R.crow = (uint8_t *)fb->color + (size_t)(T.j0 - fb->y0) * (size_t)fb->stride;
+    R.drow = FXR_ENABLE_DEPTH && ts->depth_test && fb->depth ? fb->depth + (size_t)(T.j0 - fb->y0) * (size_t)fb->width : NULL;
     return (int32_t)pick_loop(&R)(&R);
 }
 
@@ -957,6 +873,9 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
     int32_t seg = 1 << seg_log;
 
     tex_rows R;
+    fxr_fast_px sl[1], sr[1];
+    R.l = sl;
+    R.r = sr;
     R.nq = nq;
     R.nrows = 1;
     R.stride = fb->stride;
@@ -1074,13 +993,13 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
                         zk = zk < -((int64_t)1 << 30) ? -((int64_t)1 << 30) : zk > ((int64_t)1 << 30) ? ((int64_t)1 << 30) : zk;
                         R.gx[QZ] = 0;
                         R.c[QZ] = (uint32_t)zk + zbias;
-                        R.l[0] = k;
-                        R.r[0] = k + 1;
+                        sl[0] = (fxr_fast_px)k;
+                        sr[0] = (fxr_fast_px)(k + 1);
                         drawn += loop(&R);
                     }
                 } else {
-                    R.l[0] = xa;
-                    R.r[0] = xb;
+                    sl[0] = (fxr_fast_px)xa;
+                    sr[0] = (fxr_fast_px)xb;
                     drawn += loop(&R);
                 }
                 xa = xb;
