@@ -267,6 +267,8 @@ static void free_shape(fxr_host_mesh *m)
     free(m->color);
     free(m->face_start);
     free(m->face_idx);
+    free(m->uv);
+    free(m->corner_uv);
 }
 
 FXR_TEST(shape_cube_topology)

@@ -14,7 +14,7 @@ static const uint8_t type_size[9] = { 0, 1, 1, 2, 2, 4, 4, 4, 8 };
 static const int64_t type_min[9] = { 0, -128, 0, -32768, 0, -2147483647 - 1, 0, 0, 0 };
 static const int64_t type_max[9] = { 0, 127, 255, 32767, 65535, 2147483647, 4294967295ll, 0, 0 };
 
-enum { R_NONE = 0, R_X, R_Y, R_Z, R_NX, R_NY, R_NZ, R_RED, R_GREEN, R_BLUE, R_INDICES };
+enum { R_NONE = 0, R_X, R_Y, R_Z, R_NX, R_NY, R_NZ, R_RED, R_GREEN, R_BLUE, R_INDICES, R_U, R_V };
 enum { K_OTHER = 0, K_VERTEX, K_FACE };
 
 typedef struct {
@@ -40,7 +40,7 @@ typedef struct {
     ply_prop prop[FXR_PLY_MAX_PROPERTIES];
     uint32_t nelem, nprop;
     int vertex, face;      /* element index, -1 if absent */
-    bool has_normals, has_rgb;
+    bool has_normals, has_rgb, has_uv;
     uint8_t format;
     uint32_t body;         /* offset of the first body byte */
     uint32_t end_line;     /* line of end_header */
@@ -95,9 +95,18 @@ static uint8_t role_of(uint8_t kind, const uint8_t *buf, size_t off, size_t n)
     if (kind == K_VERTEX) {
         static const char *const names[9] = { "x", "y", "z", "nx", "ny", "nz", "red", "green", "blue" };
         uint8_t i;
+        /* texture coordinates under their common names */
+        static const char *const tex_u[4] = { "u", "s", "texture_u", "texture_s" };
+        static const char *const tex_v[4] = { "v", "t", "texture_v", "texture_t" };
         for (i = 0; i < 9; i++)
             if (tok_is(buf, off, n, names[i]))
                 return (uint8_t)(R_X + i);
+        for (i = 0; i < 4; i++) {
+            if (tok_is(buf, off, n, tex_u[i]))
+                return R_U;
+            if (tok_is(buf, off, n, tex_v[i]))
+                return R_V;
+        }
     } else if (kind == K_FACE) {
         if (tok_is(buf, off, n, "vertex_indices") || tok_is(buf, off, n, "vertex_index"))
             return R_INDICES;
@@ -119,6 +128,7 @@ static int parse_header(const uint8_t *buf, size_t len, ply_header *h, fxr_ply_e
     h->face = -1;
     h->has_normals = false;
     h->has_rgb = false;
+    h->has_uv = false;
     h->format = FXR_PLY_ASCII;
     h->body = 0;
 
@@ -326,16 +336,24 @@ static int parse_header(const uint8_t *buf, size_t len, ply_header *h, fxr_ply_e
     if (h->vertex >= 0) {
         const ply_elem *el = &h->elem[h->vertex];
         uint32_t k, seen = 0;   /* bit r set when role r is present */
-        for (k = el->first_prop; k < (uint32_t)el->first_prop + el->nprops; k++)
+        for (k = el->first_prop; k < (uint32_t)el->first_prop + el->nprops; k++) {
+            /* a second texture coordinate of the same role (u and s, say):
+               the first one is used, the others skipped */
+            uint8_t r = h->prop[k].role;
+            if ((r == R_U || r == R_V) && (seen & (1u << r)))
+                h->prop[k].role = R_NONE;
             seen |= 1u << h->prop[k].role;
+        }
         if ((seen & ((1u << R_X) | (1u << R_Y) | (1u << R_Z))) != ((1u << R_X) | (1u << R_Y) | (1u << R_Z)))
             return fail(err, FXR_PLY_E_NO_XYZ, el->line, el->name_off);
         h->has_normals = (seen & ((1u << R_NX) | (1u << R_NY) | (1u << R_NZ))) == ((1u << R_NX) | (1u << R_NY) | (1u << R_NZ));
         h->has_rgb = (seen & ((1u << R_RED) | (1u << R_GREEN) | (1u << R_BLUE))) == ((1u << R_RED) | (1u << R_GREEN) | (1u << R_BLUE));
-        /* an incomplete normal or colour triple is just skipped */
+        h->has_uv = (seen & ((1u << R_U) | (1u << R_V))) == ((1u << R_U) | (1u << R_V));
+        /* an incomplete normal, colour or texture coordinate set is just skipped */
         for (k = el->first_prop; k < (uint32_t)el->first_prop + el->nprops; k++) {
             uint8_t r = h->prop[k].role;
-            if ((!h->has_normals && r >= R_NX && r <= R_NZ) || (!h->has_rgb && r >= R_RED && r <= R_BLUE))
+            if ((!h->has_normals && r >= R_NX && r <= R_NZ) || (!h->has_rgb && r >= R_RED && r <= R_BLUE) ||
+                (!h->has_uv && (r == R_U || r == R_V)))
                 h->prop[k].role = R_NONE;
         }
     }
@@ -358,7 +376,7 @@ int fxr_ply_read_header(const uint8_t *buf, size_t len, fxr_ply_info *info, fxr_
     if (info == NULL)
         return fail(err, FXR_PLY_E_ARG, 0, 0);
     info->format = FXR_PLY_ASCII;
-    info->has_normals = info->has_rgb = info->has_faces = false;
+    info->has_normals = info->has_rgb = info->has_faces = info->has_uv = false;
     info->nverts = info->nfaces = info->body_offset = info->max_indices_bound = 0;
     info->vertex_line = info->face_line = 0;
     if (len > 0xFFFFFFFEu)   /* offsets are 32-bit */
@@ -369,6 +387,7 @@ int fxr_ply_read_header(const uint8_t *buf, size_t len, fxr_ply_info *info, fxr_
     info->format = h.format;
     info->has_normals = h.has_normals;
     info->has_rgb = h.has_rgb;
+    info->has_uv = h.has_uv;
     info->body_offset = h.body;
     if (h.vertex >= 0) {
         info->nverts = h.elem[h.vertex].count;
@@ -552,6 +571,7 @@ static void clear_out(fxr_ply_mesh *out)
     out->nindices = 0;
     out->has_normals = false;
     out->has_rgb = false;
+    out->has_uv = false;
 }
 
 int fxr_ply_parse(const uint8_t *buf, size_t len, const fxr_ply_limits *lim,
@@ -561,7 +581,7 @@ int fxr_ply_parse(const uint8_t *buf, size_t len, const fxr_ply_limits *lim,
     reader r;
     value v;
     uint32_t e, nidx = 0, nv_decl = 0;
-    bool want_normals, want_rgb;
+    bool want_normals, want_rgb, want_uv;
     int rc;
 
     if (out == NULL)
@@ -587,6 +607,7 @@ int fxr_ply_parse(const uint8_t *buf, size_t len, const fxr_ply_limits *lim,
         out->face_start[0] = 0;
     want_normals = h.has_normals && out->normal != NULL;
     want_rgb = h.has_rgb && out->rgb != NULL;
+    want_uv = h.has_uv && out->uv != NULL;
 
     r.buf = buf;
     r.len = len;
@@ -617,6 +638,8 @@ int fxr_ply_parse(const uint8_t *buf, size_t len, const fxr_ply_limits *lim,
                         want = W_Q16;
                     else if (role >= R_RED && role <= R_BLUE && want_rgb)
                         want = W_COLOR;
+                    else if ((role == R_U || role == R_V) && want_uv)
+                        want = W_Q16;
                     rc = read_field(&r, p->type, want, &v);
                     if (rc != FXR_PLY_OK)
                         goto failed;
@@ -630,6 +653,8 @@ int fxr_ply_parse(const uint8_t *buf, size_t len, const fxr_ply_limits *lim,
                     case R_RED: out->rgb[3u * row] = v.c; break;
                     case R_GREEN: out->rgb[3u * row + 1u] = v.c; break;
                     case R_BLUE: out->rgb[3u * row + 2u] = v.c; break;
+                    case R_U: out->uv[2u * row] = v.q; break;
+                    case R_V: out->uv[2u * row + 1u] = v.q; break;
                     default: break;
                     }
                 } else {
@@ -698,6 +723,7 @@ int fxr_ply_parse(const uint8_t *buf, size_t len, const fxr_ply_limits *lim,
     out->nindices = nidx;
     out->has_normals = want_normals;
     out->has_rgb = want_rgb;
+    out->has_uv = want_uv;
     if (err) {
         err->code = FXR_PLY_OK;
         err->line = 0;

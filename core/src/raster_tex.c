@@ -488,21 +488,24 @@ static void white_of(int fmt, int32_t *w)
     w[2] = (is565 ? 31 : 255) << 16;
 }
 
-/* GL's level for the texel-per-pixel derivatives (level-0 Q16.16), with
-   the scale factor rho = max(|du/dx|, |dv/dx|, |du/dy|, |dv/dy|): the
-   lower bound the GL specification allows for rho (3.8.8), which llvmpipe
-   uses too. */
+/* GL's level for the texel-per-pixel derivatives (level-0 Q16.16): rho =
+   max(sqrt(ux^2 + vx^2), sqrt(uy^2 + vy^2)), GL's scale factor itself
+   (3.8.8; llvmpipe computes the same), compared as rho^2 in Q32.32. */
 static int level_of(const fxr_texture *t, int64_t ux, int64_t vx, int64_t uy, int64_t vy)
 {
     if (t->nlevels <= 1)
         return 0;
-    uint64_t m = uabs64(ux), k;
-    k = uabs64(vx); if (k > m) m = k;
-    k = uabs64(uy); if (k > m) m = k;
-    k = uabs64(vy); if (k > m) m = k;
-    if (m > ((uint64_t)1 << 31))
-        m = (uint64_t)1 << 31;            /* far past the last level anyway */
-    return fxr_tex_level_of_rho2(fxr_umul64((uint32_t)m, (uint32_t)m), t->nlevels);
+    /* saturated at 2^31 (a derivative that large is far past the last
+       level anyway): each square below 2^62, each sum below 2^63 */
+    uint64_t a = uabs64(ux), b = uabs64(vx), c = uabs64(uy), d = uabs64(vy);
+    const uint64_t cap = (uint64_t)1 << 31;
+    if (a > cap) a = cap;
+    if (b > cap) b = cap;
+    if (c > cap) c = cap;
+    if (d > cap) d = cap;
+    uint64_t rx = fxr_umul64((uint32_t)a, (uint32_t)a) + fxr_umul64((uint32_t)b, (uint32_t)b);
+    uint64_t ry = fxr_umul64((uint32_t)c, (uint32_t)c) + fxr_umul64((uint32_t)d, (uint32_t)d);
+    return fxr_tex_level_of_rho2(rx > ry ? rx : ry, t->nlevels);
 }
 
 /* Whether texture coordinates with a range of `range` (Q16.16 texels of

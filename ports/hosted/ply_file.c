@@ -113,9 +113,11 @@ int fxr_host_ply_load(fxr_host_mesh *m, const char *path, char *err, size_t errl
     pm.pos = malloc(sizeof(fxr_vec3) * lim.max_verts);
     pm.normal = info.has_normals ? malloc(sizeof(fxr_vec3) * lim.max_verts) : NULL;
     pm.rgb = info.has_rgb ? malloc(3u * (size_t)lim.max_verts) : NULL;
+    pm.uv = info.has_uv ? malloc(2u * sizeof(fxr_q16) * (size_t)lim.max_verts) : NULL;
     pm.face_start = malloc(sizeof(uint32_t) * ((size_t)lim.max_faces + 1u));
     pm.face_idx = malloc(sizeof(uint32_t) * ((size_t)lim.max_indices + 1u));
     if (pm.pos == NULL || (info.has_normals && pm.normal == NULL) || (info.has_rgb && pm.rgb == NULL) ||
+        (info.has_uv && pm.uv == NULL) ||
         pm.face_start == NULL || pm.face_idx == NULL) {
         snprintf(err, errlen, "%s: out of memory", path);
         rc = 2;
@@ -138,7 +140,10 @@ int fxr_host_ply_load(fxr_host_mesh *m, const char *path, char *err, size_t errl
         m->normal = malloc(sizeof *m->normal * (pm.nverts ? pm.nverts : 1u));
     if (pm.has_rgb)
         m->color = malloc(sizeof *m->color * (pm.nverts ? pm.nverts : 1u));
-    if (m->pos == NULL || (pm.has_normals && m->normal == NULL) || (pm.has_rgb && m->color == NULL)) {
+    if (pm.has_uv)
+        m->uv = malloc(sizeof *m->uv * (pm.nverts ? pm.nverts : 1u));
+    if (m->pos == NULL || (pm.has_normals && m->normal == NULL) || (pm.has_rgb && m->color == NULL) ||
+        (pm.has_uv && m->uv == NULL)) {
         snprintf(err, errlen, "%s: out of memory", path);
         fxr_host_mesh_free(m);
         rc = 2;
@@ -152,6 +157,10 @@ int fxr_host_ply_load(fxr_host_mesh *m, const char *path, char *err, size_t errl
             m->normal[i][0] = pm.normal[i].x / 65536.0;
             m->normal[i][1] = pm.normal[i].y / 65536.0;
             m->normal[i][2] = pm.normal[i].z / 65536.0;
+        }
+        if (m->uv) {
+            m->uv[i][0] = pm.uv[2u * i] / 65536.0;
+            m->uv[i][1] = pm.uv[2u * i + 1u] / 65536.0;
         }
         if (m->color) {
             m->color[i][0] = pm.rgb[3u * i];
@@ -172,6 +181,7 @@ done:
     free(pm.pos);
     free(pm.normal);
     free(pm.rgb);
+    free(pm.uv);
     free(pm.face_start);
     free(pm.face_idx);
     free(buf);

@@ -30,9 +30,12 @@
  * Interpreted properties: vertex x y z (required), nx ny nz (all three, or
  * ignored), red green blue (all three, or ignored; integer types must hold
  * 0..255, float types are scaled from [0, 1] to 0..255, rounded, clamped);
+ * texture coordinates u v, s t, texture_u texture_v or texture_s texture_t
+ * (a pair, or ignored; when a file has several, the first u-like and the
+ * first v-like property are used, the others skipped; Q16.16 as positions);
  * face vertex_indices or vertex_index (a list with an integer item type;
  * polygons of 3 or more vertices).  Other vertex/face properties (alpha,
- * confidence, texcoord...) are skipped.
+ * confidence, per-face texcoord lists...) are skipped.
  *
  * Numbers: positions and normals become Q16.16.  Float and double fields
  * are converted from their IEEE-754 bits with integer arithmetic, ASCII
@@ -122,6 +125,8 @@ typedef struct {
     uint32_t nverts, nfaces, nindices;
     bool has_normals;          /* normal[] filled (file has nx ny nz and normal != NULL) */
     bool has_rgb;              /* rgb[] filled */
+    fxr_q16 *uv;               /* [2 * max_verts] texture coordinates s, t (Q16.16), or NULL */
+    bool has_uv;               /* uv[] filled */
 } fxr_ply_mesh;
 
 enum { FXR_PLY_ASCII = 0, FXR_PLY_BINARY_LE = 1, FXR_PLY_BINARY_BE = 2 };
@@ -131,6 +136,7 @@ typedef struct {
     uint8_t format;            /* FXR_PLY_ASCII / _BINARY_LE / _BINARY_BE */
     bool has_normals, has_rgb; /* vertex element has nx ny nz / red green blue */
     bool has_faces;            /* a face element with vertex indices */
+    bool has_uv;               /* vertex element has texture coordinates (u v, s t, texture_u texture_v...) */
     uint32_t nverts, nfaces;   /* declared row counts */
     uint32_t vertex_line, face_line; /* header lines of the two elements (0: absent) */
     uint32_t body_offset;      /* first body byte */

@@ -14,9 +14,9 @@
  *     [0, width - 1]; the same for j with the height;
  *   - mipmaps: level k is max(1, width >> k) x max(1, height >> k), down to
  *     1 x 1 (power-of-two sizes only); the level is GL's nearest level to
- *     lambda = log2(rho) (GL_*_MIPMAP_NEAREST), rho = max(|du/dx|, |dv/dx|,
- *     |du/dy|, |dv/dy|) (the lower bound GL allows for its scale factor),
- *     chosen per triangle or per perspective segment;
+ *     lambda = log2(rho) (GL_*_MIPMAP_NEAREST), rho = max(sqrt(ux^2 + vx^2),
+ *     sqrt(uy^2 + vy^2)) (GL's scale factor, texels per pixel), chosen per
+ *     triangle (affine ones) or, as GL does, per 2x2 pixel quad;
  *   - environment: GL_MODULATE (lit colour times texel, each channel) or
  *     GL_REPLACE (the texel; lighting ignored);
  *   - everything in integers: the same bytes on every target.
