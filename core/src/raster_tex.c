@@ -25,9 +25,11 @@
  *                  m is exact to half a unit and maps back to the texel
  *                  exactly (a REPLACE of an RGB565 texture on an RGB565
  *                  framebuffer copies the texel);
- *   colour         c per channel in the framebuffer's channel scale, Q.16
- *                  without the rounding half (REPLACE: the channel maximum);
- *   output         ((c >> 8) m + 2^19) >> 20 per channel, stored as is
+ *   colour         c per channel in the framebuffer's channel scale, Q.8
+ *                  without the rounding half (REPLACE: the channel maximum;
+ *                  the planes keep 8 fraction bits: 1/256 of an output step
+ *                  per pixel, at most 1/16 step of drift over 32 pixels);
+ *   output         (c m + 2^19) >> 20 per channel, stored as is
  *                  (L8 framebuffers: the lit luma times the texel's luma
  *                  factor (77 m_r + 150 m_g + 29 m_b + 128) >> 8);
  *   per-pixel      the callback's 8-bit colour c8: ((c8 << 8) m + 2^19) >>
@@ -41,8 +43,11 @@
 
 #define S FXR_S
 #define HALF FXR_HALF
-#define TEX_AFFINE_SEG 64
-#define TEX_MAX_SEG_LOG 6
+/* affine segments: at most 64 pixels (the 32-bit steps drift by at most
+   32 units of 2^-16 texel); perspective (quadratic) ones: at most 16 (the
+   rounding of the step's change then adds at most 68 units) */
+#define TEX_AFFINE_SEG_LOG 6
+#define TEX_MAX_SEG_LOG 4
 #define M_ONE 4096u
 
 #if defined(__GNUC__)
@@ -86,10 +91,7 @@ static int32_t log2_pot(int32_t n)
 {
     if (n < 1 || (n & (n - 1)))
         return -1;
-    int32_t l = 0;
-    while ((1 << l) < n)
-        l++;
-    return l;
+    return 31 - fxr_clz32((uint32_t)n);
 }
 
 static void lv_set(tex_lv *L, const fxr_texture *t, int level)
@@ -187,12 +189,16 @@ typedef struct {
     int32_t nrows;
     int32_t nq;                  /* planes: depth, nq - 3 colour/varyings, u, v */
     uint32_t c[NQ], gx[NQ], gy[NQ];
+    uint32_t g2u, g2v;           /* one-row calls: the per-pixel change of u's and v's step
+                                    (quadratic perspective segments), else 0 */
     uint8_t *crow;
     uint16_t *drow;              /* NULL: no depth test */
     int32_t stride, width;
     int32_t fy;                  /* frame row of the first row */
     int32_t leq;
     int32_t zclamp;              /* depth may leave [0, FXR_Z14_FAR]: clamp each fragment */
+    int32_t inside;              /* every u, v of these rows inside [0, size) texels: clamp-to-edge
+                                    addressing is the identity (power-of-two: the mask loops) */
     int fmt;
     const fxr_tex_state *ts;
     const fxr_texture *tex;
@@ -210,13 +216,15 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
     int fmt = R->fmt, nq = R->nq, qu = nq - 2, frag = nq == 9;
     uint8_t *crow = R->crow;
     uint16_t *drow = R->drow;
-    uint32_t drawn = 0, base[NQ], val[NQ];
+    uint32_t drawn = 0, base[NQ], val[NQ], step[NQ];
     for (int q = 0; q < nq; q++)
         base[q] = R->c[q];
     for (int32_t n = 0; n < R->nrows; n++) {
         int32_t l = R->l[n], r = R->r[n];
-        for (int q = 0; q < nq; q++)
+        for (int q = 0; q < nq; q++) {
             val[q] = base[q] + R->gx[q] * (uint32_t)l;
+            step[q] = R->gx[q];
+        }
         for (int32_t k = l; k < r; k++) {
             int pass = 1;
             uint32_t d16 = 0;
@@ -253,11 +261,11 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
                     uint32_t o[3];
                     if (fmt == FXR_FMT_L8) {
                         uint32_t ml = (77u * m[0] + 150u * m[1] + 29u * m[2] + 128u) >> 8;
-                        o[0] = (((uint32_t)((int32_t)val[QC] >> 8)) * ml + (1u << 19)) >> 20;
+                        o[0] = (val[QC] * ml + (1u << 19)) >> 20;
                         o[1] = o[2] = 0;
                     } else {
                         for (int q = 0; q < 3; q++)
-                            o[q] = (((uint32_t)((int32_t)val[QC + q] >> 8)) * m[q] + (1u << 19)) >> 20;
+                            o[q] = (val[QC + q] * m[q] + (1u << 19)) >> 20;
                     }
                     switch (fmt) {
 #if FXR_FORMATS & ((1 << FXR_FMT_RGB565) | (1 << FXR_FMT_RGB565_BE))
@@ -302,7 +310,9 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
                 drawn++;
             }
             for (int q = 0; q < nq; q++)
-                val[q] += R->gx[q];
+                val[q] += step[q];
+            step[qu] += R->g2u;
+            step[qu + 1] += R->g2v;
         }
         for (int q = 0; q < nq; q++)
             base[q] += R->gy[q];
@@ -316,50 +326,84 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
 /* RGB565 framebuffer, RGB565 texture, Gouraud or flat colour (planes 1..3:
    red Q5.16, green Q6.16, blue Q5.16), or REPLACE.  ADDR: the texel
    coordinates of a coordinate pair, wrapped (MASK: repeat with power-of-two
-   sizes; CLAMP: clamp to edge, any size). */
-#define TEX565_BODY(NAME, ADDR_DECL, FETCH, SHADE)                                        \
+   sizes; CLAMP: clamp to edge, any size).  QUAD: u and v step
+   quadratically (one-row calls of perspective segments).
+   u and v travel biased by 2^31 (UB, VB: the signed value + 2^31, an
+   unsigned field): the mask addressing does not see the bias (2^15 is a
+   multiple of every power-of-two size up to 2^12), the clamp addressing
+   removes it.  On 64-bit hosts UB and VB share one word (UB in the high
+   half): one add steps both, exactly as two 32-bit adds would, because
+   each field stays inside [0, 2^32) (|u|, |v| < 2^30 at every covered
+   pixel: the set-up checks the vertex values).  Each row starts from the
+   planes (C + gx l + gy n), so only the pixel loop's values are live
+   across it. */
+#if UINTPTR_MAX > 0xFFFFFFFFu
+#define UV_DECL(U0, V0)                                                                    \
+    uint64_t P_ = ((uint64_t)((U0) + 0x80000000u) << 32) | (uint32_t)((V0) + 0x80000000u); \
+    uint64_t S_ = ((uint64_t)(int64_t)(int32_t)R->gx[4] << 32) + (uint64_t)(int64_t)(int32_t)R->gx[5]; \
+    const uint64_t S2_ = ((uint64_t)(int64_t)(int32_t)R->g2u << 32) + (uint64_t)(int64_t)(int32_t)R->g2v; \
+    (void)S2_;
+#define UB ((uint32_t)(P_ >> 32))
+#define VB ((uint32_t)P_)
+#define UV_STEP(QUAD) do { P_ += S_; if (QUAD) S_ += S2_; } while (0)
+#else
+#define UV_DECL(U0, V0)                                                                    \
+    uint32_t ub_ = (U0) + 0x80000000u, vb_ = (V0) + 0x80000000u;                           \
+    uint32_t su_ = R->gx[4], sv_ = R->gx[5];                                               \
+    const uint32_t s2u_ = R->g2u, s2v_ = R->g2v;                                           \
+    (void)s2u_; (void)s2v_;
+#define UB ub_
+#define VB vb_
+#define UV_STEP(QUAD) do { ub_ += su_; vb_ += sv_; if (QUAD) { su_ += s2u_; sv_ += s2v_; } } while (0)
+#endif
+
+#define TEX565_BODY(NAME, ADDR_DECL, FETCH, SHADE, QUAD)                                  \
     static TEX_NOINLINE uint32_t NAME(const tex_rows *R)                                   \
     {                                                                                      \
-        const uint8_t *tb = R->lv.base;                                                    \
-        const uint32_t ts_ = R->lv.stride;                                                 \
-        ADDR_DECL                                                                          \
-        const uint32_t gz = R->gx[QZ], g1 = R->gx[1], g2 = R->gx[2], g3 = R->gx[3];        \
-        const uint32_t gu = R->gx[4], gv = R->gx[5];                                       \
-        const int32_t leq = R->leq;                                                        \
-        uint32_t cz = R->c[QZ], c1 = R->c[1], c2 = R->c[2], c3 = R->c[3], cu = R->c[4], cv = R->c[5]; \
         uint8_t *crow = R->crow;                                                           \
         uint16_t *drow = R->drow;                                                          \
         uint32_t drawn = 0;                                                                \
-        (void)ts_; (void)tb;                                                               \
         for (int32_t n = 0; n < R->nrows; n++) {                                           \
             int32_t cl = R->l[n], cr = R->r[n];                                            \
             if (cl < cr) {                                                                 \
-                uint32_t z = cz + gz * (uint32_t)cl, u = cu + gu * (uint32_t)cl, v = cv + gv * (uint32_t)cl; \
-                uint32_t r1 = c1 + g1 * (uint32_t)cl, r2 = c2 + g2 * (uint32_t)cl, r3 = c3 + g3 * (uint32_t)cl; \
+                const uint8_t *tb = R->lv.base;                                            \
+                const uint32_t ts_ = R->lv.stride;                                         \
+                ADDR_DECL                                                                  \
+                const uint32_t kk = (uint32_t)cl, nn = (uint32_t)n;                        \
+                const uint32_t gz = R->gx[QZ], g1 = R->gx[1], g2 = R->gx[2], g3 = R->gx[3]; \
+                uint32_t z = R->c[QZ] + gz * kk + R->gy[QZ] * nn;                          \
+                uint32_t r1 = R->c[1] + g1 * kk + R->gy[1] * nn;                           \
+                uint32_t r2 = R->c[2] + g2 * kk + R->gy[2] * nn;                           \
+                uint32_t r3 = R->c[3] + g3 * kk + R->gy[3] * nn;                           \
+                UV_DECL(R->c[4] + R->gx[4] * kk + R->gy[4] * nn, R->c[5] + R->gx[5] * kk + R->gy[5] * nn) \
                 uint16_t *row = (uint16_t *)(void *)crow;                                  \
-                (void)r1; (void)r2; (void)r3;                                              \
+                (void)ts_; (void)tb; (void)r1; (void)r2; (void)r3;                         \
                 if (!drow) {                                                               \
                     for (int32_t k = cl; k < cr; k++) {                                    \
                         FETCH;                                                             \
                         row[k] = (uint16_t)(SHADE);                                        \
-                        u += gu; v += gv; r1 += g1; r2 += g2; r3 += g3;                    \
+                        UV_STEP(QUAD);                                                     \
+                        r1 += g1; r2 += g2; r3 += g3;                                      \
                     }                                                                      \
                     drawn += (uint32_t)(cr - cl);                                          \
                 } else {                                                                   \
+                    const int32_t leq = R->leq;                                            \
+                    uint16_t *dr = drow;                                                   \
+                    uint32_t dn = 0;                                                       \
                     for (int32_t k = cl; k < cr; k++) {                                    \
                         int32_t dd = (int32_t)z >> 14;                                     \
-                        if (dd < (int32_t)drow[k]) {                                       \
-                            drow[k] = (uint16_t)(dd + leq);                                \
+                        if (dd < (int32_t)dr[k]) {                                         \
+                            dr[k] = (uint16_t)(dd + leq);                                  \
                             FETCH;                                                         \
                             row[k] = (uint16_t)(SHADE);                                    \
-                            drawn++;                                                       \
+                            dn++;                                                          \
                         }                                                                  \
-                        z += gz; u += gu; v += gv; r1 += g1; r2 += g2; r3 += g3;           \
+                        z += gz; r1 += g1; r2 += g2; r3 += g3;                             \
+                        UV_STEP(QUAD);                                                     \
                     }                                                                      \
+                    drawn += dn;                                                           \
                 }                                                                          \
             }                                                                              \
-            cz += R->gy[QZ]; cu += R->gy[4]; cv += R->gy[5];                               \
-            c1 += R->gy[1]; c2 += R->gy[2]; c3 += R->gy[3];                                \
             crow += R->stride;                                                             \
             if (drow) drow += R->width;                                                    \
         }                                                                                  \
@@ -371,18 +415,24 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
 #define ADDR_MASK                                                                          \
     const uint32_t mw = (uint32_t)R->lv.w - 1u, sv = 16u - (uint32_t)R->lv.lw;             \
     const uint32_t mv = ((uint32_t)R->lv.h - 1u) << R->lv.lw;                              \
-    const uint32_t mw1 = mw, mh1 = (uint32_t)R->lv.h - 1u;                                 \
-    (void)mw1; (void)mh1; (void)sv; (void)mv;
+    const uint32_t mh1 = (uint32_t)R->lv.h - 1u, lw_ = (uint32_t)R->lv.lw;                 \
+    (void)mh1; (void)lw_; (void)sv; (void)mv;
 #define ADDR_CLAMP                                                                         \
     const int32_t wmax = R->lv.w - 1, hmax = R->lv.h - 1;
 
-static inline int32_t clampi(int32_t i, int32_t hi) { return i < 0 ? 0 : i > hi ? hi : i; }
+static inline int32_t clampi(int32_t i, int32_t hi)
+{
+    i = i > hi ? hi : i;
+    return i < 0 ? 0 : i;
+}
+/* the signed value of a biased field, >> 16 */
+#define UNBIAS16(b) ((int32_t)((b) ^ 0x80000000u) >> 16)
 
 /* nearest texel p */
-#define FETCH_N_MASK uint32_t p = ((const uint16_t *)(const void *)tb)[((u >> 16) & mw) | ((v >> sv) & mv)]
+#define FETCH_N_MASK uint32_t p = ((const uint16_t *)(const void *)tb)[((UB >> 16) & mw) | ((VB >> sv) & mv)]
 #define FETCH_N_CLAMP                                                                      \
-    uint32_t p = ((const uint16_t *)(const void *)(tb + (uint32_t)clampi((int32_t)v >> 16, hmax) * ts_)) \
-                     [clampi((int32_t)u >> 16, wmax)]
+    uint32_t p = ((const uint16_t *)(const void *)(tb + (uint32_t)clampi(UNBIAS16(VB), hmax) * ts_)) \
+                     [clampi(UNBIAS16(UB), wmax)]
 
 /* bilinear: the three channel sums F (Q5.16, Q6.16, Q5.16) */
 #if UINTPTR_MAX > 0xFFFFFFFFu
@@ -408,38 +458,49 @@ static inline int32_t clampi(int32_t i, int32_t hi) { return i < 0 ? 0 : i > hi 
 #endif
 
 #define FETCH_L_MASK                                                                       \
-    uint32_t us_ = u - 32768u, vs_ = v - 32768u;                                           \
+    uint32_t us_ = UB - 32768u, vs_ = VB - 32768u;                                         \
     uint32_t a_ = (us_ >> 8) & 255u, b_ = (vs_ >> 8) & 255u;                               \
-    uint32_t i0_ = (us_ >> 16) & mw1, i1_ = ((us_ >> 16) + 1u) & mw1;                      \
-    const uint16_t *ra_ = (const uint16_t *)(const void *)tb + (((vs_ >> 16) & mh1) << R->lv.lw); \
-    const uint16_t *rb_ = (const uint16_t *)(const void *)tb + ((((vs_ >> 16) + 1u) & mh1) << R->lv.lw); \
+    uint32_t i0_ = (us_ >> 16) & mw, i1_ = ((us_ >> 16) + 1u) & mw;                        \
+    const uint16_t *ra_ = (const uint16_t *)(const void *)tb + (((vs_ >> 16) & mh1) << lw_); \
+    const uint16_t *rb_ = (const uint16_t *)(const void *)tb + ((((vs_ >> 16) + 1u) & mh1) << lw_); \
     BILIN(ra_[i0_], ra_[i1_], rb_[i0_], rb_[i1_])
 #define FETCH_L_CLAMP                                                                      \
-    int32_t us_ = (int32_t)(u - 32768u), vs_ = (int32_t)(v - 32768u);                      \
-    uint32_t a_ = ((uint32_t)us_ >> 8) & 255u, b_ = ((uint32_t)vs_ >> 8) & 255u;           \
-    int32_t i0_ = clampi(us_ >> 16, wmax), i1_ = clampi((us_ >> 16) + 1, wmax);            \
-    const uint16_t *ra_ = (const uint16_t *)(const void *)(tb + (uint32_t)clampi(vs_ >> 16, hmax) * ts_); \
-    const uint16_t *rb_ = (const uint16_t *)(const void *)(tb + (uint32_t)clampi((vs_ >> 16) + 1, hmax) * ts_); \
+    uint32_t us_ = UB - 32768u, vs_ = VB - 32768u;                                         \
+    uint32_t a_ = (us_ >> 8) & 255u, b_ = (vs_ >> 8) & 255u;                               \
+    int32_t i0_ = clampi(UNBIAS16(us_), wmax), i1_ = clampi(UNBIAS16(us_) + 1, wmax);      \
+    const uint16_t *ra_ = (const uint16_t *)(const void *)(tb + (uint32_t)clampi(UNBIAS16(vs_), hmax) * ts_); \
+    const uint16_t *rb_ = (const uint16_t *)(const void *)(tb + (uint32_t)clampi(UNBIAS16(vs_) + 1, hmax) * ts_); \
     BILIN(ra_[i0_], ra_[i1_], rb_[i0_], rb_[i1_])
 
 /* output pixel */
-#define MODCH(C, M) ((((uint32_t)((int32_t)(C) >> 8)) * (M) + (1u << 19)) >> 20)
+/* a slightly negative colour (a plane's rounding at an edge) wraps to
+   2^32 - k m with k m < 2^19: the sum then wraps below 2^20 and gives 0 */
+#define MODCH(C, M) (((C) * (M) + (1u << 19)) >> 20)
 #define SHADE_N_MOD ((MODCH(r1, m5tab[p >> 11]) << 11) | (MODCH(r2, m6tab[(p >> 5) & 63u]) << 5) | MODCH(r3, m5tab[p & 31u]))
 #define SHADE_N_REP p
 #define SHADE_L_MOD ((MODCH(r1, mfac5(Fr)) << 11) | (MODCH(r2, mfac6(Fg)) << 5) | MODCH(r3, mfac5(Fb)))
-#define SHADE_L_REP ((MODCH(31u << 16, mfac5(Fr)) << 11) | (MODCH(63u << 16, mfac6(Fg)) << 5) | MODCH(31u << 16, mfac5(Fb)))
+#define SHADE_L_REP ((MODCH(31u << 8, mfac5(Fr)) << 11) | (MODCH(63u << 8, mfac6(Fg)) << 5) | MODCH(31u << 8, mfac5(Fb)))
 
 #if FXR_FORMATS & (1 << FXR_FMT_RGB565)
 #if FXR_TEX_FORMATS & (1 << FXR_TEX_RGB565)
-TEX565_BODY(rows565_n_mask_mod, ADDR_MASK, FETCH_N_MASK, SHADE_N_MOD)
-TEX565_BODY(rows565_n_mask_rep, ADDR_MASK, FETCH_N_MASK, SHADE_N_REP)
-TEX565_BODY(rows565_n_clamp_mod, ADDR_CLAMP, FETCH_N_CLAMP, SHADE_N_MOD)
-TEX565_BODY(rows565_n_clamp_rep, ADDR_CLAMP, FETCH_N_CLAMP, SHADE_N_REP)
+/* name: filter (n, l), wrap (mask, clamp), env (mod, rep), q: quadratic u, v */
+TEX565_BODY(rows565_n_mask_mod, ADDR_MASK, FETCH_N_MASK, SHADE_N_MOD, 0)
+TEX565_BODY(rows565_n_mask_rep, ADDR_MASK, FETCH_N_MASK, SHADE_N_REP, 0)
+TEX565_BODY(rows565_n_clamp_mod, ADDR_CLAMP, FETCH_N_CLAMP, SHADE_N_MOD, 0)
+TEX565_BODY(rows565_n_clamp_rep, ADDR_CLAMP, FETCH_N_CLAMP, SHADE_N_REP, 0)
+TEX565_BODY(rows565_n_mask_mod_q, ADDR_MASK, FETCH_N_MASK, SHADE_N_MOD, 1)
+TEX565_BODY(rows565_n_mask_rep_q, ADDR_MASK, FETCH_N_MASK, SHADE_N_REP, 1)
+TEX565_BODY(rows565_n_clamp_mod_q, ADDR_CLAMP, FETCH_N_CLAMP, SHADE_N_MOD, 1)
+TEX565_BODY(rows565_n_clamp_rep_q, ADDR_CLAMP, FETCH_N_CLAMP, SHADE_N_REP, 1)
 #if FXR_ENABLE_TEX_LINEAR
-TEX565_BODY(rows565_l_mask_mod, ADDR_MASK, FETCH_L_MASK, SHADE_L_MOD)
-TEX565_BODY(rows565_l_mask_rep, ADDR_MASK, FETCH_L_MASK, SHADE_L_REP)
-TEX565_BODY(rows565_l_clamp_mod, ADDR_CLAMP, FETCH_L_CLAMP, SHADE_L_MOD)
-TEX565_BODY(rows565_l_clamp_rep, ADDR_CLAMP, FETCH_L_CLAMP, SHADE_L_REP)
+TEX565_BODY(rows565_l_mask_mod, ADDR_MASK, FETCH_L_MASK, SHADE_L_MOD, 0)
+TEX565_BODY(rows565_l_mask_rep, ADDR_MASK, FETCH_L_MASK, SHADE_L_REP, 0)
+TEX565_BODY(rows565_l_clamp_mod, ADDR_CLAMP, FETCH_L_CLAMP, SHADE_L_MOD, 0)
+TEX565_BODY(rows565_l_clamp_rep, ADDR_CLAMP, FETCH_L_CLAMP, SHADE_L_REP, 0)
+TEX565_BODY(rows565_l_mask_mod_q, ADDR_MASK, FETCH_L_MASK, SHADE_L_MOD, 1)
+TEX565_BODY(rows565_l_mask_rep_q, ADDR_MASK, FETCH_L_MASK, SHADE_L_REP, 1)
+TEX565_BODY(rows565_l_clamp_mod_q, ADDR_CLAMP, FETCH_L_CLAMP, SHADE_L_MOD, 1)
+TEX565_BODY(rows565_l_clamp_rep_q, ADDR_CLAMP, FETCH_L_CLAMP, SHADE_L_REP, 1)
 #endif
 #define TEX_HAVE_565 1
 #endif
@@ -452,22 +513,31 @@ static tex_loop pick_loop(const tex_rows *R)
 #if defined(TEX_HAVE_565) && !FXR_DITHER
     const fxr_texture *t = R->tex;
     if (R->fmt == FXR_FMT_RGB565 && t->format == FXR_TEX_RGB565 && !R->zclamp && R->nq == 6) {
+        /* [filter][quadratic][env] */
+        static const tex_loop mask[2][2][2] = {
+            { { rows565_n_mask_mod, rows565_n_mask_rep }, { rows565_n_mask_mod_q, rows565_n_mask_rep_q } },
+#if FXR_ENABLE_TEX_LINEAR
+            { { rows565_l_mask_mod, rows565_l_mask_rep }, { rows565_l_mask_mod_q, rows565_l_mask_rep_q } },
+#else
+            { { 0, 0 }, { 0, 0 } },
+#endif
+        };
+        static const tex_loop clamp[2][2][2] = {
+            { { rows565_n_clamp_mod, rows565_n_clamp_rep }, { rows565_n_clamp_mod_q, rows565_n_clamp_rep_q } },
+#if FXR_ENABLE_TEX_LINEAR
+            { { rows565_l_clamp_mod, rows565_l_clamp_rep }, { rows565_l_clamp_mod_q, rows565_l_clamp_rep_q } },
+#else
+            { { 0, 0 }, { 0, 0 } },
+#endif
+        };
         int rep = R->ts->env == FXR_TEX_REPLACE;
         int lin = t->filter == FXR_TEX_LINEAR;
-        if (t->wrap_s == FXR_TEX_REPEAT && t->wrap_t == FXR_TEX_REPEAT && R->lv.lw >= 0 && R->lv.lh >= 0 &&
-            R->lv.stride == 2u * (uint32_t)R->lv.w) {
-#if FXR_ENABLE_TEX_LINEAR
-            if (lin) return rep ? rows565_l_mask_rep : rows565_l_mask_mod;
-#endif
-            return rep ? rows565_n_mask_rep : rows565_n_mask_mod;
-        }
-        if (t->wrap_s == FXR_TEX_CLAMP && t->wrap_t == FXR_TEX_CLAMP) {
-#if FXR_ENABLE_TEX_LINEAR
-            if (lin) return rep ? rows565_l_clamp_rep : rows565_l_clamp_mod;
-#endif
-            return rep ? rows565_n_clamp_rep : rows565_n_clamp_mod;
-        }
-        (void)lin;
+        int quad = (R->g2u | R->g2v) != 0;
+        int pot = R->lv.lw >= 0 && R->lv.lh >= 0 && R->lv.stride == 2u * (uint32_t)R->lv.w;
+        if (pot && ((t->wrap_s == FXR_TEX_REPEAT && t->wrap_t == FXR_TEX_REPEAT) || R->inside))
+            return mask[lin][quad][rep];
+        if (t->wrap_s == FXR_TEX_CLAMP && t->wrap_t == FXR_TEX_CLAMP)
+            return clamp[lin][quad][rep];
     }
 #endif
     return rows_generic;
@@ -475,17 +545,15 @@ static tex_loop pick_loop(const tex_rows *R)
 
 /* ---- shared set-up ----------------------------------------------------- */
 
-static int32_t bitlen32(uint32_t v) { return v ? 32 - fxr_clz32(v) : 0; }
-static int32_t bitlen64(uint64_t v) { return v ? 64 - fxr_clz64(v) : 0; }
 static uint64_t uabs64(int64_t v) { return v < 0 ? 0u - (uint64_t)v : (uint64_t)v; }
 
-/* The colour channel maxima of the framebuffer (REPLACE's white), Q.16. */
+/* The colour channel maxima of the framebuffer (REPLACE's white), Q.8. */
 static void white_of(int fmt, int32_t *w)
 {
     int is565 = fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE;
-    w[0] = (is565 ? 31 : 255) << 16;
-    w[1] = (is565 ? 63 : 255) << 16;
-    w[2] = (is565 ? 31 : 255) << 16;
+    w[0] = (is565 ? 31 : 255) << 8;
+    w[1] = (is565 ? 63 : 255) << 8;
+    w[2] = (is565 ? 31 : 255) << 8;
 }
 
 /* GL's level for the texel-per-pixel derivatives (level-0 Q16.16): rho =
@@ -506,6 +574,19 @@ static int level_of(const fxr_texture *t, int64_t ux, int64_t vx, int64_t uy, in
     uint64_t rx = fxr_umul64((uint32_t)a, (uint32_t)a) + fxr_umul64((uint32_t)b, (uint32_t)b);
     uint64_t ry = fxr_umul64((uint32_t)c, (uint32_t)c) + fxr_umul64((uint32_t)d, (uint32_t)d);
     return fxr_tex_level_of_rho2(rx > ry ? rx : ry, t->nlevels);
+}
+
+/* Whether level coordinates within [ulo, uhi] x [vlo, vhi] (Q16.16) stay
+   inside the level with `margin` to spare, the filter's footprint
+   included (bilinear: from - 1/2 to + 1/2 texel): clamp-to-edge does
+   nothing there.  (Repeat needs no test: the mask loops take any values.) */
+static int tex_inside(const fxr_texture *t, const tex_lv *L, int64_t ulo, int64_t uhi, int64_t vlo, int64_t vhi, int64_t margin)
+{
+    if (t->wrap_s != FXR_TEX_CLAMP || t->wrap_t != FXR_TEX_CLAMP)
+        return 0;
+    int64_t f = t->filter == FXR_TEX_LINEAR ? 32768 + margin : margin;
+    return ulo - f >= 0 && vlo - f >= 0 && uhi + f < ((int64_t)L->w << 16) - (t->filter == FXR_TEX_LINEAR ? 0 : 0) &&
+           vhi + f < ((int64_t)L->h << 16);
 }
 
 /* Whether texture coordinates with a range of `range` (Q16.16 texels of
@@ -598,7 +679,7 @@ static int32_t tex_small(const fxr_framebuffer *fb, int32_t frame_w, int32_t fra
         }
     } else {
         for (int k = 0; k < 3; k++)
-            if (!fxr_fast_plane(&T, 28, v0->v[k] - 32768, v1->v[k] - 32768, v2->v[k] - 32768, &pc[QC + k], &pgx[QC + k],
+            if (!fxr_fast_plane(&T, 24, (v0->v[k] - 32768) >> 8, (v1->v[k] - 32768) >> 8, (v2->v[k] - 32768) >> 8, &pc[QC + k], &pgx[QC + k],
                                 &pgy[QC + k]))
                 return -1;
     }
@@ -624,9 +705,22 @@ static int32_t tex_small(const fxr_framebuffer *fb, int32_t frame_w, int32_t fra
     R.l = T.l;
     R.r = T.r;
     R.nrows = T.nrows;
+    R.g2u = R.g2v = 0;
     R.stride = fb->stride;
     R.width = fb->width;
     R.fy = T.j0;
+    {
+        /* the planes' values at covered pixels are within the vertices'
+           range up to 1.5 + (1/2 + 2^-3) 33 units (raster_fast.c): 64 */
+        int32_t ul = u0 < u1 ? u0 : u1, uh = u0 < u1 ? u1 : u0, vl = w0 < w1 ? w0 : w1, vh = w0 < w1 ? w1 : w0;
+        if (u2 < ul) ul = u2;
+        if (u2 > uh) uh = u2;
+        if (w2 < vl) vl = w2;
+        if (w2 > vh) vh = w2;
+        tex_lv L0;
+        lv_set(&L0, tex, level);
+        R.inside = tex_inside(tex, &L0, ul, uh, vl, vh, 64);
+    }
     R.zclamp = 0;
     R.fmt = fmt;
     R.ts = ts;
@@ -672,18 +766,16 @@ static int in_range(const fxr_rvert *v)
            v->y >= -FXR_RASTER_COORD_MAX && v->y <= FXR_RASTER_COORD_MAX;
 }
 
-/* round(2^24 / k), k = 1..64: per-pixel steps of a perspective segment */
-static uint32_t rstep24(int32_t k)
+/* round(x / d) for d = 1..128 (|x| < 2^38): a shift for a power of two (the
+   segments inside a span), else one 2^24 reciprocal (a span's last one). */
+static inline int64_t div_small(int64_t x, int32_t d)
 {
-    static const uint32_t tab[TEX_AFFINE_SEG + 1] = {
-        0, 16777216, 8388608, 5592405, 4194304, 3355443, 2796203, 2396745, 2097152, 1864135, 1677722,
-        1525201, 1398101, 1290555, 1198373, 1118481, 1048576, 986895, 932068, 883011, 838861, 798915,
-        762601, 729444, 699051, 671089, 645278, 621378, 599186, 578525, 559241, 541201, 524288, 508400,
-        493448, 479349, 466034, 453438, 441506, 430185, 419430, 409200, 399458, 390168, 381300, 372827,
-        364722, 356962, 349525, 342392, 335544, 328965, 322639, 316551, 310689, 305040, 299593, 294337,
-        289262, 284359, 279620, 275036, 270601, 266305, 262144
-    };
-    return tab[k];
+    if ((d & (d - 1)) == 0) {
+        int sh = 31 - fxr_clz32((uint32_t)d);
+        return sh ? (x + ((int64_t)1 << (sh - 1))) >> sh : x;
+    }
+    int64_t r = (int64_t)(((1u << 24) + (uint32_t)d / 2u) / (uint32_t)d);
+    return (x * r + ((int64_t)1 << 23)) >> 24;
 }
 
 /* Perspective-correct barycentrics (raster_tri.c's scheme, with a 31-bit
@@ -738,17 +830,43 @@ static void persp_eval(const persp64 *P, const fxr_rvert *v0, int32_t i, int32_t
 }
 
 /* The level GL uses for pixel (x, y) of a mipmapped perspective triangle:
-   the scale factor of the 2x2 pixel quad holding it (even x, y corner),
-   from the differences of u, v across the quad, as GL's implementations
-   take their derivatives. */
+   the scale factor of the 2x2 pixel quad holding it, from the differences
+   of u, v across the quad (its even corner to its right and lower
+   neighbours), as GL's implementations take their derivatives.  U, V and
+   Q are planes, so each difference is exact from one evaluation:
+   b1(x + 1) - b1(x) = (Ux Q - U Qx) / (Q (Q + Qx)), and u = a0 + b1 d1 +
+   b2 d2 (the barycentrics extrapolated beyond the triangle's edges, as
+   GL's helper pixels are). */
 static int quad_level(const persp64 *P, const fxr_texture *t, const fxr_rvert *v0, int iu, int32_t x, int32_t y)
 {
-    int64_t a[NQ], b[NQ], c[NQ];
     int32_t qx = x & ~1, qy = y & ~1;
-    persp_eval_x(P, v0, qx, qy, a, 1);
-    persp_eval_x(P, v0, qx + 1, qy, b, 1);
-    persp_eval_x(P, v0, qx, qy + 1, c, 1);
-    return level_of(t, b[iu] - a[iu], b[iu + 1] - a[iu + 1], c[iu] - a[iu], c[iu + 1] - a[iu + 1]);
+    int64_t U = plane64_at(&P->pu, v0, qx, qy), V = plane64_at(&P->pv, v0, qx, qy), Q = plane64_at(&P->pq, v0, qx, qy);
+    int64_t d[2][2];   /* [x / y][u / v] in level-0 Q16.16 texels */
+    for (int a = 0; a < 2; a++) {
+        int64_t gu = a ? P->pu.gy : P->pu.gx, gv = a ? P->pv.gy : P->pv.gx, gq = a ? P->pq.gy : P->pq.gx;
+        int64_t q1 = Q + gq;
+        if (Q < 1 || q1 < 1 || Q > INT32_MAX || q1 > INT32_MAX) {
+            d[a][0] = d[a][1] = (int64_t)1 << 40;   /* at or past the eye: the last level */
+            continue;
+        }
+        /* den = Q q1 = m 2^(32 - s), m in [2^30, 2^31): n / den in Q0.30 is
+           n R 2^(s - 63) with R ~ 2^61 / m (|n| < 2^62 near the triangle) */
+        uint64_t den = (uint64_t)Q * (uint64_t)q1;
+        int32_t sd = fxr_clz64(den) - 1;
+        uint32_t R = fxr_recip31((uint32_t)((den << sd) >> 32));
+        int64_t n[2] = { gu * Q - U * gq, gv * Q - V * gq };
+        for (int k = 0; k < 2; k++) {
+            uint64_t an = uabs64(n[k]);
+            int32_t e = an >> 32 ? 32 - fxr_clz32((uint32_t)(an >> 32)) : 0;
+            int32_t sh = 63 - sd - e;
+            uint64_t r = fxr_umul64((uint32_t)(an >> e), R);
+            r = sh >= 64 ? 0 : sh >= 0 ? r >> sh : r << -sh;
+            n[k] = n[k] < 0 ? -(int64_t)r : (int64_t)r;
+        }
+        d[a][0] = (n[0] * P->d1[iu] + n[1] * P->d2[iu]) >> 30;
+        d[a][1] = (n[0] * P->d1[iu + 1] + n[1] * P->d2[iu + 1]) >> 30;
+    }
+    return level_of(t, d[0][0], d[0][1], d[1][0], d[1][1]);
 }
 
 static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_tex_state *ts,
@@ -789,7 +907,7 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
     white_of(fmt, white);
     for (int i = 0; i < 3; i++) {
         for (int k = 0; k < nv; k++)
-            A[i][k] = replace ? white[k] : frag ? vs[i]->v[k] : (int64_t)vs[i]->v[k] - 32768;
+            A[i][k] = replace ? white[k] : frag ? vs[i]->v[k] : ((int64_t)vs[i]->v[k] - 32768) >> 8;
         A[i][nv] = vs[i]->v[uvi];
         A[i][nv + 1] = vs[i]->v[uvi + 1];
     }
@@ -824,7 +942,7 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
         if (!use_persp && !replace && !ts->flat && !frag) {
             int64_t range = 0;
             for (int k = 0; k < 3; k++) {
-                int64_t rg = fxr_range3(A[0][k], A[1][k], A[2][k]);
+                int64_t rg = fxr_range3(A[0][k], A[1][k], A[2][k]) << 8;   /* Q.8 -> the policy's Q.16 */
                 if (rg > range) range = rg;
             }
             use_persp = fxr_persp_colour(wlo, whi, whi, range);
@@ -833,7 +951,7 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
             use_persp = fxr_persp_vary(wlo, whi, whi);
     }
     persp64 P;
-    int32_t seg_log = 6;
+    int32_t seg_log;
     if (use_persp) {
         int64_t wmin = wlo < 1 ? 1 : wlo;
         int64_t q[3];
@@ -848,30 +966,58 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
             P.d1[k] = A[1][k] - A[0][k];
             P.d2[k] = A[2][k] - A[0][k];
         }
-        /* segment length: linear between exact ends is off by at most
-           L^2 D |Qx| / (4 Q_min) texels, D = max |du/dx| <= (|d1| (|Ux| +
-           |Qx|) + |d2| (|Vx| + |Qx|)) / Q_min; the largest power of two
-           within the bound (exponents by bit length: conservative) */
+        /* segment length: the quadratic through exact values at the ends and
+           the middle is off by at most |f'''| (L/2)^3 / (9 sqrt 3) <= D eps^2
+           L^3 / 20.8 texels, with eps = |Qx| / Q_min the relative change of q
+           per pixel and D = max |du/dx| <= (|d1| (|Ux| + |Qx|) + |d2| (|Vx| +
+           |Qx|)) / Q_min (f = (a + b t) / (1 + eps t): |f'''| <= 6 D eps^2);
+           the largest power of two within the bound, up to 2^TEX_MAX_SEG_LOG
+           (exponents by bit length: conservative) */
         int64_t qmin = q[0] < q[1] ? q[0] : q[1];
         if (q[2] < qmin) qmin = q[2];
         if (qmin < 1) qmin = 1;
         uint64_t qx = uabs64(P.pq.gx), ux = uabs64(P.pu.gx) + qx, vx = uabs64(P.pv.gx) + qx;
-        int32_t lt = 0;
-        for (int k = nv; k < nv + 2; k++) {
-            uint64_t d1 = uabs64(P.d1[k]) >> level, d2 = uabs64(P.d2[k]) >> level;
-            int32_t l1 = bitlen64(d1) + bitlen64(ux), l2 = bitlen64(d2) + bitlen64(vx);
-            int32_t lk = (l1 > l2 ? l1 : l2) + 1;
-            if (lk > lt) lt = lk;
+        if (qx == 0) {
+            seg_log = TEX_MAX_SEG_LOG;
+        } else {
+            /* L^3 <= 16 E' Q_min^3 / (D Q_min Qx^2), E' = MAX_ERROR 2^8
+               (Q16.16 texels), in the software float (xmath.h) */
+            fxr_xf nd, t1, t2, den, num, r;
+            fxr_xf_set(&nd, 0, 0);
+            for (int k = nv; k < nv + 2; k++) {
+                fxr_xf a1, a2, b1, b2;
+                fxr_xf_set(&a1, (int64_t)(uabs64(P.d1[k]) >> level), 0);
+                fxr_xf_set(&b1, (int64_t)ux, 0);
+                fxr_xf_set(&a2, (int64_t)(uabs64(P.d2[k]) >> level), 0);
+                fxr_xf_set(&b2, (int64_t)vx, 0);
+                fxr_xf_mul(&t1, &a1, &b1);
+                fxr_xf_madd(&t1, &a2, &b2);
+                if (fxr_xf_log2(&t1) > fxr_xf_log2(&nd) || (fxr_xf_log2(&t1) == fxr_xf_log2(&nd) && t1.m > nd.m)) {
+                    nd.m = t1.m;
+                    nd.e = t1.e;
+                }
+            }
+            fxr_xf_set(&t1, (int64_t)qx, 0);
+            fxr_xf_mul(&den, &nd, &t1);
+            fxr_xf_mul(&den, &den, &t1);
+            fxr_xf_set(&t2, qmin, 0);
+            fxr_xf_set(&num, (int64_t)FXR_TEX_PERSPECTIVE_MAX_ERROR << 12, 0);   /* 16 E' */
+            fxr_xf_mul(&num, &num, &t2);
+            fxr_xf_mul(&num, &num, &t2);
+            fxr_xf_mul(&num, &num, &t2);
+            if (den.m == 0) {
+                seg_log = TEX_MAX_SEG_LOG;
+            } else {
+                fxr_xf_div(&r, &num, &den);
+                int32_t lr = r.m == 0 ? -1 : fxr_xf_log2(&r);      /* R >= 2^lr */
+                seg_log = lr < 0 ? 0 : lr / 3;
+            }
         }
-        /* E' = MAX_ERROR 2^8 (Q16.16 texels): 4 E' = MAX_ERROR 2^10 */
-        int32_t le = bitlen32((uint32_t)FXR_TEX_PERSPECTIVE_MAX_ERROR) - 1 + 10;
-        int32_t lq = bitlen64((uint64_t)qmin) - 1;
-        int32_t room = le + 2 * lq - lt - bitlen64(qx);
-        seg_log = qx == 0 ? TEX_MAX_SEG_LOG : room < 0 ? 0 : room / 2;
         if (seg_log > TEX_MAX_SEG_LOG) seg_log = TEX_MAX_SEG_LOG;
     } else {
         for (int k = 0; k < nv; k++)
             plane64_setup(&pl[k], A[0][k], A[1][k], A[2][k], v0, v1, v2, area, lim);
+        seg_log = TEX_AFFINE_SEG_LOG;
     }
     int32_t seg = 1 << seg_log;
 
@@ -889,7 +1035,8 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
     R.tex = tex;
     for (int q = 0; q < nq; q++)
         R.gy[q] = 0;
-    int cur_level = -1;
+    int cur_level = -1, cur_quad = -1;
+    R.inside = 0;
     tex_loop loop = 0;
     int depth = FXR_ENABLE_DEPTH && ts->depth_test && fb->depth;
     uint32_t zbias = (1u << 13) - (uint32_t)R.leq * (1u << 14);
@@ -903,7 +1050,7 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
     else
         fxr_edge_init64(&shorte, v1->x, v1->y, v2->x, v2->y, j0);
     uint32_t drawn = 0;
-    int64_t va[NQ], vb[NQ], sv[NQ], sg[NQ];
+    int64_t va[NQ], vb[NQ], vm[NQ], sv[NQ], sg[NQ], q2[NQ];
     for (int32_t j = j0; j < j1; j++) {
         if (upper && j == jmid) {
             fxr_edge_init64(&shorte, v1->x, v1->y, v2->x, v2->y, j);
@@ -924,28 +1071,53 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
             int zclamp = zs < 0 || zs > FXR_Z14_FAR || ze < 0 || ze > FXR_Z14_FAR;
             int lvl = level;
             if (use_persp) {
-                int32_t xt = x + L < ir ? x + L : ir - 1, steps = xt - x;
+                /* exact values at the nodes 0, m, 2m (2m: the next segment's
+                   first pixel, or the span's last or last but one); u and v
+                   the quadratic through them (forward differences: step
+                   alpha + beta, its change 2 beta), the others the chord */
+                int32_t n = x + L < ir ? L : L - 1;
                 if (!have_a)
                     persp_eval(&P, v0, x, j, va);
-                persp_eval(&P, v0, xt, j, vb);
-                for (int k = 0; k < na; k++) {
-                    int64_t d = steps > 0 ? ((vb[k] - va[k]) * (int64_t)rstep24(steps)) >> 24 : 0;
-                    R.gx[1 + k] = (uint32_t)(int32_t)d;
+                if (n == 0) {
+                    for (int k = 0; k < na; k++)
+                        sg[k] = q2[k] = 0;
+                } else if (n == 1) {
+                    persp_eval(&P, v0, x + 1, j, vb);
+                    for (int k = 0; k < na; k++) {
+                        sg[k] = vb[k] - va[k];
+                        q2[k] = 0;
+                    }
+                } else {
+                    int32_t m = n >> 1;
+                    persp_eval(&P, v0, x + m, j, vm);
+                    persp_eval(&P, v0, x + 2 * m, j, vb);
+                    for (int k = 0; k < na; k++) {
+                        if (k >= nv) {
+                            int64_t d2 = vb[k] - 2 * vm[k] + va[k];
+                            int64_t t2 = (4 * vm[k] - 3 * va[k] - vb[k]) * m + d2;   /* (alpha + beta) 2 m^2 */
+                            sg[k] = div_small(t2, 2 * m * m);
+                            q2[k] = div_small(d2, m * m);
+                        } else {
+                            sg[k] = div_small(vb[k] - va[k], 2 * m);
+                            q2[k] = 0;
+                        }
+                    }
                 }
-                for (int k = 0; k < na; k++) {
+                for (int k = 0; k < na; k++)
                     sv[k] = va[k];
-                    sg[k] = (int32_t)R.gx[1 + k];
-                }
-                if (xt == x + L) {
+                if (n == L && 2 * (n >> 1) == n && n >= 2) {
                     for (int k = 0; k < na; k++)
                         va[k] = vb[k];
                     have_a = 1;
+                } else {
+                    have_a = 0;
                 }
             } else {
                 for (int k = 0; k < na; k++) {
                     int64_t g = pl[k].gx;
                     sv[k] = plane64_at(&pl[k], v0, x, j);
                     sg[k] = g > INT32_MAX ? INT32_MAX : g < INT32_MIN ? INT32_MIN : g;
+                    q2[k] = 0;
                 }
             }
             int64_t gz = pz.gx > INT32_MAX ? INT32_MAX : pz.gx < INT32_MIN ? INT32_MIN : pz.gx;
@@ -979,18 +1151,45 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
                         xb = 2 * hi;
                     }
                 }
+                /* the values and steps at xa (t pixels into the segment) */
+                int64_t t = xa - x;
                 for (int k = 0; k < na; k++) {
-                    int64_t v = sv[k], g = sg[k];
-                    if (k >= nv) { v >>= lvl; g >>= lvl; }
+                    int64_t v = sv[k] + sg[k] * t + q2[k] * ((t * (t - 1)) >> 1), g = sg[k] + q2[k] * t, g2 = q2[k];
+                    if (k >= nv) { v >>= lvl; g >>= lvl; g2 >>= lvl; }
+                    g = g > INT32_MAX ? INT32_MAX : g < INT32_MIN ? INT32_MIN : g;
                     R.gx[1 + k] = (uint32_t)(int32_t)g;
-                    R.c[1 + k] = (uint32_t)v - (uint32_t)(int32_t)g * (uint32_t)x;
+                    R.c[1 + k] = (uint32_t)v - (uint32_t)(int32_t)g * (uint32_t)xa;
+                    if (k == nv) R.g2u = (uint32_t)(int32_t)g2;
+                    if (k == nv + 1) R.g2v = (uint32_t)(int32_t)g2;
                 }
-                if (lvl != cur_level || !loop || zclamp) {
+                int quad = (R.g2u | R.g2v) != 0;
+                int inside = 0;
+                if (lvl != cur_level) {
                     lv_set(&R.lv, tex, lvl);
                     cur_level = lvl;
+                    loop = 0;
+                }
+                if (tex->wrap_s == FXR_TEX_CLAMP && tex->wrap_t == FXR_TEX_CLAMP) {
+                    /* the values at both ends of the sub-range, and the
+                       quadratic's bulge (at most |g2| n^2 / 8), with the
+                       interpolation error bound as margin */
+                    int64_t n1 = xb - xa - 1;
+                    int64_t ua = (int32_t)R.c[nq - 2] + (int64_t)(int32_t)R.gx[nq - 2] * xa;
+                    int64_t va_ = (int32_t)R.c[nq - 1] + (int64_t)(int32_t)R.gx[nq - 1] * xa;
+                    int64_t ue = ua + (int64_t)(int32_t)R.gx[nq - 2] * n1 + (int64_t)(int32_t)R.g2u * ((n1 * (n1 - 1)) >> 1);
+                    int64_t ve = va_ + (int64_t)(int32_t)R.gx[nq - 1] * n1 + (int64_t)(int32_t)R.g2v * ((n1 * (n1 - 1)) >> 1);
+                    int64_t bu = uabs64((int32_t)R.g2u) * (uint64_t)(n1 * n1) / 8 + 1, bv = uabs64((int32_t)R.g2v) * (uint64_t)(n1 * n1) / 8 + 1;
+                    int64_t margin = ((int64_t)FXR_TEX_PERSPECTIVE_MAX_ERROR << 8) + 256;
+                    inside = tex_inside(tex, &R.lv, (ua < ue ? ua : ue) - bu, (ua < ue ? ue : ua) + bu, (va_ < ve ? va_ : ve) - bv,
+                                        (va_ < ve ? ve : va_) + bv, margin);
+                }
+                if (!loop || zclamp || quad != cur_quad || inside != R.inside) {
+                    R.inside = inside;
+                    cur_quad = quad;
                     loop = pick_loop(&R);
                 }
                 if (zclamp && huge) {
+                    /* one fragment at a time: the steps of u, v after each */
                     for (int32_t k = xa; k < xb; k++) {
                         int64_t zk = zs + pz.gx * (k - x);
                         zk = zk < -((int64_t)1 << 30) ? -((int64_t)1 << 30) : zk > ((int64_t)1 << 30) ? ((int64_t)1 << 30) : zk;
@@ -999,6 +1198,11 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
                         sl[0] = (fxr_fast_px)k;
                         sr[0] = (fxr_fast_px)(k + 1);
                         drawn += loop(&R);
+                        /* value(k + 1) = c + g (k + 1) still; the step moves on by g2 */
+                        R.c[nq - 2] -= R.g2u * (uint32_t)(k + 1);
+                        R.gx[nq - 2] += R.g2u;
+                        R.c[nq - 1] -= R.g2v * (uint32_t)(k + 1);
+                        R.gx[nq - 1] += R.g2v;
                     }
                 } else {
                     sl[0] = (fxr_fast_px)xa;
