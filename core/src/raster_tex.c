@@ -62,10 +62,9 @@ enum { QZ = 0, QC = 1 };
 
 /* ---- texel factors --------------------------------------------------- */
 
-/* F (Q.16 in the channel's own scale) -> factor in [0, 4096] */
-static inline uint32_t mfac5(uint32_t F) { return ((F >> 8) * 270600u + (1u << 18)) >> 19; }
-static inline uint32_t mfac6(uint32_t F) { return ((F >> 8) * 133153u + (1u << 18)) >> 19; }
-static inline uint32_t mfac8(uint32_t F) { return ((F >> 8) * 4112u + (1u << 15)) >> 16; }
+#define mfac5 fxr_tex_mfac5
+#define mfac6 fxr_tex_mfac6
+#define mfac8 fxr_tex_mfac8
 
 /* mfac5 / mfac6 of whole texel values (nearest) */
 static const uint16_t m5tab[32] = {
@@ -85,6 +84,7 @@ typedef struct {
     uint32_t stride;      /* bytes per row */
     int32_t w, h;
     int32_t lw, lh;       /* log2 of w, h when powers of two, else -1 */
+    int level;
 } tex_lv;
 
 static int32_t log2_pot(int32_t n)
@@ -96,6 +96,7 @@ static int32_t log2_pot(int32_t n)
 
 static void lv_set(tex_lv *L, const fxr_texture *t, int level)
 {
+    L->level = level;
     const fxr_tex_level *l = &t->levels[level];
     L->base = (const uint8_t *)l->texels;
     L->stride = l->stride;
@@ -103,79 +104,6 @@ static void lv_set(tex_lv *L, const fxr_texture *t, int level)
     L->h = l->height;
     L->lw = log2_pot(L->w);
     L->lh = log2_pot(L->h);
-}
-
-static inline int32_t wrap_i(int32_t i, int32_t n, int32_t ln, int mode)
-{
-    if (mode == FXR_TEX_CLAMP)
-        return i < 0 ? 0 : i >= n ? n - 1 : i;
-    if (ln >= 0)
-        return i & (n - 1);
-    int32_t r = i % n;
-    return r < 0 ? r + n : r;
-}
-
-/* Raw channels of texel (i, j) (already wrapped) and their scale: 5/6/5
-   bits for RGB565, 8 otherwise. */
-static inline void texel_raw(const fxr_texture *t, const tex_lv *L, int32_t i, int32_t j, uint32_t *ch)
-{
-    const uint8_t *row = L->base + (uint32_t)j * L->stride;
-    uint32_t p, idx;
-    switch (t->format) {
-    case FXR_TEX_RGB565:
-        p = ((const uint16_t *)(const void *)row)[i];
-        ch[0] = p >> 11; ch[1] = (p >> 5) & 63u; ch[2] = p & 31u;
-        return;
-    case FXR_TEX_RGB888:
-        ch[0] = row[3 * i]; ch[1] = row[3 * i + 1]; ch[2] = row[3 * i + 2];
-        return;
-    case FXR_TEX_XRGB8888:
-        p = ((const uint32_t *)(const void *)row)[i];
-        ch[0] = (p >> 16) & 255u; ch[1] = (p >> 8) & 255u; ch[2] = p & 255u;
-        return;
-    case FXR_TEX_L8:
-        ch[0] = ch[1] = ch[2] = row[i];
-        return;
-    case FXR_TEX_P4:
-        idx = (row[i >> 1] >> ((i & 1) ? 0 : 4)) & 15u;
-        break;
-    default:
-        idx = row[i];
-        break;
-    }
-    ch[0] = t->palette[3 * idx]; ch[1] = t->palette[3 * idx + 1]; ch[2] = t->palette[3 * idx + 2];
-}
-
-/* The factors of the texture at level coordinates (u, v), Q16.16. */
-static void factors(const fxr_texture *t, const tex_lv *L, int32_t u, int32_t v, uint32_t *m)
-{
-    uint32_t F[3];
-    if (t->filter == FXR_TEX_NEAREST) {
-        uint32_t ch[3];
-        texel_raw(t, L, wrap_i(u >> 16, L->w, L->lw, t->wrap_s), wrap_i(v >> 16, L->h, L->lh, t->wrap_t), ch);
-        for (int k = 0; k < 3; k++)
-            F[k] = ch[k] << 16;
-    } else {
-        int32_t us = (int32_t)((uint32_t)u - 32768u), vs = (int32_t)((uint32_t)v - 32768u);
-        int32_t i0 = us >> 16, j0 = vs >> 16;
-        uint32_t a = ((uint32_t)us >> 8) & 255u, b = ((uint32_t)vs >> 8) & 255u;
-        int32_t ia = wrap_i(i0, L->w, L->lw, t->wrap_s), ib = wrap_i(i0 + 1, L->w, L->lw, t->wrap_s);
-        int32_t ja = wrap_i(j0, L->h, L->lh, t->wrap_t), jb = wrap_i(j0 + 1, L->h, L->lh, t->wrap_t);
-        uint32_t c00[3], c10[3], c01[3], c11[3];
-        texel_raw(t, L, ia, ja, c00);
-        texel_raw(t, L, ib, ja, c10);
-        texel_raw(t, L, ia, jb, c01);
-        texel_raw(t, L, ib, jb, c11);
-        for (int k = 0; k < 3; k++) {
-            uint32_t top = c00[k] * (256u - a) + c10[k] * a, bot = c01[k] * (256u - a) + c11[k] * a;
-            F[k] = top * (256u - b) + bot * b;
-        }
-    }
-    if (t->format == FXR_TEX_RGB565) {
-        m[0] = mfac5(F[0]); m[1] = mfac6(F[1]); m[2] = mfac5(F[2]);
-    } else {
-        m[0] = mfac8(F[0]); m[1] = mfac8(F[1]); m[2] = mfac8(F[2]);
-    }
 }
 
 /* ---- the row loops --------------------------------------------------- */
@@ -243,8 +171,8 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
             if (pass) {
                 if (drow)
                     drow[k] = (uint16_t)d16;
-                uint32_t m[3];
-                factors(t, &R->lv, (int32_t)val[qu], (int32_t)val[qu + 1], m);
+                uint16_t m[3];
+                fxr_tex_factors(t, R->lv.level, (int32_t)val[qu], (int32_t)val[qu + 1], m);
                 int32_t x = k, y = R->fy + n;
                 if (frag) {
                     int32_t vv[6], c8[3];
@@ -829,6 +757,26 @@ static void persp_eval(const persp64 *P, const fxr_rvert *v0, int32_t i, int32_t
     persp_eval_x(P, v0, i, j, out, 0);
 }
 
+/* floor((n0 d0 + n1 d1) / 2^30) exactly (n Q0.30 below 2^63, |d| < 2^33:
+   differences of 32-bit values), saturated at +-2^40 (level_of saturates
+   at 2^31 anyway): n = h 2^30 + l with 0 <= l < 2^30, each l d split
+   again into its floor and remainder. */
+/* the number of significant bits of v (0 for 0) */
+static int bits64(uint64_t v) { return v ? 64 - fxr_clz64(v) : 0; }
+
+static int64_t q30_dot_sat(int64_t n0, int64_t d0, int64_t n1, int64_t d1)
+{
+    const int64_t sat = (int64_t)1 << 40, mask = ((int64_t)1 << 30) - 1;
+    int64_t h0 = n0 >> 30, h1 = n1 >> 30, l0 = n0 & mask, l1 = n1 & mask;
+    uint64_t a0 = uabs64(h0), a1 = uabs64(h1), b0 = uabs64(d0), b1 = uabs64(d1);
+    if (bits64(a0) + bits64(b0) > 61 || bits64(a1) + bits64(b1) > 61)
+        return sat;
+    int64_t p0 = l0 * d0, p1 = l1 * d1;
+    int64_t t0 = p0 >> 30, t1 = p1 >> 30;
+    int64_t r = h0 * d0 + h1 * d1 + t0 + t1 + (((p0 - t0 * ((int64_t)1 << 30)) + (p1 - t1 * ((int64_t)1 << 30))) >> 30);
+    return r > sat ? sat : r < -sat ? -sat : r;
+}
+
 /* The level GL uses for pixel (x, y) of a mipmapped perspective triangle:
    the scale factor of the 2x2 pixel quad holding it, from the differences
    of u, v across the quad (its even corner to its right and lower
@@ -845,26 +793,30 @@ static int quad_level(const persp64 *P, const fxr_texture *t, const fxr_rvert *v
     for (int a = 0; a < 2; a++) {
         int64_t gu = a ? P->pu.gy : P->pu.gx, gv = a ? P->pv.gy : P->pv.gx, gq = a ? P->pq.gy : P->pq.gx;
         int64_t q1 = Q + gq;
-        if (Q < 1 || q1 < 1 || Q > INT32_MAX || q1 > INT32_MAX) {
-            d[a][0] = d[a][1] = (int64_t)1 << 40;   /* at or past the eye: the last level */
+        /* at or past the eye, or products past 2^62 (a quad far outside a
+           sliver): the last level */
+        if (Q < 1 || q1 < 1 || Q > (int64_t)UINT32_MAX || q1 > (int64_t)UINT32_MAX ||
+            bits64(uabs64(gu)) + bits64((uint64_t)Q) > 62 || bits64(uabs64(gv)) + bits64((uint64_t)Q) > 62 ||
+            bits64(uabs64(U)) + bits64(uabs64(gq)) > 62 || bits64(uabs64(V)) + bits64(uabs64(gq)) > 62) {
+            d[a][0] = d[a][1] = (int64_t)1 << 40;
             continue;
         }
         /* den = Q q1 = m 2^(32 - s), m in [2^30, 2^31): n / den in Q0.30 is
-           n R 2^(s - 63) with R ~ 2^61 / m (|n| < 2^62 near the triangle) */
+           n R 2^(s - 63) with R ~ 2^61 / m (s = -1 when den >= 2^63) */
         uint64_t den = (uint64_t)Q * (uint64_t)q1;
         int32_t sd = fxr_clz64(den) - 1;
-        uint32_t R = fxr_recip31((uint32_t)((den << sd) >> 32));
+        uint32_t R = fxr_recip31(sd < 0 ? (uint32_t)(den >> 33) : (uint32_t)((den << sd) >> 32));
         int64_t n[2] = { gu * Q - U * gq, gv * Q - V * gq };
         for (int k = 0; k < 2; k++) {
             uint64_t an = uabs64(n[k]);
             int32_t e = an >> 32 ? 32 - fxr_clz32((uint32_t)(an >> 32)) : 0;
             int32_t sh = 63 - sd - e;
             uint64_t r = fxr_umul64((uint32_t)(an >> e), R);
-            r = sh >= 64 ? 0 : sh >= 0 ? r >> sh : r << -sh;
+            r = sh >= 64 ? 0 : sh >= 0 ? r >> sh : (r >> (63 + sh)) ? (uint64_t)1 << 62 : r << -sh;
             n[k] = n[k] < 0 ? -(int64_t)r : (int64_t)r;
         }
-        d[a][0] = (n[0] * P->d1[iu] + n[1] * P->d2[iu]) >> 30;
-        d[a][1] = (n[0] * P->d1[iu + 1] + n[1] * P->d2[iu + 1]) >> 30;
+        d[a][0] = q30_dot_sat(n[0], P->d1[iu], n[1], P->d2[iu]);
+        d[a][1] = q30_dot_sat(n[0], P->d1[iu + 1], n[1], P->d2[iu + 1]);
     }
     return level_of(t, d[0][0], d[0][1], d[1][0], d[1][1]);
 }

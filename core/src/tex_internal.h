@@ -33,6 +33,13 @@ typedef struct {
     const void *frag_user;
 } fxr_tex_state;
 
+/* A filtered channel sum F (Q.16 in the channel's own 5-, 6- or 8-bit
+   scale) -> its factor in [0, 4096] (4096 = 1.0): F 4096 / (max 2^16),
+   rounded (checked exhaustively for whole texels by host_tests). */
+static inline uint32_t fxr_tex_mfac5(uint32_t F) { return ((F >> 8) * 270600u + (1u << 18)) >> 19; }
+static inline uint32_t fxr_tex_mfac6(uint32_t F) { return ((F >> 8) * 133153u + (1u << 18)) >> 19; }
+static inline uint32_t fxr_tex_mfac8(uint32_t F) { return ((F >> 8) * 4112u + (1u << 15)) >> 16; }
+
 /* Draws a textured triangle into the band; returns the fragments written. */
 uint32_t fxr_tex_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_tex_state *ts,
                           const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c);

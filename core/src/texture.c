@@ -2,6 +2,7 @@
    loops of raster_tex.c are checked against these), GL's level choice. */
 #include "fxr/texture.h"
 #include "fxr/render.h"
+#include "tex_internal.h"
 
 int fxr_tex_bpp(int format)
 {
@@ -63,33 +64,32 @@ static inline int32_t wrap(int32_t i, int32_t n, int mode)
 {
     if (mode == FXR_TEX_CLAMP)
         return i < 0 ? 0 : i >= n ? n - 1 : i;
+    if ((n & (n - 1)) == 0)
+        return i & (n - 1);
     int32_t r = i % n;
     return r < 0 ? r + n : r;
 }
 
-void fxr_tex_texel(const fxr_texture *t, int level, int32_t i, int32_t j, uint8_t rgb[3])
+/* Raw channels of texel (i, j) (wrapped) of a level: 5/6/5 bits for
+   RGB565, 8 otherwise. */
+static void texel_raw(const fxr_texture *t, const fxr_tex_level *l, int32_t i, int32_t j, uint32_t *ch)
 {
-    const fxr_tex_level *l = &t->levels[level];
-    i = wrap(i, l->width, t->wrap_s);
-    j = wrap(j, l->height, t->wrap_t);
     const uint8_t *row = (const uint8_t *)l->texels + (uint32_t)j * l->stride;
-    uint32_t p, idx = 0;
+    uint32_t p, idx;
     switch (t->format) {
     case FXR_TEX_RGB565:
         p = ((const uint16_t *)(const void *)row)[i];
-        rgb[0] = (uint8_t)(((p >> 8) & 0xF8u) | (p >> 13));
-        rgb[1] = (uint8_t)(((p >> 3) & 0xFCu) | ((p >> 9) & 3u));
-        rgb[2] = (uint8_t)(((p << 3) & 0xF8u) | ((p >> 2) & 7u));
+        ch[0] = p >> 11; ch[1] = (p >> 5) & 63u; ch[2] = p & 31u;
         return;
     case FXR_TEX_RGB888:
-        rgb[0] = row[3 * i]; rgb[1] = row[3 * i + 1]; rgb[2] = row[3 * i + 2];
+        ch[0] = row[3 * i]; ch[1] = row[3 * i + 1]; ch[2] = row[3 * i + 2];
         return;
     case FXR_TEX_XRGB8888:
         p = ((const uint32_t *)(const void *)row)[i];
-        rgb[0] = (uint8_t)(p >> 16); rgb[1] = (uint8_t)(p >> 8); rgb[2] = (uint8_t)p;
+        ch[0] = (p >> 16) & 255u; ch[1] = (p >> 8) & 255u; ch[2] = p & 255u;
         return;
     case FXR_TEX_L8:
-        rgb[0] = rgb[1] = rgb[2] = row[i];
+        ch[0] = ch[1] = ch[2] = row[i];
         return;
     case FXR_TEX_P4:
         idx = (row[i >> 1] >> ((i & 1) ? 0 : 4)) & 15u;
@@ -98,27 +98,54 @@ void fxr_tex_texel(const fxr_texture *t, int level, int32_t i, int32_t j, uint8_
         idx = row[i];
         break;
     }
-    rgb[0] = t->palette[3 * idx]; rgb[1] = t->palette[3 * idx + 1]; rgb[2] = t->palette[3 * idx + 2];
+    ch[0] = t->palette[3 * idx]; ch[1] = t->palette[3 * idx + 1]; ch[2] = t->palette[3 * idx + 2];
 }
 
-void fxr_tex_sample(const fxr_texture *t, int level, int32_t u, int32_t v, uint8_t rgb[3])
+void fxr_tex_texel(const fxr_texture *t, int level, int32_t i, int32_t j, uint8_t rgb[3])
 {
-    if (t->filter == FXR_TEX_NEAREST) {
-        fxr_tex_texel(t, level, u >> 16, v >> 16, rgb);
-        return;
+    const fxr_tex_level *l = &t->levels[level];
+    uint32_t ch[3];
+    texel_raw(t, l, wrap(i, l->width, t->wrap_s), wrap(j, l->height, t->wrap_t), ch);
+    if (t->format == FXR_TEX_RGB565) {
+        rgb[0] = (uint8_t)((ch[0] * 255u + 15u) / 31u);
+        rgb[1] = (uint8_t)((ch[1] * 255u + 31u) / 63u);
+        rgb[2] = (uint8_t)((ch[2] * 255u + 15u) / 31u);
+    } else {
+        rgb[0] = (uint8_t)ch[0]; rgb[1] = (uint8_t)ch[1]; rgb[2] = (uint8_t)ch[2];
     }
-    /* the 2x2 texels around (u - 1/2, v - 1/2), 8-bit weights */
-    int32_t us = (int32_t)((uint32_t)u - 32768u), vs = (int32_t)((uint32_t)v - 32768u);
-    int32_t i0 = us >> 16, j0 = vs >> 16;
-    uint32_t a = ((uint32_t)us >> 8) & 255u, b = ((uint32_t)vs >> 8) & 255u;
-    uint8_t c00[3], c10[3], c01[3], c11[3];
-    fxr_tex_texel(t, level, i0, j0, c00);
-    fxr_tex_texel(t, level, i0 + 1, j0, c10);
-    fxr_tex_texel(t, level, i0, j0 + 1, c01);
-    fxr_tex_texel(t, level, i0 + 1, j0 + 1, c11);
-    for (int k = 0; k < 3; k++) {
-        uint32_t top = c00[k] * (256u - a) + c10[k] * a, bot = c01[k] * (256u - a) + c11[k] * a;
-        rgb[k] = (uint8_t)((top * (256u - b) + bot * b + 32768u) >> 16);
+}
+
+void fxr_tex_factors(const fxr_texture *t, int level, int32_t u, int32_t v, uint16_t m[3])
+{
+    const fxr_tex_level *l = &t->levels[level];
+    uint32_t F[3];
+    if (t->filter == FXR_TEX_NEAREST) {
+        uint32_t ch[3];
+        texel_raw(t, l, wrap(u >> 16, l->width, t->wrap_s), wrap(v >> 16, l->height, t->wrap_t), ch);
+        for (int k = 0; k < 3; k++)
+            F[k] = ch[k] << 16;
+    } else {
+        /* the 2x2 texels around (u - 1/2, v - 1/2), 8-bit weights, the sum
+           exact: F = sum w_ij t_ij in the channel's own scale, Q.16 */
+        int32_t us = (int32_t)((uint32_t)u - 32768u), vs = (int32_t)((uint32_t)v - 32768u);
+        int32_t i0 = us >> 16, j0 = vs >> 16;
+        uint32_t a = ((uint32_t)us >> 8) & 255u, b = ((uint32_t)vs >> 8) & 255u;
+        int32_t ia = wrap(i0, l->width, t->wrap_s), ib = wrap(i0 + 1, l->width, t->wrap_s);
+        int32_t ja = wrap(j0, l->height, t->wrap_t), jb = wrap(j0 + 1, l->height, t->wrap_t);
+        uint32_t c00[3], c10[3], c01[3], c11[3];
+        texel_raw(t, l, ia, ja, c00);
+        texel_raw(t, l, ib, ja, c10);
+        texel_raw(t, l, ia, jb, c01);
+        texel_raw(t, l, ib, jb, c11);
+        for (int k = 0; k < 3; k++) {
+            uint32_t top = c00[k] * (256u - a) + c10[k] * a, bot = c01[k] * (256u - a) + c11[k] * a;
+            F[k] = top * (256u - b) + bot * b;
+        }
+    }
+    if (t->format == FXR_TEX_RGB565) {
+        m[0] = (uint16_t)fxr_tex_mfac5(F[0]); m[1] = (uint16_t)fxr_tex_mfac6(F[1]); m[2] = (uint16_t)fxr_tex_mfac5(F[2]);
+    } else {
+        m[0] = (uint16_t)fxr_tex_mfac8(F[0]); m[1] = (uint16_t)fxr_tex_mfac8(F[1]); m[2] = (uint16_t)fxr_tex_mfac8(F[2]);
     }
 }
 

@@ -115,14 +115,16 @@ int fxr_tex_bpp(int format);
    FXR_TEX_FORMATS, linear filtering, mipmaps); FXR_ERR_ARG otherwise. */
 int fxr_texture_check(const fxr_texture *t);
 
-/* Texel (i, j) of level `level` as 8-bit R, G, B, after wrapping i and j
-   with the texture's modes (any integers).  The reference the span loops
-   are checked against (host_tests/test_texture.c). */
+/* Texel (i, j) of level `level` as 8-bit R, G, B (5/6-bit channels by
+   GL's unorm conversion round(x 255 / max)), after wrapping i and j with
+   the texture's modes (any integers). */
 void fxr_tex_texel(const fxr_texture *t, int level, int32_t i, int32_t j, uint8_t rgb[3]);
 
-/* The filtered colour at level-`level` texel coordinates (u, v), Q16.16,
-   with the texture's filter and wrap modes: 8-bit R, G, B. */
-void fxr_tex_sample(const fxr_texture *t, int level, int32_t u, int32_t v, uint8_t rgb[3]);
+/* The texel factors a fragment at level-`level` coordinates (u, v), Q16.16,
+   gets: per channel m in [0, 4096] (4096 = 1.0), the texture's filter and
+   wrap modes applied (docs/textures.md gives the exact arithmetic).  Every
+   span loop computes exactly these (host_tests/test_texture.c checks). */
+void fxr_tex_factors(const fxr_texture *t, int level, int32_t u, int32_t v, uint16_t m[3]);
 
 /* GL's mipmap level for rho^2, the square of the scale factor (level-0
    texels per pixel) in Q32.32 (an unsigned 64-bit value): 0 when lambda =
