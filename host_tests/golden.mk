@@ -7,6 +7,8 @@
 GOLDEN_SCENES := $(sort $(wildcard examples/*.scene))
 # scenes checked in place (their meshes are committed next to them)
 GOLDEN_EXTRA  := $(sort $(wildcard host_tests/golden/*.scene))
+# textured scenes (issue 18; their textures are examples/textures/)
+GOLDEN_EXTRA  += $(sort $(wildcard host_tests/golden/textures/*.scene))
 # scenes whose meshes are generated (large files): copied with them to $(GOLDEN_GEN)
 GOLDEN_GEN_SRC := $(sort $(wildcard host_tests/golden/generated/*.scene))
 GOLDEN_GEN    := $(BUILD)/golden-gen

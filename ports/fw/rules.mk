@@ -28,7 +28,7 @@ FW_EXAMPLE_DEFS_hud ?= -DFXR_FW_MAX_WIDTH=160 -DFXR_FW_MAX_BPP=1 -DFXR_FW_DEPTH=
 # through ports/fw/examples/scene.c.  Vertex scratch: FW_SCENE_SCRATCH bytes
 # on every target (fxr_render works with any size; less means more repeated
 # vertex work), so the targets' instruction counts compare like with like.
-FW_SCENES        ?= cube spheres
+FW_SCENES        ?= cube spheres texcube texground
 FW_SCENE_SCRATCH ?= 1024
 FW_SCENE_DIR      = $(FW_OUT)/scenes
 fw_scene_size = $(shell awk '$$1=="size"{print $$2, $$3; exit}' ports/fw/scenes/$(1).scene)
