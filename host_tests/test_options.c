@@ -163,6 +163,14 @@ static void scan_options(names *out, const char *text, const char *file)
             while (p < line + len && (*p == ' ' || *p == '\t')) p++;
             int test = !strncmp(p, "ifndef", 6) || !strncmp(p, "ifdef", 5);
             int cond = !strncmp(p, "if", 2) || !strncmp(p, "elif", 4);
+            /* "#ifdef OLD_NAME" whose next line is an #error: a removed or
+               renamed option (the build stops), not one that exists */
+            if (!strncmp(p, "ifdef", 5) && end) {
+                const char *q = end + 1;
+                while (*q == ' ' || *q == '\t') q++;
+                if (!strncmp(q, "#error", 6) || !strncmp(q, "# error", 7))
+                    test = 0;
+            }
             for (const char *q = p; q < line + len; q++) {
                 size_t n = name_len(q);
                 if (!n || (q > line && (isalnum((unsigned char)q[-1]) || q[-1] == '_')))
@@ -269,12 +277,14 @@ FXR_TEST(options_scanner_self_test)
     FXR_CHECK("non-option table ignored", !has_name(&u, "FXR_NOT_AN_OPTION_TABLE"));
     FXR_CHECK("prose constant ignored", !has_name(&u, "FXR_Q16_ONE"));
     const char *hdr = "#ifndef FXR_A_OPT\n#define FXR_A_OPT 1\n#endif\n#ifdef FXR_B_OPT\n#endif\n"
-                      "#if defined(FXR_C_OPT) && FXR_A_OPT > 0\n#endif\n#define FXR_CONST 3\n";
+                      "#if defined(FXR_C_OPT) && FXR_A_OPT > 0\n#endif\n#define FXR_CONST 3\n"
+                      "#ifdef FXR_OLD_OPT\n#error \"FXR_OLD_OPT was replaced by FXR_A_OPT\"\n#endif\n";
     scan_options(&o, hdr, "self-test.h");
     FXR_CHECK("#ifndef", has_name(&o, "FXR_A_OPT"));
     FXR_CHECK("#ifdef", has_name(&o, "FXR_B_OPT"));
     FXR_CHECK("defined()", has_name(&o, "FXR_C_OPT"));
     FXR_CHECK("plain #define is not an option", !has_name(&o, "FXR_CONST"));
+    FXR_CHECK("#ifdef + #error: a removed option", !has_name(&o, "FXR_OLD_OPT"));
     FXR_CHECK_EQ_INT("options found in the sample header", o.n, 3);
 }
 
@@ -294,8 +304,8 @@ FXR_TEST(options_documented_exist)
     int nfiles = scan_file(root, "README.md", &uses) + scan_file(root, "Makefile", &uses);
     const char *dsuf[] = { ".md" };
     nfiles += scan_dir(root, "docs", dsuf, 1, scan_uses, &uses);
-    const char *tsuf[] = { ".c", ".h", ".mk" };
-    nfiles += scan_dir(root, "host_tests", tsuf, 3, scan_uses, &uses);
+    const char *tsuf[] = { ".c", ".h", ".mk", ".txt" };   /* .txt: the option matrix */
+    nfiles += scan_dir(root, "host_tests", tsuf, 4, scan_uses, &uses);
     FXR_CHECK_GE("files scanned", nfiles, 2);
     static names harness;
     harness.n = 0;
@@ -311,4 +321,47 @@ FXR_TEST(options_documented_exist)
     if (getenv("FXR_TEST_VERBOSE"))
         for (int i = 0; i < uses.n; i++)
             printf("  option %s used at %s\n", uses.name[i], uses.where[i]);
+}
+
+/* The option matrix (host_tests/option_matrix.txt, make test-options) must
+   build every option a core header lets you set, at some value, or name it
+   on an "# exempt: FXR_NAME why" line: an option added to the core without
+   a matrix line fails here.  (That every name the matrix uses exists is
+   options_documented_exist's rule 1: "-D" + name.) */
+FXR_TEST(options_all_in_matrix)
+{
+    const char *root = repo_root();
+    if (!root) {
+        FXR_CHECK("repository root found (set FXR_ROOT)", 0);
+        return;
+    }
+    static names opts;
+    opts.n = 0;
+    const char *hsuf[] = { ".h" };
+    scan_dir(root, "core/include/fxr", hsuf, 1, scan_options, &opts);
+    char path[600];
+    snprintf(path, sizeof path, "%s/host_tests/option_matrix.txt", root);
+    char *t = read_all(path);
+    FXR_CHECK("host_tests/option_matrix.txt read", t != NULL);
+    if (!t)
+        return;
+    int listed = 0;
+    for (int i = 0; i < opts.n; i++) {
+        char d[NAME_LEN + 4], ex[NAME_LEN + 16];
+        size_t nl = strlen(opts.name[i]);
+        if (nl > 2 && strcmp(opts.name[i] + nl - 2, "_H") == 0)
+            continue;   /* a header guard, not an option */
+        snprintf(d, sizeof d, "-D%s=", opts.name[i]);
+        snprintf(ex, sizeof ex, "# exempt: %s ", opts.name[i]);
+        if (strstr(t, d) || strstr(t, ex)) {
+            listed++;
+            continue;
+        }
+        char c[300];
+        snprintf(c, sizeof c, "option %s (tested in %s) has no configuration in host_tests/option_matrix.txt "
+                 "(add one, or an \"# exempt: %s why\" line)", opts.name[i], opts.where[i], opts.name[i]);
+        FXR_CHECK(c, 0);
+    }
+    FXR_CHECK_GE("options in the matrix", listed, 20);
+    free(t);
 }

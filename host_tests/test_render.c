@@ -22,6 +22,15 @@ typedef struct {
     fxr_mesh mesh;
 } sphere_mesh;
 
+/* The scenes of these tests are full-form meshes (fxr_mesh.positions): a
+   build that keeps only the compact form (FXR_MESH_FORMS 2) refuses them,
+   which render_compact_meshes checks; the rest skip, counted. */
+#if FXR_MESH_FORMS & 1
+#define NEEDS_FULL_FORM() ((void)0)
+#else
+#define NEEDS_FULL_FORM() FXR_SKIP("full-form meshes compiled out (FXR_MESH_FORMS=2)")
+#endif
+
 static void make_sphere(sphere_mesh *s, int slices, int stacks)
 {
     uint32_t n = 0, t = 0;
@@ -90,6 +99,8 @@ static void build_scene(test_scene *ts, int w, int h)
     wl.color.r = wl.color.g = wl.color.b = Q14(0.8);
     wl.kc = FXR_Q16_ONE;
     fxr_light_to_eye(&ts->L.light[0], &wl, &ts->scene.view);
+    ts->L.nlights = 1;
+#if FXR_MAX_LIGHTS >= 2
     memset(&wl, 0, sizeof wl);
     wl.type = FXR_LIGHT_POINT;
     wl.position.x = Q(2); wl.position.y = Q(2); wl.position.z = Q(2);
@@ -97,6 +108,7 @@ static void build_scene(test_scene *ts, int w, int h)
     wl.kc = FXR_Q16_ONE; wl.kl = Q(0.1);
     fxr_light_to_eye(&ts->L.light[1], &wl, &ts->scene.view);
     ts->L.nlights = 2;
+#endif
     ts->L.global_ambient.r = ts->L.global_ambient.g = ts->L.global_ambient.b = Q14(0.2);
     const uint8_t shade[4] = { FXR_SHADING_GOURAUD, FXR_SHADING_PHONG, FXR_SHADING_FLAT, FXR_SHADING_GOURAUD };
     const double tx[4] = { -0.8, 0.8, 0, 0 };
@@ -115,6 +127,56 @@ static void build_scene(test_scene *ts, int w, int h)
     ts->scene.objects = ts->obj; ts->scene.nobjects = 4;
 }
 
+/* A shading mode compiled in: the one asked for, else the first there is. */
+static uint8_t shading_in(uint8_t want)
+{
+    const int on[3] = { FXR_ENABLE_FLAT, FXR_ENABLE_GOURAUD, FXR_ENABLE_PERPIXEL };
+    if (on[want])
+        return want;
+    for (uint8_t m = 0; m < 3; m++)
+        if (on[m])
+            return m;
+    return want;
+}
+
+/* The test scene within what this build has (the option matrix compiles
+   features out): no depth test without a depth buffer, shading modes that
+   exist, fill mode without lines, only the light types and terms compiled
+   in.  The properties the tests check (bands = full frame, the vertex cache
+   changes nothing, no write outside the band) must hold for every build. */
+static void fit_config(test_scene *ts)
+{
+    ts->scene.depth_test = (uint8_t)(ts->scene.depth_test && FXR_ENABLE_DEPTH);
+    for (uint32_t o = 0; o < 4; o++) {
+        ts->obj[o].shading = shading_in(ts->obj[o].shading);
+        if (!FXR_ENABLE_LINES)
+            ts->obj[o].mode = FXR_MODE_FILL;
+    }
+    int n = 0;
+    for (int l = 0; l < ts->L.nlights; l++) {
+        int t = ts->L.light[l].type;
+        if ((t == FXR_LIGHT_DIRECTIONAL && FXR_ENABLE_DIRECTIONAL) || (t == FXR_LIGHT_POINT && FXR_ENABLE_POINT) ||
+            (t == FXR_LIGHT_SPOT && FXR_ENABLE_SPOT))
+            ts->L.light[n++] = ts->L.light[l];
+    }
+    ts->L.nlights = n;
+    if (!FXR_ENABLE_SPECULAR)
+        for (int m = 0; m < 3; m++)
+            ts->mat[m].specular.r = ts->mat[m].specular.g = ts->mat[m].specular.b = 0;
+}
+
+/* RGB565 (the firmware's band format) when this build has it, else the
+   first format it has (the option matrix builds one-format cores). */
+static int fmt_in(void)
+{
+    if (FXR_FORMATS & (1 << FXR_FMT_RGB565))
+        return FXR_FMT_RGB565;
+    for (int f = 0; f < 5; f++)
+        if ((FXR_FORMATS >> f) & 1)
+            return f;
+    return FXR_FMT_RGB565;
+}
+
 typedef struct { uint32_t crc; int32_t next_row; int bad_order; size_t bytes; } band_sink;
 
 static void on_band(void *user, int32_t y0, int32_t rows, const fxr_framebuffer *fb)
@@ -122,24 +184,24 @@ static void on_band(void *user, int32_t y0, int32_t rows, const fxr_framebuffer 
     band_sink *s = (band_sink *)user;
     if (y0 != s->next_row) s->bad_order++;
     s->next_row = y0 + rows;
+    size_t row_bytes = (size_t)fb->width * (size_t)fxr_format_bpp(fb->format);
     for (int32_t r = 0; r < rows; r++) {
-        s->crc = fxr_fw_crc32(s->crc, (const uint8_t *)fb->color + (size_t)r * (size_t)fb->stride,
-                              (size_t)fb->width * 2);
-        s->bytes += (size_t)fb->width * 2;
+        s->crc = fxr_fw_crc32(s->crc, (const uint8_t *)fb->color + (size_t)r * (size_t)fb->stride, (uint32_t)row_bytes);
+        s->bytes += row_bytes;
     }
 }
 
 static int render_bands(const fxr_scene *sc, int rows, uint32_t scratch_verts, band_sink *sink, fxr_stats *st)
 {
-    int w = sc->width;
-    uint16_t *color = malloc((size_t)w * (size_t)rows * 2);
+    int w = sc->width, fmt = fmt_in(), bpp = fxr_format_bpp(fmt);
+    void *color = malloc((size_t)w * (size_t)rows * 4);
     uint16_t *depth = malloc((size_t)w * (size_t)rows * 2);
     uint32_t sb = fxr_render_scratch_size(scratch_verts);
     void *scratch = sb ? malloc(sb) : NULL;
     fxr_target t;
     memset(&t, 0, sizeof t);
     t.band.color = color; t.band.depth = depth; t.band.width = w; t.band.height = rows;
-    t.band.stride = w * 2; t.band.format = FXR_FMT_RGB565;
+    t.band.stride = w * bpp; t.band.format = (uint8_t)fmt;
     t.band_ready = on_band; t.user = sink;
     t.scratch = scratch; t.scratch_bytes = sb;
     memset(sink, 0, sizeof *sink);
@@ -150,8 +212,10 @@ static int render_bands(const fxr_scene *sc, int rows, uint32_t scratch_verts, b
 
 FXR_TEST(render_bands_identical_to_full_frame)
 {
+    NEEDS_FULL_FORM();
     static test_scene ts;
     build_scene(&ts, 320, 240);
+    fit_config(&ts);
     uint32_t sum = 3 * ts.sph.mesh.nverts + 4;
     band_sink full, b;
     fxr_stats st;
@@ -165,7 +229,7 @@ FXR_TEST(render_bands_identical_to_full_frame)
         FXR_CHECK_EQ_INT(name, render_bands(&ts.scene, heights[k], sum, &b, NULL), FXR_OK);
         FXR_CHECK_EQ_INT(name, b.crc, full.crc);
         FXR_CHECK_EQ_INT(name, b.bad_order, 0);
-        FXR_CHECK_EQ_INT(name, b.bytes, (size_t)320 * 240 * 2);
+        FXR_CHECK_EQ_INT(name, b.bytes, (size_t)320 * 240 * fxr_format_bpp(fmt_in()));
         snprintf(name, sizeof name, "band height %d, per-band vertices", heights[k]);
         FXR_CHECK_EQ_INT(name, render_bands(&ts.scene, heights[k], ts.sph.mesh.nverts, &b, NULL), FXR_OK);
         FXR_CHECK_EQ_INT(name, b.crc, full.crc);
@@ -181,15 +245,52 @@ FXR_TEST(render_bands_identical_to_full_frame)
 
 FXR_TEST(render_rejects_bad_targets)
 {
+    NEEDS_FULL_FORM();
     static test_scene ts;
     build_scene(&ts, 64, 48);
+    fit_config(&ts);
     band_sink b;
     fxr_target t;
     memset(&t, 0, sizeof t);
     FXR_CHECK_EQ_INT("no colour buffer", fxr_render(&ts.scene, &t, NULL), FXR_ERR_ARG);
-    ts.obj[0].shading = FXR_SHADING_GOURAUD;
+    if (!FXR_ENABLE_GOURAUD && !FXR_ENABLE_PERPIXEL)
+        FXR_SKIP("smooth shading without normals: no smooth shading mode compiled in (FXR_ENABLE_GOURAUD 0, FXR_ENABLE_PERPIXEL 0)");
+    ts.obj[0].shading = shading_in(FXR_SHADING_GOURAUD) == FXR_SHADING_GOURAUD ? FXR_SHADING_GOURAUD : FXR_SHADING_PHONG;
     ts.sph.mesh.normals = NULL;
     FXR_CHECK_EQ_INT("smooth shading without normals", render_bands(&ts.scene, 16, 2000, &b, NULL), FXR_ERR_ARG);
+}
+
+/* What a build compiles out is refused, what it has renders: a scene
+   using one feature gives FXR_OK when the feature is compiled in and
+   FXR_ERR_FORMAT when it is not (the option matrix builds both). */
+FXR_TEST(render_compiled_out_refused)
+{
+    NEEDS_FULL_FORM();
+    static test_scene ts;
+    static uint8_t cols[3 * 33 * 17];
+    const char *what[6] = { "depth test", "flat shading", "Gouraud shading", "per-pixel shading", "line mode",
+                            "vertex colours" };
+    const int on[6] = { FXR_ENABLE_DEPTH, FXR_ENABLE_FLAT, FXR_ENABLE_GOURAUD, FXR_ENABLE_PERPIXEL, FXR_ENABLE_LINES,
+                        FXR_ENABLE_VERTEX_COLORS };
+    for (int f = 0; f < 6; f++) {
+        band_sink b;
+        build_scene(&ts, 64, 48);
+        fit_config(&ts);
+        ts.scene.depth_test = 0;
+        ts.scene.nobjects = 1;
+        ts.obj[0].mode = FXR_MODE_FILL;
+        ts.obj[0].shading = shading_in(FXR_SHADING_GOURAUD);
+        if (f == 0) ts.scene.depth_test = 1;
+        if (f >= 1 && f <= 3) ts.obj[0].shading = (uint8_t)(f - 1);
+        if (f == 4) ts.obj[0].mode = FXR_MODE_LINE;
+        if (f == 5) {
+            ts.sph.mesh.colors = cols;
+            ts.obj[0].colors = FXR_COLORS_VERTEX;
+        }
+        char name[96];
+        snprintf(name, sizeof name, "a scene with %s, %s", what[f], on[f] ? "compiled in" : "compiled out");
+        FXR_CHECK_EQ_INT(name, render_bands(&ts.scene, 16, 2000, &b, NULL), on[f] ? FXR_OK : FXR_ERR_FORMAT);
+    }
 }
 
 /* Random model matrices (huge scales, translations through and behind the
@@ -197,12 +298,14 @@ FXR_TEST(render_rejects_bad_targets)
    (canaries; ASan for the heap), and no sanitizer report. */
 FXR_TEST(render_random_scenes_stay_in_bounds)
 {
+    NEEDS_FULL_FORM();
     static test_scene ts;
     uint64_t seed = 2024;
     enum { W = 97, PAD = 256 };
     int canary = 0;
     for (int it = 0; it < 300; it++) {
         build_scene(&ts, W, 61);
+        fit_config(&ts);
         for (int o = 0; o < 4; o++) {
             double sc = pow(10, fxr_rand_range(&seed, -3, 3.5));
             fxr_mat4 S, T, R, tmp;
@@ -213,23 +316,26 @@ FXR_TEST(render_random_scenes_stay_in_bounds)
             fxr_mat4_mul(&tmp, &R, &S);
             fxr_mat4_mul(&ts.obj[o].model, &T, &tmp);
             ts.obj[o].mode = (uint8_t)(fxr_rand_u64(&seed) % 3);
+            if (!FXR_ENABLE_LINES)
+                ts.obj[o].mode = FXR_MODE_FILL;
         }
         int rows = 1 + (int)(fxr_rand_u64(&seed) % 61);
-        uint8_t *cmem = malloc((size_t)W * rows * 2 + 2 * PAD);
+        int fmt = fmt_in(), bpp = fxr_format_bpp(fmt);
+        uint8_t *cmem = malloc((size_t)W * rows * bpp + 2 * PAD);
         uint8_t *dmem = malloc((size_t)W * rows * 2 + 2 * PAD);
-        memset(cmem, 0x5A, (size_t)W * rows * 2 + 2 * PAD);
+        memset(cmem, 0x5A, (size_t)W * rows * bpp + 2 * PAD);
         memset(dmem, 0x5A, (size_t)W * rows * 2 + 2 * PAD);
         uint32_t sb = fxr_render_scratch_size(ts.sph.mesh.nverts);
         void *scratch = malloc(sb);
         fxr_target t;
         memset(&t, 0, sizeof t);
         t.band.color = cmem + PAD; t.band.depth = (uint16_t *)(void *)(dmem + PAD);
-        t.band.width = W; t.band.height = rows; t.band.stride = W * 2; t.band.format = FXR_FMT_RGB565;
+        t.band.width = W; t.band.height = rows; t.band.stride = W * bpp; t.band.format = (uint8_t)fmt;
         t.scratch = scratch; t.scratch_bytes = sb;
         FXR_CHECK_EQ_INT("random scene renders", fxr_render(&ts.scene, &t, NULL), FXR_OK);
         for (int i = 0; i < PAD; i++) {
-            size_t e = PAD + (size_t)W * rows * 2 + (size_t)i;
-            if (cmem[i] != 0x5A || dmem[i] != 0x5A || cmem[e] != 0x5A || dmem[e] != 0x5A)
+            size_t e = PAD + (size_t)W * rows * bpp + (size_t)i, ed = PAD + (size_t)W * rows * 2 + (size_t)i;
+            if (cmem[i] != 0x5A || dmem[i] != 0x5A || cmem[e] != 0x5A || dmem[ed] != 0x5A)
                 canary++;
         }
         free(cmem); free(dmem); free(scratch);
@@ -265,15 +371,18 @@ static void two_wait(void *user, const void *color)
 
 FXR_TEST(render_two_buffer_bands_match_single_buffer)
 {
+    NEEDS_FULL_FORM();
     static test_scene ts;
     build_scene(&ts, 160, 120);
+    fit_config(&ts);
     uint32_t sum = 3 * ts.sph.mesh.nverts + 4;
     band_sink full;
     FXR_CHECK_EQ_INT("full frame render", render_bands(&ts.scene, 120, sum, &full, NULL), FXR_OK);
     const int heights[] = { 1, 5, 16, 40, 119, 120 };
     for (size_t k = 0; k < sizeof heights / sizeof heights[0]; k++) {
         int rows = heights[k];
-        uint16_t *c0 = malloc((size_t)160 * rows * 2), *c1 = malloc((size_t)160 * rows * 2);
+        int fmt = fmt_in(), bpp = fxr_format_bpp(fmt);
+        void *c0 = malloc((size_t)160 * rows * 4), *c1 = malloc((size_t)160 * rows * 4);
         uint16_t *depth = malloc((size_t)160 * rows * 2);
         uint32_t sb = fxr_render_scratch_size(sum);
         void *scratch = malloc(sb);
@@ -283,7 +392,7 @@ FXR_TEST(render_two_buffer_bands_match_single_buffer)
         fxr_target t;
         memset(&t, 0, sizeof t);
         t.band.color = c0; t.band.depth = depth; t.band.width = 160; t.band.height = rows;
-        t.band.stride = 160 * 2; t.band.format = FXR_FMT_RGB565;
+        t.band.stride = 160 * bpp; t.band.format = (uint8_t)fmt;
         t.band_ready = two_on_band; t.user = &s; t.scratch = scratch; t.scratch_bytes = sb;
         t.color2 = c1; t.buffer_wait = two_wait;
         char name[80];
@@ -306,6 +415,7 @@ FXR_TEST(render_two_buffer_bands_match_single_buffer)
    out are errors. */
 FXR_TEST(render_vertex_colors)
 {
+    NEEDS_FULL_FORM();
     for (int c = 0; c < 256; c++) {
         uint32_t want = (uint32_t)((c * 16384 * 2 + 255) / 510);
         if ((((uint32_t)c * 16448u + 128u) >> 8) != want) {
@@ -316,9 +426,15 @@ FXR_TEST(render_vertex_colors)
     static test_scene ts;
     static uint8_t cols[3 * 33 * 17];
     const uint8_t rgb[3] = { 153, 51, 204 };   /* 0.6, 0.2, 0.8: exact in Q1.14 rounding of both paths */
+    if (!FXR_ENABLE_VERTEX_COLORS)
+        FXR_SKIP("FXR_ENABLE_VERTEX_COLORS 0 (render_compiled_out_refused checks that such objects are refused)");
+    const int mode_on[3] = { FXR_ENABLE_FLAT, FXR_ENABLE_GOURAUD, FXR_ENABLE_PERPIXEL };
     for (int shade = 0; shade < 3; shade++) {
         band_sink a, b;
+        if (!mode_on[shade])
+            continue;   /* refused: render_compiled_out_refused */
         build_scene(&ts, 96, 64);
+        fit_config(&ts);
         ts.scene.nobjects = 1;
         ts.obj[0].shading = (uint8_t)shade;
         for (int ch = 0; ch < 3; ch++) {
@@ -351,4 +467,99 @@ FXR_TEST(render_vertex_colors)
     ts.sph.mesh.colors = cols;
     ts.obj[0].colors = 2;
     FXR_CHECK_EQ_INT("unknown colour source", render_bands(&ts.scene, 16, 2000, &b, NULL), FXR_ERR_ARG);
+}
+
+/* Full frame, RGB565, into px (w*h). */
+static int render_frame(const fxr_scene *sc, uint16_t *px)
+{
+    int w = sc->width, h = sc->height;
+    uint16_t *depth = malloc((size_t)w * (size_t)h * 2);
+    uint32_t sb = fxr_render_scratch_bytes(sc, h);
+    void *scratch = malloc(sb ? sb : 1);
+    fxr_target t;
+    memset(&t, 0, sizeof t);
+    t.band.color = px; t.band.depth = depth; t.band.width = w; t.band.height = h;
+    t.band.stride = w * 2; t.band.format = FXR_FMT_RGB565;
+    t.scratch = scratch; t.scratch_bytes = sb;
+    int r = fxr_render(sc, &t, NULL);
+    free(depth); free(scratch);
+    return r;
+}
+
+/* Compact meshes (fxr_mesh.positions16 / normals16 / face_normals16):
+   - lossless form (offset 0, step 2^-16: the int16 numbers are the Q16.16
+     positions) renders exactly the bytes of the full form, in every shading
+     mode, beside a full-form mesh in the same scene;
+   - with an offset and coarser steps, the frame matches the full form of the
+     same (reconstructed) positions but for a few edge pixels (the offset is
+     folded into the matrices, rounded differently);
+   - a step out of range, or no positions in either form, is FXR_ERR_ARG. */
+FXR_TEST(render_compact_meshes)
+{
+    static test_scene ts;
+    static int16_t p16[3 * 33 * 17], n16[3 * 33 * 17];
+    static uint16_t a[160 * 120], b[160 * 120];
+    build_scene(&ts, 160, 120);
+    fxr_mesh *m = &ts.sph.mesh;
+    for (uint32_t v = 0; v < m->nverts; v++) {
+        fxr_vec3 *p = &ts.sph.pos[v];
+        /* 3/8 of the unit sphere: every coordinate within int16 */
+        p->x = p->x * 3 / 8; p->y = p->y * 3 / 8; p->z = p->z * 3 / 8;
+        p16[3 * v] = (int16_t)p->x; p16[3 * v + 1] = (int16_t)p->y; p16[3 * v + 2] = (int16_t)p->z;
+        n16[3 * v] = (int16_t)ts.sph.nrm[v].x; n16[3 * v + 1] = (int16_t)ts.sph.nrm[v].y;
+        n16[3 * v + 2] = (int16_t)ts.sph.nrm[v].z;
+    }
+#if FXR_MESH_FORMS != 3
+    /* one form compiled out (FXR_MESH_FORMS): a mesh in it is refused */
+    if (!(FXR_MESH_FORMS & 1)) {
+        FXR_CHECK_EQ_INT("full form compiled out", render_frame(&ts.scene, a), FXR_ERR_FORMAT);
+        return;
+    }
+    m->positions = NULL; m->normals = NULL;
+    m->positions16 = p16; m->normals16 = n16;
+    m->pos_exp[0] = m->pos_exp[1] = m->pos_exp[2] = -16;
+    FXR_CHECK_EQ_INT("compact form compiled out", render_frame(&ts.scene, a), FXR_ERR_FORMAT);
+    return;
+#endif
+    FXR_CHECK_EQ_INT("full form", render_frame(&ts.scene, a), FXR_OK);
+    m->positions = NULL; m->normals = NULL;
+    m->positions16 = p16; m->normals16 = n16;
+    m->pos_exp[0] = m->pos_exp[1] = m->pos_exp[2] = -16;
+    FXR_CHECK_EQ_INT("lossless compact form", render_frame(&ts.scene, b), FXR_OK);
+    int same = !memcmp(a, b, sizeof a);
+    FXR_CHECK("lossless compact form renders the full form's bytes (flat, Gouraud, per-pixel)", same);
+
+    /* offset (0.25, -0.125, 0.5), steps 2^-15, 2^-14, 2^-13 */
+    const int32_t off[3] = { 16384, -8192, 32768 };
+    const int exps[3] = { -15, -14, -13 };
+    for (uint32_t v = 0; v < m->nverts; v++)
+        for (int k = 0; k < 3; k++) {
+            int32_t *c = k == 0 ? &ts.sph.pos[v].x : k == 1 ? &ts.sph.pos[v].y : &ts.sph.pos[v].z;
+            int sh = exps[k] + 16;
+            int32_t q = (int32_t)floor((*c - off[k]) / (double)(1 << sh) + 0.5);
+            p16[3 * v + k] = (int16_t)q;
+            *c = off[k] + q * (1 << sh);      /* the position the compact form stands for */
+        }
+    m->pos_offset.x = off[0]; m->pos_offset.y = off[1]; m->pos_offset.z = off[2];
+    for (int k = 0; k < 3; k++)
+        m->pos_exp[k] = (int8_t)exps[k];
+    FXR_CHECK_EQ_INT("compact form with offset and steps", render_frame(&ts.scene, b), FXR_OK);
+    m->positions = ts.sph.pos; m->normals = ts.sph.nrm;
+    FXR_CHECK_EQ_INT("full form of the same positions", render_frame(&ts.scene, a), FXR_OK);
+    int diff = 0;
+    for (int i = 0; i < 160 * 120; i++)
+        diff += a[i] != b[i];
+    FXR_CHECK_LE("pixels differing between the compact form and the full form of its positions", diff, 10);
+    printf("compact form vs full form of its positions: %d of %d pixels differ\n", diff, 160 * 120);
+
+    m->positions = NULL; m->normals = NULL;
+    m->pos_exp[1] = 31;
+    FXR_CHECK_EQ_INT("position step 2^31", render_frame(&ts.scene, b), FXR_ERR_ARG);
+    m->pos_exp[1] = -31;
+    FXR_CHECK_EQ_INT("position step 2^-31", render_frame(&ts.scene, b), FXR_ERR_ARG);
+    m->pos_exp[1] = -14;
+    m->positions16 = NULL;
+    FXR_CHECK_EQ_INT("no positions in either form", render_frame(&ts.scene, b), FXR_ERR_ARG);
+    m->positions16 = p16; m->normals16 = NULL;
+    FXR_CHECK_EQ_INT("smooth shading without normals in either form", render_frame(&ts.scene, b), FXR_ERR_ARG);
 }

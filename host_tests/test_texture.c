@@ -15,6 +15,17 @@
 static fxr_q16 Q(double v) { return (fxr_q16)floor(v * 65536.0 + 0.5); }
 static fxr_q14 Q14(double v) { return (fxr_q14)floor(v * 16384.0 + 0.5); }
 
+/* Whether this build samples textures of format fmt with filter and
+   nlevels levels (FXR_ENABLE_TEXTURES, FXR_TEX_FORMATS, FXR_ENABLE_TEX_LINEAR,
+   FXR_ENABLE_TEX_MIPMAP: the option matrix compiles each out). */
+static int tex_built(int fmt, int filter, int nlevels)
+{
+    return FXR_ENABLE_TEXTURES && ((FXR_TEX_FORMATS >> fmt) & 1) && (filter != FXR_TEX_LINEAR || FXR_ENABLE_TEX_LINEAR) &&
+           (nlevels <= 1 || FXR_ENABLE_TEX_MIPMAP);
+}
+#define TEX_SKIP_WHY "its texture format, filter or mipmaps are compiled out (FXR_ENABLE_TEXTURES, FXR_TEX_FORMATS, FXR_ENABLE_TEX_LINEAR, FXR_ENABLE_TEX_MIPMAP)"
+#define NEED_TEX(fmt, filter, nlevels) do { if (!tex_built(fmt, filter, nlevels)) FXR_SKIP(TEX_SKIP_WHY); } while (0)
+
 /* ---- textures made here --------------------------------------------- */
 
 typedef struct {
@@ -412,7 +423,7 @@ static int render_frame(const fxr_scene *sc, int fmt, int rows, uint32_t scratch
 FXR_TEST(tex_fast_loops_equal_generic)
 {
     const int shadings[3] = { FXR_SHADING_FLAT, FXR_SHADING_GOURAUD, FXR_SHADING_PHONG };
-    int cases = 0;
+    int cases = 0, skipped = 0;
     for (int mip = 0; mip < 2; mip++)
         for (int filt = 0; filt < 2; filt++)
             for (int wr = 0; wr < 2; wr++)
@@ -421,6 +432,10 @@ FXR_TEST(tex_fast_loops_equal_generic)
                         for (int env = 0; env < 2; env++) {
                             if (mip && npot)
                                 continue;
+                            if (!tex_built(FXR_TEX_RGB565, filt, mip ? 2 : 1)) {
+                                skipped++;
+                                continue;
+                            }
                             test_tex T;
                             tex_make(&T, FXR_TEX_RGB565, npot ? 40 : 64, npot ? 24 : 32, mip, filt, wr, 11);
                             tex_scene *ts = malloc(sizeof *ts);
@@ -447,12 +462,15 @@ FXR_TEST(tex_fast_loops_equal_generic)
                             free(a); free(b); free(ts);
                             tex_free(&T);
                         }
-    FXR_CHECK_EQ_INT("cases", cases, 2 * 2 * 2 * 2 * 3 * 2 - 2 * 2 * 3 * 2);
+    if (!cases)
+        FXR_SKIP(TEX_SKIP_WHY);
+    FXR_CHECK_EQ_INT("cases", cases + skipped, 2 * 2 * 2 * 2 * 3 * 2 - 2 * 2 * 3 * 2);
 }
 
 /* Textured frames do not depend on the band height or the vertex scratch. */
 FXR_TEST(tex_bands_identical_to_full_frame)
 {
+    NEED_TEX(FXR_TEX_RGB565, FXR_TEX_LINEAR, 2);
     const int heights[5] = { 1, 3, 7, 16, 60 };
     const uint32_t caches[3] = { 0, 12, 100000 };
     for (int mip = 0; mip < 2; mip++) {
@@ -481,6 +499,7 @@ FXR_TEST(tex_bands_identical_to_full_frame)
    themselves: every written pixel is a texel value of the texture. */
 FXR_TEST(tex_replace_writes_texels)
 {
+    NEED_TEX(FXR_TEX_RGB565, FXR_TEX_NEAREST, 1);
     test_tex T;
     tex_make(&T, FXR_TEX_RGB565, 64, 32, 0, FXR_TEX_NEAREST, FXR_TEX_REPEAT, 9);
     static uint8_t seen[65536];
@@ -514,6 +533,9 @@ FXR_TEST(tex_replace_writes_texels)
    the same frame; as L8 what a grey image in RGB888 renders. */
 FXR_TEST(tex_formats_agree)
 {
+    NEED_TEX(FXR_TEX_RGB888, FXR_TEX_LINEAR, 1);
+    NEED_TEX(FXR_TEX_XRGB8888, FXR_TEX_LINEAR, 1);
+    NEED_TEX(FXR_TEX_P8, FXR_TEX_LINEAR, 1);
     test_tex a, b, c;
     tex_make(&a, FXR_TEX_RGB888, 32, 32, 0, FXR_TEX_LINEAR, FXR_TEX_REPEAT, 4);
     tex_make(&b, FXR_TEX_XRGB8888, 32, 32, 0, FXR_TEX_LINEAR, FXR_TEX_REPEAT, 4);
@@ -544,6 +566,7 @@ FXR_TEST(tex_formats_agree)
 
 /* ---- the rasterizer alone: perspective and levels ------------------- */
 
+#if FXR_ENABLE_TEXTURES
 /* Exact perspective-correct u at window position (px, py) of a triangle
    (window-space barycentrics, then 1/w weighting). */
 static double exact_attr(const fxr_rvert *v, int k, double px, double py, int extrapolate)
@@ -557,6 +580,7 @@ static double exact_attr(const fxr_rvert *v, int k, double px, double py, int ex
     double q0 = l0 / v[0].w, q1 = l1 / v[1].w, q2 = l2 / v[2].w;
     return (q0 * v[0].v[k] + q1 * v[1].v[k] + q2 * v[2].v[k]) / (q0 + q1 + q2);
 }
+#endif
 
 /* An index texture: texel i of a 1024 x 1 XRGB8888 texture holds i, so a
    REPLACE fragment on an XRGB8888 framebuffer shows the texel it sampled.
@@ -567,6 +591,8 @@ static double exact_attr(const fxr_rvert *v, int k, double px, double py, int ex
    quadratic segments) + 2^-10 (the plane and step rounding). */
 FXR_TEST(tex_perspective_within_bound)
 {
+    NEED_TEX(FXR_TEX_XRGB8888, FXR_TEX_NEAREST, 1);
+#if FXR_ENABLE_TEXTURES
     const int W = 256, H = 192;
     test_tex T;
     memset(&T, 0, sizeof T);
@@ -627,6 +653,7 @@ FXR_TEST(tex_perspective_within_bound)
     FXR_CHECK_GE("fragments", frags, 100000);
     FXR_CHECK_LE("texel-edge distance of a different texel", worst, bound);
     free(fb_px); free(tx);
+#endif
 }
 
 /* GL's mipmap level per 2x2 quad, computed in double from the exact
@@ -639,6 +666,8 @@ FXR_TEST(tex_perspective_within_bound)
    |lambda_GL - boundary| among them are measured and bounded. */
 FXR_TEST(tex_mipmap_levels_as_gl)
 {
+    NEED_TEX(FXR_TEX_L8, FXR_TEX_NEAREST, 2);
+#if FXR_ENABLE_TEXTURES
     const int W = 256, H = 192;
     const int tw = 256;
     test_tex T;
@@ -710,12 +739,14 @@ FXR_TEST(tex_mipmap_levels_as_gl)
     FXR_CHECK_LE("perspective: lambda distance of a different level", persp_worst, 0.01);
     FXR_CHECK_LE("affine: lambda distance of a different level", aff_worst, 0.02);
     free(fb_px); free(buf);
+#endif
 }
 
 /* ---- checks --------------------------------------------------------- */
 
 FXR_TEST(tex_check_rejects_bad_textures)
 {
+    NEED_TEX(FXR_TEX_RGB565, FXR_TEX_LINEAR, 2);
     test_tex T;
     tex_make(&T, FXR_TEX_RGB565, 64, 32, 1, FXR_TEX_LINEAR, FXR_TEX_REPEAT, 1);
     FXR_CHECK_EQ_INT("good", fxr_texture_check(&T.t), FXR_OK);
@@ -781,4 +812,36 @@ FXR_TEST(tex_check_rejects_bad_textures)
     FXR_CHECK_EQ_INT("unknown environment", render_frame(&ts->scene, FXR_FMT_RGB565, 16, 100, &crc, NULL, NULL), FXR_ERR_ARG);
     free(ts);
     tex_free(&T);
+}
+
+/* What the build compiles out is refused, never drawn wrongly:
+   fxr_texture_check and fxr_render give FXR_ERR_FORMAT for a texture of a
+   format, filter or level count this build cannot sample, and FXR_OK for
+   the others. */
+FXR_TEST(tex_compiled_out_refused)
+{
+    const int fmts[6] = { FXR_TEX_RGB565, FXR_TEX_RGB888, FXR_TEX_XRGB8888, FXR_TEX_L8, FXR_TEX_P4, FXR_TEX_P8 };
+    int refused = 0;
+    for (int f = 0; f < 6; f++)
+        for (int filt = 0; filt < 2; filt++)
+            for (int mip = 0; mip < 2; mip++) {
+                if (mip && (fmts[f] == FXR_TEX_P4 || fmts[f] == FXR_TEX_P8))
+                    continue;
+                test_tex T;
+                tex_make(&T, fmts[f], 16, 16, mip, filt, FXR_TEX_REPEAT, 2);
+                int built = tex_built(fmts[f], filt, T.t.nlevels);
+                char name[96];
+                snprintf(name, sizeof name, "format %d %s%s: check", fmts[f], filt ? "linear" : "nearest", mip ? " mipmapped" : "");
+                FXR_CHECK_EQ_INT(name, fxr_texture_check(&T.t), built ? FXR_OK : FXR_ERR_FORMAT);
+                tex_scene *ts = malloc(sizeof *ts);
+                build_tex_scene(ts, &T.t, FXR_SHADING_GOURAUD, FXR_TEX_MODULATE, 64, 48, 1.0);
+                uint32_t crc;
+                snprintf(name, sizeof name, "format %d %s%s: fxr_render", fmts[f], filt ? "linear" : "nearest", mip ? " mipmapped" : "");
+                FXR_CHECK_EQ_INT(name, render_frame(&ts->scene, FXR_FMT_RGB565, 16, 100, &crc, NULL, NULL),
+                                 built ? FXR_OK : FXR_ERR_FORMAT);
+                refused += !built;
+                free(ts);
+                tex_free(&T);
+            }
+    printf("  tex_compiled_out_refused: %d of 20 format/filter/level combinations compiled out\n", refused);
 }

@@ -1,6 +1,11 @@
 /* fxr-bake: scene file -> C source for firmware.
  *
- *   fxr-bake SCENE NAME OUT_DIR
+ *   fxr-bake [--compact] SCENE NAME OUT_DIR
+ *
+ * --compact writes the meshes in the core's compact form (fxr_mesh.
+ * positions16: int16 positions with a per-mesh offset and power-of-two
+ * steps, int16 normals), half the bytes of positions and normals; its error
+ * is measured by make test-golden-compact (docs/performance.md).
  *
  * Writes OUT_DIR/NAME_scene.c (the fixed-point scene as const data: meshes,
  * texture coordinates, textures (every level's texels in the format the
@@ -36,6 +41,15 @@ static int write_vec3q14(FILE *f, const char *name, const fxr_vec3q14 *v, uint32
         fprintf(f, "    {%d, %d, %d},\n", v[i].x, v[i].y, v[i].z);
     if (!n) fprintf(f, "    {0, 0, 0}\n");
     return fprintf(f, "};\n") < 0;
+}
+
+static int write_i16(FILE *f, const char *name, const int16_t *v, uint32_t n)
+{
+    fprintf(f, "static const int16_t %s[%u] = {", name, n ? n : 1);
+    for (uint32_t i = 0; i < n; i++)
+        fprintf(f, "%s%d,", i % 12 == 0 ? "\n    " : " ", v[i]);
+    if (!n) fprintf(f, "\n    0");
+    return fprintf(f, "\n};\n") < 0;
 }
 
 static void write_rgb14(FILE *f, const fxr_rgb14 *c)
@@ -111,7 +125,7 @@ static void write_texture(FILE *f, int i, const fxr_texture *t, const char *name
 
 /* What the scene uses, for the pruned configuration. */
 typedef struct {
-    int spec, dir, point, spot, lines, flat, gouraud, phong, depth, phong_model, blinn_model, vcolors;
+    int spec, dir, point, spot, lines, flat, gouraud, phong, depth, phong_model, blinn_model, vcolors, compact;
     int nlights;
     int textures, tex_formats, tex_linear, tex_mipmap;   /* what the textured objects' textures use */
     double max_shininess;
@@ -148,6 +162,7 @@ static void scan(usage *u, const fxr_bridge_scene *b, const fxr_host_scene *s)
         }
     }
     u->depth = b->scene.depth_test;
+    u->compact = s->compact;
 }
 
 static int write_config(FILE *f, const char *name, const usage *u, const char *scene)
@@ -162,6 +177,8 @@ static int write_config(FILE *f, const char *name, const usage *u, const char *s
             u->flat, u->gouraud, u->phong);
     fprintf(f, "#define FXR_ENABLE_DEPTH %d\n", u->depth);
     fprintf(f, "#define FXR_ENABLE_VERTEX_COLORS %d   /* an object has `colors vertex` */\n", u->vcolors);
+    fprintf(f, "#define FXR_MESH_FORMS %d   /* %s meshes (fxr-bake%s) */\n", u->compact ? 2 : 1,
+            u->compact ? "compact" : "full", u->compact ? " --compact" : "");
     if (!u->gouraud && !u->phong && !u->textures)
         fprintf(f, "#define FXR_PERSPECTIVE 0   /* flat colours are constant: nothing to correct */\n");
     fprintf(f, "#define FXR_ENABLE_TEXTURES %d   /* an object has a texture */\n", u->textures);
@@ -183,11 +200,12 @@ static int write_config(FILE *f, const char *name, const usage *u, const char *s
 
 int main(int argc, char **argv)
 {
-    if (argc != 4) {
-        fprintf(stderr, "usage: fxr-bake SCENE NAME OUT_DIR\n");
+    int compact = argc == 5 && !strcmp(argv[1], "--compact");
+    if (argc != 4 + compact) {
+        fprintf(stderr, "usage: fxr-bake [--compact] SCENE NAME OUT_DIR\n");
         return 2;
     }
-    const char *path = argv[1], *name = argv[2], *dir = argv[3];
+    const char *path = argv[1 + compact], *name = argv[2 + compact], *dir = argv[3 + compact];
     for (const char *p = name; *p; p++)
         if (!((*p >= 'a' && *p <= 'z') || (*p >= '0' && *p <= '9') || *p == '_')) {
             fprintf(stderr, "fxr-bake: NAME must be a C identifier of [a-z0-9_]: '%s'\n", name);
@@ -200,6 +218,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s\n", err);
         return r;
     }
+    hs.compact = compact;
     fxr_bridge_scene b;
     r = fxr_bridge_build(&b, &hs, path, err, sizeof err);
     if (r) {
@@ -233,16 +252,35 @@ int main(int argc, char **argv)
         if (tex_used[i])
             write_texture(f, i, &b.textures[i], hs.textures[i].name);
     for (uint32_t i = 0; i < s->nobjects; i++) {
-        const fxr_mesh *m = &b.meshes[i];
-        snprintf(nm, sizeof nm, "o%u_pos", i);
-        write_vec3(f, nm, m->positions, m->nverts);
+        /* what the core reads of this object's mesh: face normals only in
+           flat shading, edge flags only in line and point mode (the rest
+           stays out of flash) */
+        fxr_mesh mesh = b.meshes[i];
+        const fxr_mesh *m = &mesh;
+        if (s->objects[i].shading != FXR_SHADING_FLAT)
+            mesh.face_normals = NULL, mesh.face_normals16 = NULL;
+        if (s->objects[i].mode == FXR_MODE_FILL)
+            mesh.edge_flags = NULL;
+        if (m->positions) {
+            snprintf(nm, sizeof nm, "o%u_pos", i);
+            write_vec3(f, nm, m->positions, m->nverts);
+        } else {
+            snprintf(nm, sizeof nm, "o%u_pos16", i);
+            write_i16(f, nm, m->positions16, 3 * m->nverts);
+        }
         if (m->normals) {
             snprintf(nm, sizeof nm, "o%u_nrm", i);
             write_vec3q14(f, nm, m->normals, m->nverts);
+        } else if (m->normals16) {
+            snprintf(nm, sizeof nm, "o%u_nrm16", i);
+            write_i16(f, nm, m->normals16, 3 * m->nverts);
         }
         if (m->face_normals) {
             snprintf(nm, sizeof nm, "o%u_fnrm", i);
             write_vec3q14(f, nm, m->face_normals, m->ntris);
+        } else if (m->face_normals16) {
+            snprintf(nm, sizeof nm, "o%u_fnrm16", i);
+            write_i16(f, nm, m->face_normals16, 3 * m->ntris);
         }
         fprintf(f, "static const fxr_index o%u_idx[%u] = {", i, m->ntris ? 3 * m->ntris : 1);
         for (uint32_t k = 0; k < 3 * m->ntris; k++)
@@ -272,15 +310,21 @@ int main(int argc, char **argv)
             if (!m->nverts) fprintf(f, "0");
             fprintf(f, "\n};\n");
         }
-        fprintf(f, "static const fxr_mesh o%u_mesh = { o%u_pos, ", i, i);
-        if (m->normals) fprintf(f, "o%u_nrm, ", i); else fprintf(f, "NULL, ");
-        fprintf(f, "o%u_idx, ", i);
-        if (m->face_normals) fprintf(f, "o%u_fnrm, ", i); else fprintf(f, "NULL, ");
-        if (m->edge_flags) fprintf(f, "o%u_edges, ", i); else fprintf(f, "NULL, ");
-        /* fxr_mesh's fields in order: ..., nverts, ntris, colors, texcoords */
-        fprintf(f, "%u, %u, ", m->nverts, m->ntris);
-        if (m->colors) fprintf(f, "o%u_col, ", i); else fprintf(f, "NULL, ");
-        if (m->texcoords) fprintf(f, "o%u_tc };\n", i); else fprintf(f, "NULL };\n");
+        fprintf(f, "static const fxr_mesh o%u_mesh = {\n", i);
+        if (m->positions) fprintf(f, "    .positions = o%u_pos,\n", i);
+        if (m->normals) fprintf(f, "    .normals = o%u_nrm,\n", i);
+        fprintf(f, "    .indices = o%u_idx,\n", i);
+        if (m->face_normals) fprintf(f, "    .face_normals = o%u_fnrm,\n", i);
+        if (m->edge_flags) fprintf(f, "    .edge_flags = o%u_edges,\n", i);
+        fprintf(f, "    .nverts = %u, .ntris = %u,\n", m->nverts, m->ntris);
+        if (m->colors) fprintf(f, "    .colors = o%u_col,\n", i);
+        if (m->texcoords) fprintf(f, "    .texcoords = o%u_tc,\n", i);
+        if (m->positions16)
+            fprintf(f, "    .positions16 = o%u_pos16, .pos_offset = {%d, %d, %d}, .pos_exp = {%d, %d, %d},\n", i,
+                    m->pos_offset.x, m->pos_offset.y, m->pos_offset.z, m->pos_exp[0], m->pos_exp[1], m->pos_exp[2]);
+        if (m->normals16) fprintf(f, "    .normals16 = o%u_nrm16,\n", i);
+        if (m->face_normals16) fprintf(f, "    .face_normals16 = o%u_fnrm16,\n", i);
+        fprintf(f, "};\n");
         const fxr_material *mt = &b.materials[i];
         /* no specular colour: no power table in flash (the bridge leaves
            the pointer NULL too, so both render the same) */

@@ -66,7 +66,8 @@ enum { QZ = 0, QC = 1 };
 #define mfac6 fxr_tex_mfac6
 #define mfac8 fxr_tex_mfac8
 
-/* mfac5 / mfac6 of whole texel values (nearest) */
+#if (FXR_FORMATS & (1 << FXR_FMT_RGB565)) && (FXR_TEX_FORMATS & (1 << FXR_TEX_RGB565))
+/* mfac5 / mfac6 of whole texel values (nearest: the RGB565 loops) */
 static const uint16_t m5tab[32] = {
     0, 132, 264, 396, 529, 661, 793, 925, 1057, 1189, 1321, 1453, 1586, 1718, 1850, 1982,
     2114, 2246, 2378, 2510, 2643, 2775, 2907, 3039, 3171, 3303, 3435, 3567, 3700, 3832, 3964, 4096
@@ -77,6 +78,7 @@ static const uint16_t m6tab[64] = {
     2081, 2146, 2211, 2276, 2341, 2406, 2471, 2536, 2601, 2666, 2731, 2796, 2861, 2926, 2991, 3056,
     3121, 3186, 3251, 3316, 3381, 3446, 3511, 3576, 3641, 3706, 3771, 3836, 3901, 3966, 4031, 4096
 };
+#endif
 
 /* A level as the loops read it. */
 typedef struct {
@@ -467,6 +469,8 @@ static tex_loop pick_loop(const tex_rows *R)
         if (t->wrap_s == FXR_TEX_CLAMP && t->wrap_t == FXR_TEX_CLAMP)
             return clamp[lin][quad][rep];
     }
+#else
+    (void)R;
 #endif
     return rows_generic;
 }
@@ -793,24 +797,35 @@ static int quad_level(const persp64 *P, const fxr_texture *t, const fxr_rvert *v
     for (int a = 0; a < 2; a++) {
         int64_t gu = a ? P->pu.gy : P->pu.gx, gv = a ? P->pv.gy : P->pv.gx, gq = a ? P->pq.gy : P->pq.gx;
         int64_t q1 = Q + gq;
-        /* at or past the eye, or products past 2^62 (a quad far outside a
-           sliver): the last level */
-        if (Q < 1 || q1 < 1 || Q > (int64_t)UINT32_MAX || q1 > (int64_t)UINT32_MAX ||
-            bits64(uabs64(gu)) + bits64((uint64_t)Q) > 62 || bits64(uabs64(gv)) + bits64((uint64_t)Q) > 62 ||
-            bits64(uabs64(U)) + bits64(uabs64(gq)) > 62 || bits64(uabs64(V)) + bits64(uabs64(gq)) > 62) {
+        /* at or past the eye: the last level */
+        if (Q < 1 || q1 < 1 || Q > (int64_t)UINT32_MAX || q1 > (int64_t)UINT32_MAX) {
             d[a][0] = d[a][1] = (int64_t)1 << 40;
             continue;
         }
+        /* gu Q - U gq with each product below 2^62: gu, gv, U, V shifted
+           right by sc when they are larger (steep barycentrics of a sliver;
+           the lost bits are below the result's Q0.30 precision) */
+        int32_t sc = 0, bq = bits64((uint64_t)Q), bg = bits64(uabs64(gq)), need;
+        need = bits64(uabs64(gu)) + bq - 62; if (need > sc) sc = need;
+        need = bits64(uabs64(gv)) + bq - 62; if (need > sc) sc = need;
+        need = bits64(uabs64(U)) + bg - 62; if (need > sc) sc = need;
+        need = bits64(uabs64(V)) + bg - 62; if (need > sc) sc = need;
+        if (sc > 24) {
+            d[a][0] = d[a][1] = (int64_t)1 << 40;
+            continue;
+        }
+        gu >>= sc; gv >>= sc;
+        int64_t Us = U >> sc, Vs = V >> sc;
         /* den = Q q1 = m 2^(32 - s), m in [2^30, 2^31): n / den in Q0.30 is
            n R 2^(s - 63) with R ~ 2^61 / m (s = -1 when den >= 2^63) */
         uint64_t den = (uint64_t)Q * (uint64_t)q1;
         int32_t sd = fxr_clz64(den) - 1;
         uint32_t R = fxr_recip31(sd < 0 ? (uint32_t)(den >> 33) : (uint32_t)((den << sd) >> 32));
-        int64_t n[2] = { gu * Q - U * gq, gv * Q - V * gq };
+        int64_t n[2] = { gu * Q - Us * gq, gv * Q - Vs * gq };
         for (int k = 0; k < 2; k++) {
             uint64_t an = uabs64(n[k]);
             int32_t e = an >> 32 ? 32 - fxr_clz32((uint32_t)(an >> 32)) : 0;
-            int32_t sh = 63 - sd - e;
+            int32_t sh = 63 - sd - e - sc;
             uint64_t r = fxr_umul64((uint32_t)(an >> e), R);
             r = sh >= 64 ? 0 : sh >= 0 ? r >> sh : (r >> (63 + sh)) ? (uint64_t)1 << 62 : r << -sh;
             n[k] = n[k] < 0 ? -(int64_t)r : (int64_t)r;

@@ -26,14 +26,15 @@ int fxr_texture_check(const fxr_texture *t)
     if (!t || !t->levels || t->nlevels < 1 || t->nlevels > FXR_TEX_MAX_LEVELS || t->format > FXR_TEX_P8 ||
         t->filter > FXR_TEX_LINEAR || t->wrap_s > FXR_TEX_CLAMP || t->wrap_t > FXR_TEX_CLAMP)
         return FXR_ERR_ARG;
+    if ((t->format == FXR_TEX_P4 || t->format == FXR_TEX_P8) && !t->palette)
+        return FXR_ERR_ARG;
+    /* a valid texture this build cannot sample (compiled out) */
     if (!FXR_ENABLE_TEXTURES || !(FXR_TEX_FORMATS & (1 << t->format)))
         return FXR_ERR_FORMAT;
     if (t->filter == FXR_TEX_LINEAR && !FXR_ENABLE_TEX_LINEAR)
         return FXR_ERR_FORMAT;
     if (t->nlevels > 1 && !FXR_ENABLE_TEX_MIPMAP)
         return FXR_ERR_FORMAT;
-    if ((t->format == FXR_TEX_P4 || t->format == FXR_TEX_P8) && !t->palette)
-        return FXR_ERR_ARG;
     uint32_t w0 = t->levels[0].width, h0 = t->levels[0].height;
     if (w0 < 1 || h0 < 1 || w0 > FXR_TEX_MAX_DIM || h0 > FXR_TEX_MAX_DIM)
         return FXR_ERR_ARG;

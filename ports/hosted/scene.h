@@ -8,6 +8,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 /* The core's limits (fxr/mesh.h includes render.h, raster.h, shade.h): the
    parser refuses what the core cannot render, at the line that asks for it,
@@ -139,6 +140,10 @@ typedef struct {
     fxr_host_object objects[FXR_HS_MAX_OBJECTS];
     int ntextures;
     fxr_host_texture textures[FXR_HS_MAX_TEXTURES];
+    /* Not from the file: set by the caller (fxr-render --compact, fxr-bake
+       --compact) for meshes in the core's compact form (int16 positions
+       with a per-mesh offset and power-of-two step, int16 normals). */
+    int compact;
 } fxr_host_scene;
 
 /* Parses a scene file and loads/generates every object's mesh.  Returns 0,
@@ -183,6 +188,11 @@ void fxr_host_texture_free(fxr_host_texture *t);
 /* 8-bit R, G, B of texel (i, j) of t (GL's unorm conversion of 5/6-bit
    channels: round(x 255 / max)); i, j in range. */
 void fxr_host_texel_rgb(const fxr_host_texture *t, int i, int j, uint8_t rgb[3]);
+/* Opens path for reading ("rb") when it is a regular file.  Returns the
+   stream, or NULL with *why (strerror, or "not a regular file...") for
+   anything else: a device (/dev/zero never ends), a FIFO (opening it
+   would block), a directory. */
+FILE *fxr_host_fopen_regular(const char *path, const char **why);
 
 /* PLY file -> host mesh through the freestanding core reader (ply_file.c).
    Returns 0, or 2 with "FILE: line N: what" / "FILE: byte N: what" in err. */
