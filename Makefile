@@ -69,6 +69,7 @@ help:
 	@echo "make firmware-report  docs/firmware.md (instructions, sizes, stack, RAM)"
 	@echo "make bench      docs/performance.md (fxr vs OSMesa llvmpipe/softpipe, same run)"
 	@echo "make report     docs/error-vs-runtime.md + plot (option sweep)"
+	@echo "make tex-cost   x86 instructions per textured fragment (callgrind; docs/textures.md)"
 	@echo "make sizes      docs/sizes.md (full vs pruned per-scene M4 builds)"
 	@echo "make test-gpio-vm     the LCD port against gpio-sim in a QEMU VM"
 	@echo "make amalgamate       build/fxr_single.h: the core as one stb-style header"

@@ -24,3 +24,9 @@ $(BUILD)/fxr-report-probe: $(PROBE_OBJ) $(LIBFXR) $(BUILD)/fxr-imgcat
 report:
 	python3 tools/report/sweep.py --build $(BUILD)/report --frames $(REPORT_FRAMES) \
 	    --md docs/error-vs-runtime.md --png docs/img/error-vs-runtime.png $(if $(REPORT_ONLY),--only $(REPORT_ONLY))
+
+# Instructions per textured fragment (docs/textures.md): callgrind on
+# fxr-report-probe for the scenes of tools/texcost/.  Not a test.
+.PHONY: tex-cost
+tex-cost: $(BUILD)/fxr-report-probe
+	@tools/texcost/measure.sh $(BUILD)/fxr-report-probe
