@@ -8,7 +8,9 @@
  * is measured by make test-golden-compact (docs/performance.md).
  *
  * Writes OUT_DIR/NAME_scene.c (the fixed-point scene as const data: meshes,
- * materials, power tables, eye-space lights, camera; all in flash) and
+ * texture coordinates, textures (every level's texels in the format the
+ * scene's `texture ... format` chose), materials, power tables, eye-space
+ * lights, camera; all in flash) and
  * OUT_DIR/NAME_config.h (an FXR_CONFIG_FILE that compiles out what the scene
  * does not use).  The data is exactly what fxr-render renders (both come
  * from fxr_bridge_build), so a baked scene gives the same pixels.
@@ -322,10 +324,59 @@ done:
     return m;
 }
 
+/* Texture i: every level's texels (uint16_t RGB565 and uint32_t XRGB8888
+   as numbers, so the C is endian-neutral; bytes otherwise), the level table,
+   the palette, the fxr_texture. */
+static void write_texture(FILE *f, int i, const fxr_texture *t, const char *name)
+{
+    fprintf(f, "/* texture '%s' */\n", name);
+    for (int k = 0; k < t->nlevels; k++) {
+        const fxr_tex_level *l = &t->levels[k];
+        const uint8_t *px = (const uint8_t *)l->texels;
+        size_t bytes = (size_t)l->stride * l->height;
+        if (t->format == FXR_TEX_RGB565) {
+            fprintf(f, "static const uint16_t tex%d_l%d[%zu] = {", i, k, bytes / 2);
+            for (size_t q = 0; q < bytes / 2; q++) {
+                uint16_t v;
+                memcpy(&v, px + 2 * q, 2);
+                fprintf(f, "%s0x%04x,", q % 12 == 0 ? "\n    " : " ", v);
+            }
+        } else if (t->format == FXR_TEX_XRGB8888) {
+            fprintf(f, "static const uint32_t tex%d_l%d[%zu] = {", i, k, bytes / 4);
+            for (size_t q = 0; q < bytes / 4; q++) {
+                uint32_t v;
+                memcpy(&v, px + 4 * q, 4);
+                fprintf(f, "%s0x%06x,", q % 8 == 0 ? "\n    " : " ", v);
+            }
+        } else {
+            fprintf(f, "static const uint8_t tex%d_l%d[%zu] = {", i, k, bytes);
+            for (size_t q = 0; q < bytes; q++)
+                fprintf(f, "%s%u,", q % 20 == 0 ? "\n    " : " ", px[q]);
+        }
+        fprintf(f, "\n};\n");
+    }
+    fprintf(f, "static const fxr_tex_level tex%d_levels[%d] = {\n", i, t->nlevels);
+    for (int k = 0; k < t->nlevels; k++)
+        fprintf(f, "    { tex%d_l%d, %u, %u, %u },\n", i, k, t->levels[k].width, t->levels[k].height, t->levels[k].stride);
+    fprintf(f, "};\n");
+    if (t->palette) {
+        int n = t->format == FXR_TEX_P4 ? 16 : 256;
+        fprintf(f, "static const uint8_t tex%d_pal[%d] = {", i, 3 * n);
+        for (int q = 0; q < 3 * n; q++)
+            fprintf(f, "%s%u,", q % 24 == 0 ? "\n    " : " ", t->palette[q]);
+        fprintf(f, "\n};\n");
+    }
+    /* fxr_texture's fields in order: levels, palette, format, nlevels, filter, wrap_s, wrap_t */
+    fprintf(f, "static const fxr_texture tex%d = { tex%d_levels, ", i, i);
+    if (t->palette) fprintf(f, "tex%d_pal, ", i); else fprintf(f, "NULL, ");
+    fprintf(f, "%u, %u, %u, %u, %u };\n\n", t->format, t->nlevels, t->filter, t->wrap_s, t->wrap_t);
+}
+
 /* What the scene uses, for the pruned configuration. */
 typedef struct {
     int spec, dir, point, spot, lines, flat, gouraud, phong, depth, phong_model, blinn_model, vcolors, compact;
     int offset, face_cross, depth_funcs, ortho_only, nlights;
+    int textures, tex_formats, tex_linear, tex_mipmap;   /* what the textured objects' textures use */
     double max_shininess;
     int clip;                        /* the clipper is needed (not proven otherwise) */
     char clip_why[256];
@@ -360,6 +411,12 @@ static int scan(usage *u, const fxr_bridge_scene *b, const fxr_host_scene *s, co
         if (o->offset_factor || o->offset_units) u->offset = 1;
         if (o->shading == FXR_SHADING_FLAT && !o->mesh->face_normals && !o->mesh->face_normals16 && o->mesh->ntris)
             u->face_cross = 1;
+        if (o->texture) {
+            u->textures = 1;
+            u->tex_formats |= 1 << o->texture->format;
+            if (o->texture->filter == FXR_TEX_LINEAR) u->tex_linear = 1;
+            if (o->texture->nlevels > 1) u->tex_mipmap = 1;
+        }
     }
     const fxr_scene *sc = &b->scene;
     u->depth = sc->depth_test;
@@ -444,18 +501,26 @@ static int write_config(FILE *f, const char *name, const usage *u, const char *s
     fprintf(f, "#define FXR_ENABLE_FACE_CROSS %d   /* a flat object without face normals */\n", u->face_cross);
     fprintf(f, "#define FXR_MESH_FORMS %d   /* %s meshes (fxr-bake%s) */\n", u->compact ? 2 : 1,
             u->compact ? "compact" : "full", u->compact ? " --compact" : "");
-    if (!u->gouraud && !u->phong) {
+    if (!u->gouraud && !u->phong && !u->textures) {
         fprintf(f, "#define FXR_PERSPECTIVE 0   /* flat colours are constant: nothing to correct */\n");
     } else if (u->ortho_only) {
         fprintf(f, "#define FXR_PERSPECTIVE 0   /* orthographic camera: w is the same at every vertex */\n");
         fprintf(f, "#define FXR_ORTHO_ONLY 1   /* (a perspective camera: FXR_ERR_FORMAT) */\n");
     }
+    fprintf(f, "#define FXR_ENABLE_TEXTURES %d   /* an object has a texture */\n", u->textures);
+    if (u->textures)
+        fprintf(f, "#define FXR_TEX_FORMATS 0x%02x   /* the textures' formats */\n#define FXR_ENABLE_TEX_LINEAR %d\n"
+                   "#define FXR_ENABLE_TEX_MIPMAP %d\n", u->tex_formats, u->tex_linear, u->tex_mipmap);
     fprintf(f, "#define FXR_FORMATS (1 << 0)   /* RGB565 only: the firmware band format */\n");
     fprintf(f, "#define FXR_MAX_LIGHTS %d   /* the scene's lights (each costs ~90 bytes of lighting set-up) */\n",
             u->nlights > 0 ? u->nlights : 1);
     int vary = u->phong ? (u->vcolors ? 9 : 6) : 3;
-    fprintf(f, "#define FXR_MAX_VARYINGS %d   /* %s */\n#define FXR_CLIP_MAX_ATTR %d\n", vary,
-            u->phong ? "per-pixel lighting: normal and position" : "colours only", vary);
+    if (u->textures)
+        vary = u->phong ? 8 : vary + 2 > 5 ? vary + 2 : 5;   /* u, v after the colours (never with both phong and vcolors) */
+    if (vary > 9)
+        vary = 9;
+    fprintf(f, "#define FXR_MAX_VARYINGS %d   /* %s%s */\n#define FXR_CLIP_MAX_ATTR %d\n", vary,
+            u->phong ? "per-pixel lighting: normal and position" : "colours only", u->textures ? ", texture u, v" : "", vary);
     if (u->clip)
         fprintf(f, "#define FXR_ENABLE_CLIP 1   /* not proven unneeded: %s */\n", u->clip_why);
     else
@@ -603,6 +668,14 @@ int main(int argc, char **argv)
     const fxr_scene *s = &b.scene;
     fprintf(f, "/* Generated by fxr-bake from %s: do not edit. */\n#include \"fxr/render.h\"\n\n", path);
     char nm[256];
+    /* textures used by an object (an unused one is not baked) */
+    int tex_used[FXR_HS_MAX_TEXTURES] = {0};
+    for (int i = 0; i < hs.nobjects; i++)
+        if (hs.objects[i].texture >= 0)
+            tex_used[hs.objects[i].texture] = 1;
+    for (int i = 0; i < b.ntextures; i++)
+        if (tex_used[i])
+            write_texture(f, i, &b.textures[i], hs.textures[i].name);
     for (uint32_t i = 0; i < s->nobjects; i++) {
         /* what the core reads of this object's mesh: face normals only in
            flat shading, edge flags only in line and point mode (the rest
@@ -654,6 +727,14 @@ int main(int argc, char **argv)
             if (!m->nverts) fprintf(f, "0");
             fprintf(f, "\n};\n");
         }
+        if (m->texcoords) {
+            /* s, t per vertex, Q16.16 */
+            fprintf(f, "static const fxr_q16 o%u_tc[%u] = {", i, m->nverts ? 2 * m->nverts : 1);
+            for (uint32_t k = 0; k < 2 * m->nverts; k++)
+                fprintf(f, "%s%d,", k % 12 == 0 ? "\n    " : " ", m->texcoords[k]);
+            if (!m->nverts) fprintf(f, "0");
+            fprintf(f, "\n};\n");
+        }
         fprintf(f, "static const fxr_mesh o%u_mesh = {\n", i);
         if (m->positions) fprintf(f, "    .positions = o%u_pos,\n", i);
         if (m->normals) fprintf(f, "    .normals = o%u_nrm,\n", i);
@@ -662,6 +743,7 @@ int main(int argc, char **argv)
         if (m->edge_flags) fprintf(f, "    .edge_flags = o%u_edges,\n", i);
         fprintf(f, "    .nverts = %u, .ntris = %u,\n", m->nverts, m->ntris);
         if (m->colors) fprintf(f, "    .colors = o%u_col,\n", i);
+        if (m->texcoords) fprintf(f, "    .texcoords = o%u_tc,\n", i);
         if (m->positions16)
             fprintf(f, "    .positions16 = o%u_pos16, .pos_offset = {%d, %d, %d}, .pos_exp = {%d, %d, %d},\n", i,
                     m->pos_offset.x, m->pos_offset.y, m->pos_offset.z, m->pos_exp[0], m->pos_exp[1], m->pos_exp[2]);
@@ -707,8 +789,10 @@ int main(int argc, char **argv)
         const fxr_object *o = &s->objects[i];
         fprintf(f, "    { &o%u_mesh, &o%u_mat, ", i, i);
         write_mat4(f, &o->model);
-        /* fxr_object's fields in order: ..., offset_factor, offset_units, colors */
-        fprintf(f, ", %u, %u, %d, %d, %u },\n", o->shading, o->mode, o->offset_factor, o->offset_units, o->colors);
+        /* fxr_object's fields in order: ..., offset_factor, offset_units, colors, texture, tex_env */
+        fprintf(f, ", %u, %u, %d, %d, %u, ", o->shading, o->mode, o->offset_factor, o->offset_units, o->colors);
+        if (o->texture) fprintf(f, "&tex%d, %u },\n", (int)(o->texture - b.textures), o->tex_env);
+        else fprintf(f, "NULL, 0 },\n");
     }
     if (!s->nobjects) fprintf(f, "    { 0 }\n");
     fprintf(f, "};\n\nconst fxr_scene fxr_scene_%s = {\n    %d, %d, {%u, %u, %u},\n    ", name, s->width, s->height,

@@ -11,14 +11,22 @@
 
 REPORT_FRAMES ?= 31
 REPORT_ONLY ?=
-PROBE_SRC := tools/report/probe.c ports/fw/crc32.c ports/hosted/scene.c ports/hosted/shapes_host.c ports/hosted/core_bridge.c \
+PROBE_SRC := tools/report/probe.c ports/fw/crc32.c ports/hosted/scene.c ports/hosted/shapes_host.c ports/hosted/core_bridge.c ports/hosted/texture_host.c \
              $(wildcard ports/hosted/ply_file.c ports/hosted/mesh_host.c)
 PROBE_OBJ := $(PROBE_SRC:%.c=$(BUILD)/hostport/%.o)
 
-$(BUILD)/fxr-report-probe: $(PROBE_OBJ) $(LIBFXR)
+# no OpenImageIO in this program (valgrind runs it): texture images come
+# from the fxr-imgcat child process
+$(BUILD)/fxr-report-probe: $(PROBE_OBJ) $(LIBFXR) $(BUILD)/fxr-imgcat
 	$(CC) -o $@ $(PROBE_OBJ) $(LIBFXR) -lm
 
 .PHONY: report
 report:
 	python3 tools/report/sweep.py --build $(BUILD)/report --frames $(REPORT_FRAMES) \
 	    --md docs/error-vs-runtime.md --png docs/img/error-vs-runtime.png $(if $(REPORT_ONLY),--only $(REPORT_ONLY))
+
+# Instructions per textured fragment (docs/textures.md): callgrind on
+# fxr-report-probe for the scenes of tools/texcost/.  Not a test.
+.PHONY: tex-cost
+tex-cost: $(BUILD)/fxr-report-probe
+	@tools/texcost/measure.sh $(BUILD)/fxr-report-probe

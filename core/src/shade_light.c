@@ -60,7 +60,11 @@ static int32_t dot14(const fxr_vec3q14 *a, const fxr_vec3q14 *b)
     return a->x * b->x + a->y * b->y + a->z * b->z;      /* Q2.28 */
 }
 
-/* |u|^2 - 1 in Q2.28 for a Q1.14 vector with components <= 2^14 + 1. */
+/* |u|^2 - 1 in Q2.28 for a Q1.14 vector with components <= 2^14 + 1.
+   (Unused in a build with every light type and specular compiled out.) */
+#if defined(__GNUC__)
+__attribute__((unused))
+#endif
 static int32_t len_err(const fxr_vec3q14 *u)
 {
     return (int32_t)((uint32_t)(u->x * u->x) + (uint32_t)(u->y * u->y) + (uint32_t)(u->z * u->z) - (uint32_t)Q28_ONE);

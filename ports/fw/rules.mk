@@ -41,7 +41,7 @@ FW_EXAMPLE_DEFS_hud ?= -DFXR_FW_MAX_WIDTH=160 -DFXR_FW_MAX_BPP=1 -DFXR_FW_DEPTH=
 # fxr-bake options.  spheresc: the spheres example baked in compact form
 # (fxr-bake --compact: int16 positions and normals), so every target checks
 # the compact vertex path against the host's CRC too.
-FW_SCENES        ?= cube spheres spheresc
+FW_SCENES        ?= cube spheres spheresc texcube texground
 FW_SCENE_SRC_spheresc  ?= ports/fw/scenes/spheres.scene
 FW_SCENE_BAKE_spheresc ?= --compact
 FW_SCENE_SCRATCH ?= 1024

@@ -1,0 +1,1207 @@
+/* Textured triangles: a small-triangle path, a general path and the
+ * textured span loops (docs/textures.md; tex_internal.h says what arrives).
+ *
+ * Coverage is the shared exact edge walk (raster_internal.h), so a textured
+ * triangle covers exactly the pixels an untextured one would.
+ *
+ * Small triangles (bounding box below TEX_FAST_EXTENT pixels, affine
+ * texture coordinates within the bound): the 32-bit plane design of
+ * raster_fast.c (one normalised reciprocal of the area, planes V(i, j) =
+ * C + gx i + gy j exact mod 2^32, a span list, then the row loops).
+ * Everything else (large triangles, perspective, per-pixel shading,
+ * clipped polygons): 64-bit planes, each span cut into segments; a segment
+ * starts from values evaluated exactly at its first pixel (affine: the
+ * planes; perspective: perspective-correct barycentrics), steps linearly
+ * to its end, and is drawn by the same row loops as one row.  Affine
+ * segments are at most TEX_AFFINE_SEG pixels (the 32-bit steps then drift
+ * by at most 32 units of 2^-16 texel); perspective segments are as long as
+ * the FXR_TEX_PERSPECTIVE_MAX_ERROR bound allows.
+ *
+ * The fragment (the semantics every loop computes exactly):
+ *   texel factors  m per channel in [0, 4096] (4096 = 1.0): the texel, or
+ *                  the bilinear sum F = sum w_ij t_ij with 8-bit weights in
+ *                  the texture's own channel scale (5, 6 or 8 bits), as
+ *                  m = F * 4096 / (max 2^16) with the rounding of mfac*();
+ *                  m is exact to half a unit and maps back to the texel
+ *                  exactly (a REPLACE of an RGB565 texture on an RGB565
+ *                  framebuffer copies the texel);
+ *   colour         c per channel in the framebuffer's channel scale, Q.8
+ *                  without the rounding half (REPLACE: the channel maximum;
+ *                  the planes keep 8 fraction bits: 1/256 of an output step
+ *                  per pixel, at most 1/16 step of drift over 32 pixels);
+ *   output         (c m + 2^19) >> 20 per channel, stored as is
+ *                  (L8 framebuffers: the lit luma times the texel's luma
+ *                  factor (77 m_r + 150 m_g + 29 m_b + 128) >> 8);
+ *   per-pixel      the callback's 8-bit colour c8: ((c8 << 8) m + 2^19) >>
+ *                  20, stored through fxr_pack_px.
+ */
+#include "tex_internal.h"
+#include "raster_internal.h"
+#include "fb_pack.h"
+
+#if FXR_ENABLE_TEXTURES
+
+#define S FXR_S
+#define HALF FXR_HALF
+/* affine segments: at most 64 pixels (the 32-bit steps drift by at most
+   32 units of 2^-16 texel); perspective (quadratic) ones: at most 16 (the
+   rounding of the step's change then adds at most 68 units) */
+#define TEX_AFFINE_SEG_LOG 6
+#define TEX_MAX_SEG_LOG 4
+#define M_ONE 4096u
+
+#if defined(__GNUC__)
+#define TEX_NOINLINE __attribute__((noinline))
+#else
+#define TEX_NOINLINE
+#endif
+
+/* planes: depth, colour channels (or the per-pixel varyings), u, v */
+enum { QZ = 0, QC = 1 };
+#define NQ (1 + 6 + 2)
+
+/* ---- texel factors --------------------------------------------------- */
+
+#define mfac5 fxr_tex_mfac5
+#define mfac6 fxr_tex_mfac6
+#define mfac8 fxr_tex_mfac8
+
+#if (FXR_FORMATS & (1 << FXR_FMT_RGB565)) && (FXR_TEX_FORMATS & (1 << FXR_TEX_RGB565))
+/* mfac5 / mfac6 of whole texel values (nearest: the RGB565 loops) */
+static const uint16_t m5tab[32] = {
+    0, 132, 264, 396, 529, 661, 793, 925, 1057, 1189, 1321, 1453, 1586, 1718, 1850, 1982,
+    2114, 2246, 2378, 2510, 2643, 2775, 2907, 3039, 3171, 3303, 3435, 3567, 3700, 3832, 3964, 4096
+};
+static const uint16_t m6tab[64] = {
+    0, 65, 130, 195, 260, 325, 390, 455, 520, 585, 650, 715, 780, 845, 910, 975,
+    1040, 1105, 1170, 1235, 1300, 1365, 1430, 1495, 1560, 1625, 1690, 1755, 1820, 1885, 1950, 2015,
+    2081, 2146, 2211, 2276, 2341, 2406, 2471, 2536, 2601, 2666, 2731, 2796, 2861, 2926, 2991, 3056,
+    3121, 3186, 3251, 3316, 3381, 3446, 3511, 3576, 3641, 3706, 3771, 3836, 3901, 3966, 4031, 4096
+};
+#endif
+
+/* A level as the loops read it. */
+typedef struct {
+    const uint8_t *base;
+    uint32_t stride;      /* bytes per row */
+    int32_t w, h;
+    int32_t lw, lh;       /* log2 of w, h when powers of two, else -1 */
+    int level;
+} tex_lv;
+
+static int32_t log2_pot(int32_t n)
+{
+    if (n < 1 || (n & (n - 1)))
+        return -1;
+    return 31 - fxr_clz32((uint32_t)n);
+}
+
+static void lv_set(tex_lv *L, const fxr_texture *t, int level)
+{
+    L->level = level;
+    const fxr_tex_level *l = &t->levels[level];
+    L->base = (const uint8_t *)l->texels;
+    L->stride = l->stride;
+    L->w = l->width;
+    L->h = l->height;
+    L->lw = log2_pot(L->w);
+    L->lh = log2_pot(L->h);
+}
+
+/* ---- the row loops --------------------------------------------------- */
+
+/* Rows of spans with planes: the value of plane q at pixel k (absolute)
+   of row n is c[q] + gx[q] k + gy[q] n, mod 2^32.  The depth plane holds
+   z14 + 2^13 - leq 2^14: a fragment passes when (z >> 14) < stored and
+   stores (z >> 14) + leq (LEQUAL as LESS on d - 1). */
+typedef struct {
+    const fxr_fast_px *l, *r;    /* span [l, r) of each row */
+    int32_t nrows;
+    int32_t nq;                  /* planes: depth, nq - 3 colour/varyings, u, v */
+    uint32_t c[NQ], gx[NQ], gy[NQ];
+    uint32_t g2u, g2v;           /* one-row calls: the per-pixel change of u's and v's step
+                                    (quadratic perspective segments), else 0 */
+    uint8_t *crow;
+    uint16_t *drow;              /* NULL: no depth test */
+    int32_t stride, width;
+    int32_t fy;                  /* frame row of the first row */
+    int32_t leq;
+    int32_t zclamp;              /* depth may leave [0, FXR_Z14_FAR]: clamp each fragment */
+    int32_t inside;              /* every u, v of these rows inside [0, size) texels: clamp-to-edge
+                                    addressing is the identity (power-of-two: the mask loops) */
+    int fmt;
+    const fxr_tex_state *ts;
+    const fxr_texture *tex;
+    tex_lv lv;
+} tex_rows;
+
+typedef uint32_t (*tex_loop)(const tex_rows *R);
+
+/* Any framebuffer, texture, filter, wrap, colour source: per fragment
+   through factors(). */
+static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
+{
+    const fxr_tex_state *ts = R->ts;
+    const fxr_texture *t = R->tex;
+    int fmt = R->fmt, nq = R->nq, qu = nq - 2, frag = nq == 9;
+    uint8_t *crow = R->crow;
+    uint16_t *drow = R->drow;
+    uint32_t drawn = 0, base[NQ], val[NQ], step[NQ];
+    for (int q = 0; q < nq; q++)
+        base[q] = R->c[q];
+    for (int32_t n = 0; n < R->nrows; n++) {
+        int32_t l = R->l[n], r = R->r[n];
+        for (int q = 0; q < nq; q++) {
+            val[q] = base[q] + R->gx[q] * (uint32_t)l;
+            step[q] = R->gx[q];
+        }
+        for (int32_t k = l; k < r; k++) {
+            int pass = 1;
+            uint32_t d16 = 0;
+            if (drow) {
+                if (R->zclamp) {
+                    int32_t z = (int32_t)(val[QZ] + (uint32_t)R->leq * (1u << 14) - (1u << 13));
+                    z = z < 0 ? 0 : z > FXR_Z14_FAR ? FXR_Z14_FAR : z;
+                    d16 = ((uint32_t)z + (1u << 13)) >> 14;
+                    pass = R->leq ? d16 <= drow[k] : d16 < drow[k];
+                } else {
+                    int32_t d = (int32_t)val[QZ] >> 14;
+                    pass = d < (int32_t)drow[k];
+                    d16 = (uint32_t)(d + R->leq);
+                }
+            }
+            if (pass) {
+                if (drow)
+                    drow[k] = (uint16_t)d16;
+                uint16_t m[3];
+                fxr_tex_factors(t, R->lv.level, (int32_t)val[qu], (int32_t)val[qu + 1], m);
+                int32_t x = k, y = R->fy + n;
+                if (frag) {
+                    int32_t vv[6], c8[3];
+                    for (int q = 0; q < 6; q++)
+                        vv[q] = (int32_t)val[QC + q];
+                    ts->frag(ts->frag_user, vv, &c8[0], &c8[1], &c8[2]);
+                    for (int q = 0; q < 3; q++) {
+                        int32_t cc = c8[q] < 0 ? 0 : c8[q] > 255 ? 255 : c8[q];
+                        c8[q] = (int32_t)(((uint32_t)(cc << 8) * m[q] + (1u << 19)) >> 20);
+                    }
+                    fxr_pack_px(fmt, crow, x, y, c8[0], c8[1], c8[2]);
+                } else {
+                    /* colour (REPLACE: the constant white planes) in the channel scale */
+                    uint32_t o[3];
+                    if (fmt == FXR_FMT_L8) {
+                        uint32_t ml = (77u * m[0] + 150u * m[1] + 29u * m[2] + 128u) >> 8;
+                        o[0] = (val[QC] * ml + (1u << 19)) >> 20;
+                        o[1] = o[2] = 0;
+                    } else {
+                        for (int q = 0; q < 3; q++)
+                            o[q] = (val[QC + q] * m[q] + (1u << 19)) >> 20;
+                    }
+                    switch (fmt) {
+#if FXR_FORMATS & ((1 << FXR_FMT_RGB565) | (1 << FXR_FMT_RGB565_BE))
+                    case FXR_FMT_RGB565:
+                    case FXR_FMT_RGB565_BE: {
+#if FXR_DITHER
+                        o[0] &= 31u; o[1] &= 63u; o[2] &= 31u;
+                        fxr_pack_px(fmt, crow, x, y, (int32_t)((o[0] << 3) | (o[0] >> 2)), (int32_t)((o[1] << 2) | (o[1] >> 4)),
+                                    (int32_t)((o[2] << 3) | (o[2] >> 2)));
+#else
+                        uint32_t p = ((o[0] & 31u) << 11) | ((o[1] & 63u) << 5) | (o[2] & 31u);
+                        if (fmt == FXR_FMT_RGB565) {
+                            ((uint16_t *)(void *)crow)[x] = (uint16_t)p;
+                        } else {
+                            crow[2 * x] = (uint8_t)(p >> 8);
+                            crow[2 * x + 1] = (uint8_t)p;
+                        }
+#endif
+                        break;
+                    }
+#endif
+#if FXR_FORMATS & (1 << FXR_FMT_RGB888)
+                    case FXR_FMT_RGB888:
+                        crow[3 * x] = (uint8_t)o[0]; crow[3 * x + 1] = (uint8_t)o[1]; crow[3 * x + 2] = (uint8_t)o[2];
+                        break;
+#endif
+#if FXR_FORMATS & (1 << FXR_FMT_XRGB8888)
+                    case FXR_FMT_XRGB8888:
+                        ((uint32_t *)(void *)crow)[x] = ((o[0] & 255u) << 16) | ((o[1] & 255u) << 8) | (o[2] & 255u);
+                        break;
+#endif
+#if FXR_FORMATS & (1 << FXR_FMT_L8)
+                    case FXR_FMT_L8:
+                        crow[x] = (uint8_t)o[0];
+                        break;
+#endif
+                    default:
+                        (void)x; (void)y;
+                        break;
+                    }
+                }
+                drawn++;
+            }
+            for (int q = 0; q < nq; q++)
+                val[q] += step[q];
+            step[qu] += R->g2u;
+            step[qu + 1] += R->g2v;
+        }
+        for (int q = 0; q < nq; q++)
+            base[q] += R->gy[q];
+        crow += R->stride;
+        if (drow)
+            drow += R->width;
+    }
+    return drawn;
+}
+
+/* RGB565 framebuffer, RGB565 texture, Gouraud or flat colour (planes 1..3:
+   red Q5.16, green Q6.16, blue Q5.16), or REPLACE.  ADDR: the texel
+   coordinates of a coordinate pair, wrapped (MASK: repeat with power-of-two
+   sizes; CLAMP: clamp to edge, any size).  QUAD: u and v step
+   quadratically (one-row calls of perspective segments).
+   u and v travel biased by 2^31 (UB, VB: the signed value + 2^31, an
+   unsigned field): the mask addressing does not see the bias (2^15 is a
+   multiple of every power-of-two size up to 2^12), the clamp addressing
+   removes it.  On 64-bit hosts UB and VB share one word (UB in the high
+   half): one add steps both, exactly as two 32-bit adds would, because
+   each field stays inside [0, 2^32) (|u|, |v| < 2^30 at every covered
+   pixel: the set-up checks the vertex values).  Each row starts from the
+   planes (C + gx l + gy n), so only the pixel loop's values are live
+   across it. */
+#if UINTPTR_MAX > 0xFFFFFFFFu
+#define UV_DECL(U0, V0)                                                                    \
+    uint64_t P_ = ((uint64_t)((U0) + 0x80000000u) << 32) | (uint32_t)((V0) + 0x80000000u); \
+    uint64_t S_ = ((uint64_t)(int64_t)(int32_t)R->gx[4] << 32) + (uint64_t)(int64_t)(int32_t)R->gx[5]; \
+    const uint64_t S2_ = ((uint64_t)(int64_t)(int32_t)R->g2u << 32) + (uint64_t)(int64_t)(int32_t)R->g2v; \
+    (void)S2_;
+#define UB ((uint32_t)(P_ >> 32))
+#define VB ((uint32_t)P_)
+#define UV_STEP(QUAD) do { P_ += S_; if (QUAD) S_ += S2_; } while (0)
+#else
+#define UV_DECL(U0, V0)                                                                    \
+    uint32_t ub_ = (U0) + 0x80000000u, vb_ = (V0) + 0x80000000u;                           \
+    uint32_t su_ = R->gx[4], sv_ = R->gx[5];                                               \
+    const uint32_t s2u_ = R->g2u, s2v_ = R->g2v;                                           \
+    (void)s2u_; (void)s2v_;
+#define UB ub_
+#define VB vb_
+#define UV_STEP(QUAD) do { ub_ += su_; vb_ += sv_; if (QUAD) { su_ += s2u_; sv_ += s2v_; } } while (0)
+#endif
+
+#define TEX565_BODY(NAME, ADDR_DECL, FETCH, SHADE, QUAD)                                  \
+    static TEX_NOINLINE uint32_t NAME(const tex_rows *R)                                   \
+    {                                                                                      \
+        uint8_t *crow = R->crow;                                                           \
+        uint16_t *drow = R->drow;                                                          \
+        uint32_t drawn = 0;                                                                \
+        for (int32_t n = 0; n < R->nrows; n++) {                                           \
+            int32_t cl = R->l[n], cr = R->r[n];                                            \
+            if (cl < cr) {                                                                 \
+                const uint8_t *tb = R->lv.base;                                            \
+                const uint32_t ts_ = R->lv.stride;                                         \
+                ADDR_DECL                                                                  \
+                const uint32_t kk = (uint32_t)cl, nn = (uint32_t)n;                        \
+                const uint32_t gz = R->gx[QZ], g1 = R->gx[1], g2 = R->gx[2], g3 = R->gx[3]; \
+                uint32_t z = R->c[QZ] + gz * kk + R->gy[QZ] * nn;                          \
+                uint32_t r1 = R->c[1] + g1 * kk + R->gy[1] * nn;                           \
+                uint32_t r2 = R->c[2] + g2 * kk + R->gy[2] * nn;                           \
+                uint32_t r3 = R->c[3] + g3 * kk + R->gy[3] * nn;                           \
+                UV_DECL(R->c[4] + R->gx[4] * kk + R->gy[4] * nn, R->c[5] + R->gx[5] * kk + R->gy[5] * nn) \
+                uint16_t *row = (uint16_t *)(void *)crow;                                  \
+                (void)ts_; (void)tb; (void)r1; (void)r2; (void)r3;                         \
+                if (!drow) {                                                               \
+                    for (int32_t k = cl; k < cr; k++) {                                    \
+                        FETCH;                                                             \
+                        row[k] = (uint16_t)(SHADE);                                        \
+                        UV_STEP(QUAD);                                                     \
+                        r1 += g1; r2 += g2; r3 += g3;                                      \
+                    }                                                                      \
+                    drawn += (uint32_t)(cr - cl);                                          \
+                } else {                                                                   \
+                    const int32_t leq = R->leq;                                            \
+                    uint16_t *dr = drow;                                                   \
+                    uint32_t dn = 0;                                                       \
+                    for (int32_t k = cl; k < cr; k++) {                                    \
+                        int32_t dd = (int32_t)z >> 14;                                     \
+                        if (dd < (int32_t)dr[k]) {                                         \
+                            dr[k] = (uint16_t)(dd + leq);                                  \
+                            FETCH;                                                         \
+                            row[k] = (uint16_t)(SHADE);                                    \
+                            dn++;                                                          \
+                        }                                                                  \
+                        z += gz; r1 += g1; r2 += g2; r3 += g3;                             \
+                        UV_STEP(QUAD);                                                     \
+                    }                                                                      \
+                    drawn += dn;                                                           \
+                }                                                                          \
+            }                                                                              \
+            crow += R->stride;                                                             \
+            if (drow) drow += R->width;                                                    \
+        }                                                                                  \
+        return drawn;                                                                      \
+    }
+
+/* repeat, power-of-two: u's texel (u >> 16) & (w - 1); v's row offset
+   ((v >> (16 - lw)) & ((h - 1) << lw)) texels, rows packed (stride = 2 w) */
+#define ADDR_MASK                                                                          \
+    const uint32_t mw = (uint32_t)R->lv.w - 1u, sv = 16u - (uint32_t)R->lv.lw;             \
+    const uint32_t mv = ((uint32_t)R->lv.h - 1u) << R->lv.lw;                              \
+    const uint32_t mh1 = (uint32_t)R->lv.h - 1u, lw_ = (uint32_t)R->lv.lw;                 \
+    (void)mh1; (void)lw_; (void)sv; (void)mv;
+#define ADDR_CLAMP                                                                         \
+    const int32_t wmax = R->lv.w - 1, hmax = R->lv.h - 1;
+
+static inline int32_t clampi(int32_t i, int32_t hi)
+{
+    i = i > hi ? hi : i;
+    return i < 0 ? 0 : i;
+}
+/* the signed value of a biased field, >> 16 */
+#define UNBIAS16(b) ((int32_t)((b) ^ 0x80000000u) >> 16)
+
+/* nearest texel p */
+#define FETCH_N_MASK uint32_t p = ((const uint16_t *)(const void *)tb)[((UB >> 16) & mw) | ((VB >> sv) & mv)]
+#define FETCH_N_CLAMP                                                                      \
+    uint32_t p = ((const uint16_t *)(const void *)(tb + (uint32_t)clampi(UNBIAS16(VB), hmax) * ts_)) \
+                     [clampi(UNBIAS16(UB), wmax)]
+
+/* bilinear: the three channel sums F (Q5.16, Q6.16, Q5.16) */
+#if UINTPTR_MAX > 0xFFFFFFFFu
+/* 64-bit hosts: the 5:6:5 channels spread to fields at bits 0, 21 and 43
+   (blue, green, red) by one multiply, so each weight multiplies all three;
+   the fields never carry (the sums stay below 2^21, 2^22, 2^21), so F is
+   exactly the per-channel sum of the 32-bit targets. */
+#define SPREAD(t) (((uint64_t)(t) * 0x100010001u) & 0x0000F80007E0001Fu)
+#define BILIN(P00, P10, P01, P11)                                                          \
+    uint64_t top_ = SPREAD(P00) * (256u - a_) + SPREAD(P10) * a_;                          \
+    uint64_t bot_ = SPREAD(P01) * (256u - a_) + SPREAD(P11) * a_;                          \
+    uint64_t f_ = top_ * (256u - b_) + bot_ * b_;                                          \
+    uint32_t Fr = (uint32_t)(f_ >> 43), Fg = (uint32_t)(f_ >> 21) & 0x3FFFFFu, Fb = (uint32_t)f_ & 0x1FFFFFu
+#else
+#define CH565(P, SH, M) (((P) >> (SH)) & (M))
+#define BILIN(P00, P10, P01, P11)                                                          \
+    uint32_t Fr = (CH565(P00, 11, 31u) * (256u - a_) + CH565(P10, 11, 31u) * a_) * (256u - b_) + \
+                  (CH565(P01, 11, 31u) * (256u - a_) + CH565(P11, 11, 31u) * a_) * b_;      \
+    uint32_t Fg = (CH565(P00, 5, 63u) * (256u - a_) + CH565(P10, 5, 63u) * a_) * (256u - b_) + \
+                  (CH565(P01, 5, 63u) * (256u - a_) + CH565(P11, 5, 63u) * a_) * b_;        \
+    uint32_t Fb = (CH565(P00, 0, 31u) * (256u - a_) + CH565(P10, 0, 31u) * a_) * (256u - b_) + \
+                  (CH565(P01, 0, 31u) * (256u - a_) + CH565(P11, 0, 31u) * a_) * b_
+#endif
+
+#define FETCH_L_MASK                                                                       \
+    uint32_t us_ = UB - 32768u, vs_ = VB - 32768u;                                         \
+    uint32_t a_ = (us_ >> 8) & 255u, b_ = (vs_ >> 8) & 255u;                               \
+    uint32_t i0_ = (us_ >> 16) & mw, i1_ = ((us_ >> 16) + 1u) & mw;                        \
+    const uint16_t *ra_ = (const uint16_t *)(const void *)tb + (((vs_ >> 16) & mh1) << lw_); \
+    const uint16_t *rb_ = (const uint16_t *)(const void *)tb + ((((vs_ >> 16) + 1u) & mh1) << lw_); \
+    BILIN(ra_[i0_], ra_[i1_], rb_[i0_], rb_[i1_])
+#define FETCH_L_CLAMP                                                                      \
+    uint32_t us_ = UB - 32768u, vs_ = VB - 32768u;                                         \
+    uint32_t a_ = (us_ >> 8) & 255u, b_ = (vs_ >> 8) & 255u;                               \
+    int32_t i0_ = clampi(UNBIAS16(us_), wmax), i1_ = clampi(UNBIAS16(us_) + 1, wmax);      \
+    const uint16_t *ra_ = (const uint16_t *)(const void *)(tb + (uint32_t)clampi(UNBIAS16(vs_), hmax) * ts_); \
+    const uint16_t *rb_ = (const uint16_t *)(const void *)(tb + (uint32_t)clampi(UNBIAS16(vs_) + 1, hmax) * ts_); \
+    BILIN(ra_[i0_], ra_[i1_], rb_[i0_], rb_[i1_])
+
+/* output pixel */
+/* a slightly negative colour (a plane's rounding at an edge) wraps to
+   2^32 - k m with k m < 2^19: the sum then wraps below 2^20 and gives 0 */
+#define MODCH(C, M) (((C) * (M) + (1u << 19)) >> 20)
+#define SHADE_N_MOD ((MODCH(r1, m5tab[p >> 11]) << 11) | (MODCH(r2, m6tab[(p >> 5) & 63u]) << 5) | MODCH(r3, m5tab[p & 31u]))
+#define SHADE_N_REP p
+#define SHADE_L_MOD ((MODCH(r1, mfac5(Fr)) << 11) | (MODCH(r2, mfac6(Fg)) << 5) | MODCH(r3, mfac5(Fb)))
+#define SHADE_L_REP ((MODCH(31u << 8, mfac5(Fr)) << 11) | (MODCH(63u << 8, mfac6(Fg)) << 5) | MODCH(31u << 8, mfac5(Fb)))
+
+#if FXR_FORMATS & (1 << FXR_FMT_RGB565)
+#if FXR_TEX_FORMATS & (1 << FXR_TEX_RGB565)
+/* name: filter (n, l), wrap (mask, clamp), env (mod, rep), q: quadratic u, v */
+TEX565_BODY(rows565_n_mask_mod, ADDR_MASK, FETCH_N_MASK, SHADE_N_MOD, 0)
+TEX565_BODY(rows565_n_mask_rep, ADDR_MASK, FETCH_N_MASK, SHADE_N_REP, 0)
+TEX565_BODY(rows565_n_clamp_mod, ADDR_CLAMP, FETCH_N_CLAMP, SHADE_N_MOD, 0)
+TEX565_BODY(rows565_n_clamp_rep, ADDR_CLAMP, FETCH_N_CLAMP, SHADE_N_REP, 0)
+TEX565_BODY(rows565_n_mask_mod_q, ADDR_MASK, FETCH_N_MASK, SHADE_N_MOD, 1)
+TEX565_BODY(rows565_n_mask_rep_q, ADDR_MASK, FETCH_N_MASK, SHADE_N_REP, 1)
+TEX565_BODY(rows565_n_clamp_mod_q, ADDR_CLAMP, FETCH_N_CLAMP, SHADE_N_MOD, 1)
+TEX565_BODY(rows565_n_clamp_rep_q, ADDR_CLAMP, FETCH_N_CLAMP, SHADE_N_REP, 1)
+#if FXR_ENABLE_TEX_LINEAR
+TEX565_BODY(rows565_l_mask_mod, ADDR_MASK, FETCH_L_MASK, SHADE_L_MOD, 0)
+TEX565_BODY(rows565_l_mask_rep, ADDR_MASK, FETCH_L_MASK, SHADE_L_REP, 0)
+TEX565_BODY(rows565_l_clamp_mod, ADDR_CLAMP, FETCH_L_CLAMP, SHADE_L_MOD, 0)
+TEX565_BODY(rows565_l_clamp_rep, ADDR_CLAMP, FETCH_L_CLAMP, SHADE_L_REP, 0)
+TEX565_BODY(rows565_l_mask_mod_q, ADDR_MASK, FETCH_L_MASK, SHADE_L_MOD, 1)
+TEX565_BODY(rows565_l_mask_rep_q, ADDR_MASK, FETCH_L_MASK, SHADE_L_REP, 1)
+TEX565_BODY(rows565_l_clamp_mod_q, ADDR_CLAMP, FETCH_L_CLAMP, SHADE_L_MOD, 1)
+TEX565_BODY(rows565_l_clamp_rep_q, ADDR_CLAMP, FETCH_L_CLAMP, SHADE_L_REP, 1)
+#endif
+#define TEX_HAVE_565 1
+#endif
+#endif
+
+/* The loop for a span set-up.  The specialised loops compute exactly what
+   rows_generic does (host_tests/test_texture.c compares them). */
+static tex_loop pick_loop(const tex_rows *R)
+{
+#if defined(TEX_HAVE_565) && !FXR_DITHER
+    const fxr_texture *t = R->tex;
+    if (R->fmt == FXR_FMT_RGB565 && t->format == FXR_TEX_RGB565 && !R->zclamp && R->nq == 6) {
+        /* [filter][quadratic][env] */
+        static const tex_loop mask[2][2][2] = {
+            { { rows565_n_mask_mod, rows565_n_mask_rep }, { rows565_n_mask_mod_q, rows565_n_mask_rep_q } },
+#if FXR_ENABLE_TEX_LINEAR
+            { { rows565_l_mask_mod, rows565_l_mask_rep }, { rows565_l_mask_mod_q, rows565_l_mask_rep_q } },
+#else
+            { { 0, 0 }, { 0, 0 } },
+#endif
+        };
+        static const tex_loop clamp[2][2][2] = {
+            { { rows565_n_clamp_mod, rows565_n_clamp_rep }, { rows565_n_clamp_mod_q, rows565_n_clamp_rep_q } },
+#if FXR_ENABLE_TEX_LINEAR
+            { { rows565_l_clamp_mod, rows565_l_clamp_rep }, { rows565_l_clamp_mod_q, rows565_l_clamp_rep_q } },
+#else
+            { { 0, 0 }, { 0, 0 } },
+#endif
+        };
+        int rep = R->ts->env == FXR_TEX_REPLACE;
+        int lin = t->filter == FXR_TEX_LINEAR;
+        int quad = (R->g2u | R->g2v) != 0;
+        int pot = R->lv.lw >= 0 && R->lv.lh >= 0 && R->lv.stride == 2u * (uint32_t)R->lv.w;
+        if (pot && ((t->wrap_s == FXR_TEX_REPEAT && t->wrap_t == FXR_TEX_REPEAT) || R->inside))
+            return mask[lin][quad][rep];
+        if (t->wrap_s == FXR_TEX_CLAMP && t->wrap_t == FXR_TEX_CLAMP)
+            return clamp[lin][quad][rep];
+    }
+#else
+    (void)R;
+#endif
+    return rows_generic;
+}
+
+/* ---- shared set-up ----------------------------------------------------- */
+
+static uint64_t uabs64(int64_t v) { return v < 0 ? 0u - (uint64_t)v : (uint64_t)v; }
+
+/* The colour channel maxima of the framebuffer (REPLACE's white), Q.8. */
+static void white_of(int fmt, int32_t *w)
+{
+    int is565 = fmt == FXR_FMT_RGB565 || fmt == FXR_FMT_RGB565_BE;
+    w[0] = (is565 ? 31 : 255) << 8;
+    w[1] = (is565 ? 63 : 255) << 8;
+    w[2] = (is565 ? 31 : 255) << 8;
+}
+
+/* GL's level for the texel-per-pixel derivatives (level-0 Q16.16): rho =
+   max(sqrt(ux^2 + vx^2), sqrt(uy^2 + vy^2)), GL's scale factor itself
+   (3.8.8; llvmpipe computes the same), compared as rho^2 in Q32.32. */
+static int level_of(const fxr_texture *t, int64_t ux, int64_t vx, int64_t uy, int64_t vy)
+{
+    if (t->nlevels <= 1)
+        return 0;
+    /* saturated at 2^31 (a derivative that large is far past the last
+       level anyway): each square below 2^62, each sum below 2^63 */
+    uint64_t a = uabs64(ux), b = uabs64(vx), c = uabs64(uy), d = uabs64(vy);
+    const uint64_t cap = (uint64_t)1 << 31;
+    if (a > cap) a = cap;
+    if (b > cap) b = cap;
+    if (c > cap) c = cap;
+    if (d > cap) d = cap;
+    uint64_t rx = fxr_umul64((uint32_t)a, (uint32_t)a) + fxr_umul64((uint32_t)b, (uint32_t)b);
+    uint64_t ry = fxr_umul64((uint32_t)c, (uint32_t)c) + fxr_umul64((uint32_t)d, (uint32_t)d);
+    return fxr_tex_level_of_rho2(rx > ry ? rx : ry, t->nlevels);
+}
+
+/* Whether level coordinates within [ulo, uhi] x [vlo, vhi] (Q16.16) stay
+   inside the level with `margin` to spare, the filter's footprint
+   included (bilinear: from - 1/2 to + 1/2 texel): clamp-to-edge does
+   nothing there.  (Repeat needs no test: the mask loops take any values.) */
+static int tex_inside(const fxr_texture *t, const tex_lv *L, int64_t ulo, int64_t uhi, int64_t vlo, int64_t vhi, int64_t margin)
+{
+    if (t->wrap_s != FXR_TEX_CLAMP || t->wrap_t != FXR_TEX_CLAMP)
+        return 0;
+    int64_t f = t->filter == FXR_TEX_LINEAR ? 32768 + margin : margin;
+    return ulo - f >= 0 && vlo - f >= 0 && uhi + f < ((int64_t)L->w << 16) - (t->filter == FXR_TEX_LINEAR ? 0 : 0) &&
+           vhi + f < ((int64_t)L->h << 16);
+}
+
+/* Whether texture coordinates with a range of `range` (Q16.16 texels of
+   the level) need perspective correction: range (w_max / w_min - 1) / 4 >
+   MAX_ERROR / 256 texel, as 32 x 32 -> 64-bit products. */
+static int tex_persp(int32_t wlo, int32_t whi, uint32_t range)
+{
+    if (wlo < 1) wlo = 1;
+    if (whi <= wlo || range == 0)
+        return 0;
+    return fxr_umul64((uint32_t)whi - (uint32_t)wlo, range) >
+           fxr_umul64((uint32_t)FXR_TEX_PERSPECTIVE_MAX_ERROR << 10, (uint32_t)wlo);
+}
+
+/* ---- small triangles ---------------------------------------------------- */
+
+/* The set-up of raster_fast.c (fxr_fast_begin / bary / plane / spans: the
+   same coverage and 32-bit planes as the untextured fast path).  -1: not
+   for this path (the general one draws it). */
+static int32_t tex_small(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_tex_state *ts,
+                         const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, int32_t zoff)
+{
+    const fxr_rvert *rv[3] = { a, b, c };
+    fxr_vrec vr[3];
+    for (int k = 0; k < 3; k++) {
+        if (rv[k]->z14 < 0 || rv[k]->z14 > FXR_Z14_FAR)
+            return -1;
+        vr[k].x = rv[k]->x; vr[k].y = rv[k]->y; vr[k].w = rv[k]->w;
+        vr[k].zf = (uint32_t)rv[k]->z14;
+        vr[k].c[0] = vr[k].c[1] = vr[k].c[2] = 0;
+        vr[k].tag = 0;
+    }
+    fxr_fast_tri T;
+    int go = fxr_fast_begin(&T, fb, frame_h, &vr[0], &vr[1], &vr[2]);
+    if (go <= 0)
+        return go;
+    const fxr_rvert *v0 = rv[T.v[0] - vr], *v1 = rv[T.v[1] - vr], *v2 = rv[T.v[2] - vr];
+    {
+        int32_t xl = v0->x < v1->x ? v0->x : v1->x, xh = v0->x < v1->x ? v1->x : v0->x;
+        if (v2->x < xl) xl = v2->x;
+        if (v2->x > xh) xh = v2->x;
+        if (xh < 0 || xl >= (frame_w < fb->width ? frame_w : fb->width) * FXR_SUBPIXEL_ONE)
+            return 0;
+    }
+    /* depth with the offset well inside the range (else the general path clamps) */
+    {
+        int32_t zl = v0->z14 < v1->z14 ? v0->z14 : v1->z14, zh = v0->z14 < v1->z14 ? v1->z14 : v0->z14;
+        if (v2->z14 < zl) zl = v2->z14;
+        if (v2->z14 > zh) zh = v2->z14;
+        if ((int64_t)zl + zoff < (1 << 13) || (int64_t)zh + zoff > FXR_Z14_FAR - (1 << 13))
+            return -1;
+    }
+    const fxr_texture *tex = ts->tex;
+    int fmt = fb->format;
+    int replace = ts->env == FXR_TEX_REPLACE;
+    int32_t wlo = v0->w, whi = v0->w;
+    if (v1->w < wlo) wlo = v1->w;
+    if (v1->w > whi) whi = v1->w;
+    if (v2->w < wlo) wlo = v2->w;
+    if (v2->w > whi) whi = v2->w;
+    /* Gouraud colours: the untextured policy (raster_internal.h) */
+    if (!replace && !ts->flat && whi != wlo) {
+        int64_t range = 0;
+        for (int k = 0; k < 3; k++) {
+            int64_t rg = fxr_range3(v0->v[k], v1->v[k], v2->v[k]);
+            if (rg > range) range = rg;
+        }
+        if (fxr_persp_colour(wlo, whi, whi, range))
+            return -1;
+    }
+    int uvi = ts->nvary;
+    int32_t u0 = v0->v[uvi], u1 = v1->v[uvi], u2 = v2->v[uvi], w0 = v0->v[uvi + 1], w1 = v1->v[uvi + 1], w2 = v2->v[uvi + 1];
+    if (fxr_range3(u0, u1, u2) >= ((int64_t)1 << 30) || fxr_range3(w0, w1, w2) >= ((int64_t)1 << 30))
+        return -1;
+    fxr_fast_bary(&T);
+
+    tex_rows R;
+    uint32_t *pc = R.c, *pgx = R.gx, *pgy = R.gy;
+    R.nq = 6;
+    if (!fxr_fast_plane(&T, 30, v0->z14, v1->z14, v2->z14, &pc[QZ], &pgx[QZ], &pgy[QZ]))
+        return -1;
+    R.leq = ts->depth_func == FXR_DEPTH_LEQUAL;
+    pc[QZ] += (uint32_t)zoff + (1u << 13) - (uint32_t)R.leq * (1u << 14);
+    if (replace) {
+        int32_t w[3];
+        white_of(fmt, w);
+        for (int k = 0; k < 3; k++) {
+            pc[QC + k] = (uint32_t)w[k];
+            pgx[QC + k] = pgy[QC + k] = 0;
+        }
+    } else {
+        for (int k = 0; k < 3; k++)
+            if (!fxr_fast_plane(&T, 24, (v0->v[k] - 32768) >> 8, (v1->v[k] - 32768) >> 8, (v2->v[k] - 32768) >> 8, &pc[QC + k], &pgx[QC + k],
+                                &pgy[QC + k]))
+                return -1;
+    }
+    /* texture coordinates: level-0 gradients choose the level; its planes
+       come from the vertex values at that level */
+    int level = 0;
+    if (tex->nlevels > 1) {
+        if (!fxr_fast_plane(&T, 30, u0, u1, u2, &pc[4], &pgx[4], &pgy[4]) ||
+            !fxr_fast_plane(&T, 30, w0, w1, w2, &pc[5], &pgx[5], &pgy[5]))
+            return -1;
+        level = level_of(tex, (int32_t)pgx[4], (int32_t)pgx[5], (int32_t)pgy[4], (int32_t)pgy[5]);
+        u0 >>= level; u1 >>= level; u2 >>= level;
+        w0 >>= level; w1 >>= level; w2 >>= level;
+    }
+    if (FXR_PERSPECTIVE && whi != wlo && (tex_persp(wlo, whi, (uint32_t)fxr_range3(u0, u1, u2)) ||
+                                          tex_persp(wlo, whi, (uint32_t)fxr_range3(w0, w1, w2))))
+        return -1;
+    if (!fxr_fast_plane(&T, 30, u0, u1, u2, &pc[4], &pgx[4], &pgy[4]) ||
+        !fxr_fast_plane(&T, 30, w0, w1, w2, &pc[5], &pgx[5], &pgy[5]))
+        return -1;
+
+    fxr_fast_spans(&T, fb, frame_w);
+    R.l = T.l;
+    R.r = T.r;
+    R.nrows = T.nrows;
+    R.g2u = R.g2v = 0;
+    R.stride = fb->stride;
+    R.width = fb->width;
+    R.fy = T.j0;
+    {
+        /* the planes' values at covered pixels are within the vertices'
+           range up to 1.5 + (1/2 + 2^-3) 33 units (raster_fast.c): 64 */
+        int32_t ul = u0 < u1 ? u0 : u1, uh = u0 < u1 ? u1 : u0, vl = w0 < w1 ? w0 : w1, vh = w0 < w1 ? w1 : w0;
+        if (u2 < ul) ul = u2;
+        if (u2 > uh) uh = u2;
+        if (w2 < vl) vl = w2;
+        if (w2 > vh) vh = w2;
+        tex_lv L0;
+        lv_set(&L0, tex, level);
+        R.inside = tex_inside(tex, &L0, ul, uh, vl, vh, 64);
+    }
+    R.zclamp = 0;
+    R.fmt = fmt;
+    R.ts = ts;
+    R.tex = tex;
+    lv_set(&R.lv, tex, level);
+    R.crow = (uint8_t *)fb->color + (size_t)(T.j0 - fb->y0) * (size_t)fb->stride;
+    R.drow = FXR_ENABLE_DEPTH && ts->depth_test && fb->depth ? fb->depth + (size_t)(T.j0 - fb->y0) * (size_t)fb->width : NULL;
+    return (int32_t)pick_loop(&R)(&R);
+}
+
+/* ---- the general path --------------------------------------------------- */
+
+typedef struct {
+    int64_t base, gx, gy;   /* value at vertex 0; per pixel */
+} plane64;
+
+static int64_t grad64(int64_t d1, int64_t d2, int64_t m1, int64_t m2, int64_t area, int64_t lim)
+{
+    int64_t g = fxr_div64_round((d1 * m2 - d2 * m1) * (1 << S), area);
+    return g > lim ? lim : g < -lim ? -lim : g;
+}
+
+static void plane64_setup(plane64 *p, int64_t a0, int64_t a1, int64_t a2, const fxr_rvert *v0, const fxr_rvert *v1,
+                          const fxr_rvert *v2, int64_t area, int64_t lim)
+{
+    int64_t x10 = (int64_t)v1->x - v0->x, y10 = (int64_t)v1->y - v0->y;
+    int64_t x20 = (int64_t)v2->x - v0->x, y20 = (int64_t)v2->y - v0->y;
+    p->base = a0;
+    p->gx = grad64(a1 - a0, a2 - a0, y10, y20, area, lim);
+    p->gy = grad64(a2 - a0, a1 - a0, x20, x10, area, lim);
+}
+
+static inline int64_t plane64_at(const plane64 *p, const fxr_rvert *v0, int32_t i, int32_t j)
+{
+    int64_t dx = (int64_t)i * (1 << S) + HALF - v0->x;
+    int64_t dy = (int64_t)j * (1 << S) + HALF - v0->y;
+    return p->base + ((dx * p->gx + dy * p->gy) >> S);
+}
+
+static int in_range(const fxr_rvert *v)
+{
+    return v->x >= -FXR_RASTER_COORD_MAX && v->x <= FXR_RASTER_COORD_MAX &&
+           v->y >= -FXR_RASTER_COORD_MAX && v->y <= FXR_RASTER_COORD_MAX;
+}
+
+/* round(x / d) for d = 1..128 (|x| < 2^38): a shift for a power of two (the
+   segments inside a span), else one 2^24 reciprocal (a span's last one). */
+static inline int64_t div_small(int64_t x, int32_t d)
+{
+    if ((d & (d - 1)) == 0) {
+        int sh = 31 - fxr_clz32((uint32_t)d);
+        return sh ? (x + ((int64_t)1 << (sh - 1))) >> sh : x;
+    }
+    int64_t r = (int64_t)(((1u << 24) + (uint32_t)d / 2u) / (uint32_t)d);
+    return (x * r + ((int64_t)1 << 23)) >> 24;
+}
+
+/* Perspective-correct barycentrics (raster_tri.c's scheme, with a 31-bit
+   reciprocal): q_i = w_min / w_i (Q0.30); the window-linear planes
+   U = l1 q1, V = l2 q2, Q = sum l_i q_i give b1 = U / Q, b2 = V / Q
+   (Q0.30), and every attribute is a0 + b1 d1 + b2 d2. */
+typedef struct {
+    plane64 pu, pv, pq;
+    int64_t a0[NQ], d1[NQ], d2[NQ];
+    int na;
+} persp64;
+
+/* At pixel centres of the triangle the barycentrics are clamped to it (a
+   centre on an edge: rounding); outside_ok (the helper pixels of a 2x2
+   quad) extrapolates them, as GL's derivatives do. */
+static void persp_eval_x(const persp64 *P, const fxr_rvert *v0, int32_t i, int32_t j, int64_t *out, int outside_ok)
+{
+    int64_t U = plane64_at(&P->pu, v0, i, j), V = plane64_at(&P->pv, v0, i, j), Q = plane64_at(&P->pq, v0, i, j);
+    if (Q < 1) Q = 1;
+    if (!outside_ok) {
+        if (U < 0) U = 0;
+        if (V < 0) V = 0;
+        if (U > Q) U = Q;
+        if (V > Q - U) V = Q - U;
+    } else {
+        /* extrapolated barycentrics within +-2 (the quad is next to the triangle) */
+        int64_t lim = 2 * Q;
+        U = U < -lim ? -lim : U > lim ? lim : U;
+        V = V < -lim ? -lim : V > lim ? lim : V;
+    }
+    if (Q > INT32_MAX) { U >>= 1; V >>= 1; Q >>= 1; }
+    /* Q = m 2^-s with m in [2^30, 2^31): b = U 2^30 / Q = U R 2^(s - 31), R ~ 2^61 / m */
+    int32_t s = fxr_clz32((uint32_t)Q) - 1;
+    uint32_t R = fxr_recip31((uint32_t)Q << s);
+    uint64_t au = (uint64_t)(U < 0 ? -U : U), av = (uint64_t)(V < 0 ? -V : V);
+    int64_t b1 = (int64_t)((fxr_umul64((uint32_t)(au >> 1), R) >> (30 - s)));
+    int64_t b2 = (int64_t)((fxr_umul64((uint32_t)(av >> 1), R) >> (30 - s)));
+    if (!outside_ok) {
+        b1 = (int64_t)((fxr_umul64((uint32_t)U, R) >> (31 - s)));
+        b2 = (int64_t)((fxr_umul64((uint32_t)V, R) >> (31 - s)));
+    } else {
+        if (U < 0) b1 = -b1;
+        if (V < 0) b2 = -b2;
+    }
+    for (int k = 0; k < P->na; k++)
+        out[k] = P->a0[k] + ((b1 * P->d1[k] + b2 * P->d2[k]) >> 30);
+}
+
+static void persp_eval(const persp64 *P, const fxr_rvert *v0, int32_t i, int32_t j, int64_t *out)
+{
+    persp_eval_x(P, v0, i, j, out, 0);
+}
+
+/* floor((n0 d0 + n1 d1) / 2^30) exactly (n Q0.30 below 2^63, |d| < 2^33:
+   differences of 32-bit values), saturated at +-2^40 (level_of saturates
+   at 2^31 anyway): n = h 2^30 + l with 0 <= l < 2^30, each l d split
+   again into its floor and remainder. */
+/* the number of significant bits of v (0 for 0) */
+static int bits64(uint64_t v) { return v ? 64 - fxr_clz64(v) : 0; }
+
+static int64_t q30_dot_sat(int64_t n0, int64_t d0, int64_t n1, int64_t d1)
+{
+    const int64_t sat = (int64_t)1 << 40, mask = ((int64_t)1 << 30) - 1;
+    int64_t h0 = n0 >> 30, h1 = n1 >> 30, l0 = n0 & mask, l1 = n1 & mask;
+    uint64_t a0 = uabs64(h0), a1 = uabs64(h1), b0 = uabs64(d0), b1 = uabs64(d1);
+    if (bits64(a0) + bits64(b0) > 61 || bits64(a1) + bits64(b1) > 61)
+        return sat;
+    int64_t p0 = l0 * d0, p1 = l1 * d1;
+    int64_t t0 = p0 >> 30, t1 = p1 >> 30;
+    int64_t r = h0 * d0 + h1 * d1 + t0 + t1 + (((p0 - t0 * ((int64_t)1 << 30)) + (p1 - t1 * ((int64_t)1 << 30))) >> 30);
+    return r > sat ? sat : r < -sat ? -sat : r;
+}
+
+/* The level GL uses for pixel (x, y) of a mipmapped perspective triangle:
+   the scale factor of the 2x2 pixel quad holding it, from the differences
+   of u, v across the quad (its even corner to its right and lower
+   neighbours), as GL's implementations take their derivatives.  U, V and
+   Q are planes, so each difference is exact from one evaluation:
+   b1(x + 1) - b1(x) = (Ux Q - U Qx) / (Q (Q + Qx)), and u = a0 + b1 d1 +
+   b2 d2 (the barycentrics extrapolated beyond the triangle's edges, as
+   GL's helper pixels are). */
+static int quad_level(const persp64 *P, const fxr_texture *t, const fxr_rvert *v0, int iu, int32_t x, int32_t y)
+{
+    int32_t qx = x & ~1, qy = y & ~1;
+    int64_t U = plane64_at(&P->pu, v0, qx, qy), V = plane64_at(&P->pv, v0, qx, qy), Q = plane64_at(&P->pq, v0, qx, qy);
+    int64_t d[2][2];   /* [x / y][u / v] in level-0 Q16.16 texels */
+    for (int a = 0; a < 2; a++) {
+        int64_t gu = a ? P->pu.gy : P->pu.gx, gv = a ? P->pv.gy : P->pv.gx, gq = a ? P->pq.gy : P->pq.gx;
+        int64_t q1 = Q + gq;
+        /* at or past the eye: the last level */
+        if (Q < 1 || q1 < 1 || Q > (int64_t)UINT32_MAX || q1 > (int64_t)UINT32_MAX) {
+            d[a][0] = d[a][1] = (int64_t)1 << 40;
+            continue;
+        }
+        /* gu Q - U gq with each product below 2^62: gu, gv, U, V shifted
+           right by sc when they are larger (steep barycentrics of a sliver;
+           the lost bits are below the result's Q0.30 precision) */
+        int32_t sc = 0, bq = bits64((uint64_t)Q), bg = bits64(uabs64(gq)), need;
+        need = bits64(uabs64(gu)) + bq - 62; if (need > sc) sc = need;
+        need = bits64(uabs64(gv)) + bq - 62; if (need > sc) sc = need;
+        need = bits64(uabs64(U)) + bg - 62; if (need > sc) sc = need;
+        need = bits64(uabs64(V)) + bg - 62; if (need > sc) sc = need;
+        if (sc > 24) {
+            d[a][0] = d[a][1] = (int64_t)1 << 40;
+            continue;
+        }
+        gu >>= sc; gv >>= sc;
+        int64_t Us = U >> sc, Vs = V >> sc;
+        /* den = Q q1 = m 2^(32 - s), m in [2^30, 2^31): n / den in Q0.30 is
+           n R 2^(s - 63) with R ~ 2^61 / m (s = -1 when den >= 2^63) */
+        uint64_t den = (uint64_t)Q * (uint64_t)q1;
+        int32_t sd = fxr_clz64(den) - 1;
+        uint32_t R = fxr_recip31(sd < 0 ? (uint32_t)(den >> 33) : (uint32_t)((den << sd) >> 32));
+        int64_t n[2] = { gu * Q - Us * gq, gv * Q - Vs * gq };
+        for (int k = 0; k < 2; k++) {
+            uint64_t an = uabs64(n[k]);
+            int32_t e = an >> 32 ? 32 - fxr_clz32((uint32_t)(an >> 32)) : 0;
+            int32_t sh = 63 - sd - e - sc;
+            uint64_t r = fxr_umul64((uint32_t)(an >> e), R);
+            r = sh >= 64 ? 0 : sh >= 0 ? r >> sh : (r >> (63 + sh)) ? (uint64_t)1 << 62 : r << -sh;
+            n[k] = n[k] < 0 ? -(int64_t)r : (int64_t)r;
+        }
+        d[a][0] = q30_dot_sat(n[0], P->d1[iu], n[1], P->d2[iu]);
+        d[a][1] = q30_dot_sat(n[0], P->d1[iu + 1], n[1], P->d2[iu + 1]);
+    }
+    return level_of(t, d[0][0], d[0][1], d[1][0], d[1][1]);
+}
+
+static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_tex_state *ts,
+                            const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, int64_t zoff)
+{
+    const fxr_rvert *v0 = a, *v1 = b, *v2 = c, *t;
+    if (!in_range(a) || !in_range(b) || !in_range(c))
+        return 0;
+    if (v1->y < v0->y) { t = v0; v0 = v1; v1 = t; }
+    if (v2->y < v1->y) { t = v1; v1 = v2; v2 = t; }
+    if (v1->y < v0->y) { t = v0; v0 = v1; v1 = t; }
+    int64_t area = ((int64_t)v1->x - v0->x) * ((int64_t)v2->y - v0->y) - ((int64_t)v2->x - v0->x) * ((int64_t)v1->y - v0->y);
+    if (area == 0)
+        return 0;
+    int32_t jtop = (int32_t)fxr_floordiv64((int64_t)v0->y - HALF + (1 << S) - 1, 1 << S);
+    int32_t jmid = (int32_t)fxr_floordiv64((int64_t)v1->y - HALF + (1 << S) - 1, 1 << S);
+    int32_t jbot = (int32_t)fxr_floordiv64((int64_t)v2->y - HALF + (1 << S) - 1, 1 << S);
+    int32_t band_lo = fb->y0, band_hi = fb->y0 + fb->height;
+    if (band_hi > frame_h) band_hi = frame_h;
+    if (band_lo < 0) band_lo = 0;
+    int32_t j0 = jtop > band_lo ? jtop : band_lo;
+    int32_t j1 = jbot < band_hi ? jbot : band_hi;
+    if (j0 >= j1)
+        return 0;
+    int32_t xmax = frame_w < fb->width ? frame_w : fb->width;
+    const fxr_texture *tex = ts->tex;
+    int fmt = fb->format;
+    int replace = ts->env == FXR_TEX_REPLACE;
+    int frag = ts->frag && !replace;
+    int nv = frag ? 6 : 3;          /* colour / varyings before u, v */
+    int uvi = ts->nvary;            /* where u, v are in the vertices */
+    int nq = 1 + nv + 2, na = nq - 1;
+
+    /* attribute values at the vertices: colour (no half) or varyings, u, v */
+    int64_t A[3][NQ];
+    const fxr_rvert *vs[3] = { v0, v1, v2 };
+    int32_t white[3];
+    white_of(fmt, white);
+    for (int i = 0; i < 3; i++) {
+        for (int k = 0; k < nv; k++)
+            A[i][k] = replace ? white[k] : frag ? vs[i]->v[k] : ((int64_t)vs[i]->v[k] - 32768) >> 8;
+        A[i][nv] = vs[i]->v[uvi];
+        A[i][nv + 1] = vs[i]->v[uvi + 1];
+    }
+    int64_t lim;
+    {
+        int32_t xl = v0->x, xh = v0->x, yl = v0->y, yh = v2->y;
+        if (v1->x < xl) xl = v1->x;
+        if (v1->x > xh) xh = v1->x;
+        if (v2->x < xl) xl = v2->x;
+        if (v2->x > xh) xh = v2->x;
+        int64_t e = (int64_t)xh - xl > (int64_t)yh - yl ? (int64_t)xh - xl : (int64_t)yh - yl;
+        lim = ((int64_t)1 << 61) / (e + 2 * (1 << S));
+    }
+    plane64 pz, pl[NQ];
+    plane64_setup(&pz, v0->z14, v1->z14, v2->z14, v0, v1, v2, area, lim);
+    int32_t wlo = v0->w, whi = v0->w;
+    if (v1->w < wlo) wlo = v1->w;
+    if (v1->w > whi) whi = v1->w;
+    if (v2->w < wlo) wlo = v2->w;
+    if (v2->w > whi) whi = v2->w;
+
+    /* level (affine: from the planes) and the perspective decision */
+    plane64_setup(&pl[nv], A[0][nv], A[1][nv], A[2][nv], v0, v1, v2, area, lim);
+    plane64_setup(&pl[nv + 1], A[0][nv + 1], A[1][nv + 1], A[2][nv + 1], v0, v1, v2, area, lim);
+    int level = level_of(tex, pl[nv].gx, pl[nv + 1].gx, pl[nv].gy, pl[nv + 1].gy);
+    int64_t ru = fxr_range3(A[0][nv], A[1][nv], A[2][nv]) >> level;
+    int64_t rv = fxr_range3(A[0][nv + 1], A[1][nv + 1], A[2][nv + 1]) >> level;
+    int use_persp = 0;
+    if (FXR_PERSPECTIVE && whi != wlo) {
+        uint32_t rmax = (uint32_t)(ru > rv ? (ru > INT32_MAX ? INT32_MAX : ru) : (rv > INT32_MAX ? INT32_MAX : rv));
+        use_persp = tex_persp(wlo, whi, rmax);
+        if (!use_persp && !replace && !ts->flat && !frag) {
+            int64_t range = 0;
+            for (int k = 0; k < 3; k++) {
+                int64_t rg = fxr_range3(A[0][k], A[1][k], A[2][k]) << 8;   /* Q.8 -> the policy's Q.16 */
+                if (rg > range) range = rg;
+            }
+            use_persp = fxr_persp_colour(wlo, whi, whi, range);
+        }
+        if (!use_persp && frag)
+            use_persp = fxr_persp_vary(wlo, whi, whi);
+    }
+    persp64 P;
+    int32_t seg_log;
+    if (use_persp) {
+        int64_t wmin = wlo < 1 ? 1 : wlo;
+        int64_t q[3];
+        for (int i = 0; i < 3; i++)
+            q[i] = fxr_div64_round(wmin << 30, vs[i]->w > 0 ? vs[i]->w : 1);
+        plane64_setup(&P.pu, 0, q[1], 0, v0, v1, v2, area, lim);
+        plane64_setup(&P.pv, 0, 0, q[2], v0, v1, v2, area, lim);
+        plane64_setup(&P.pq, q[0], q[1], q[2], v0, v1, v2, area, lim);
+        P.na = na;
+        for (int k = 0; k < na; k++) {
+            P.a0[k] = A[0][k];
+            P.d1[k] = A[1][k] - A[0][k];
+            P.d2[k] = A[2][k] - A[0][k];
+        }
+        /* segment length: the quadratic through exact values at the ends and
+           the middle is off by at most |f'''| (L/2)^3 / (9 sqrt 3) <= D eps^2
+           L^3 / 20.8 texels, with eps = |Qx| / Q_min the relative change of q
+           per pixel and D = max |du/dx| <= (|d1| (|Ux| + |Qx|) + |d2| (|Vx| +
+           |Qx|)) / Q_min (f = (a + b t) / (1 + eps t): |f'''| <= 6 D eps^2);
+           the largest power of two within the bound, up to 2^TEX_MAX_SEG_LOG
+           (exponents by bit length: conservative) */
+        int64_t qmin = q[0] < q[1] ? q[0] : q[1];
+        if (q[2] < qmin) qmin = q[2];
+        if (qmin < 1) qmin = 1;
+        uint64_t qx = uabs64(P.pq.gx), ux = uabs64(P.pu.gx) + qx, vx = uabs64(P.pv.gx) + qx;
+        if (qx == 0) {
+            seg_log = TEX_MAX_SEG_LOG;
+        } else {
+            /* L^3 <= 16 E' Q_min^3 / (D Q_min Qx^2), E' = MAX_ERROR 2^8
+               (Q16.16 texels), in the software float (xmath.h) */
+            fxr_xf nd, t1, t2, den, num, r;
+            fxr_xf_set(&nd, 0, 0);
+            for (int k = nv; k < nv + 2; k++) {
+                fxr_xf a1, a2, b1, b2;
+                fxr_xf_set(&a1, (int64_t)(uabs64(P.d1[k]) >> level), 0);
+                fxr_xf_set(&b1, (int64_t)ux, 0);
+                fxr_xf_set(&a2, (int64_t)(uabs64(P.d2[k]) >> level), 0);
+                fxr_xf_set(&b2, (int64_t)vx, 0);
+                fxr_xf_mul(&t1, &a1, &b1);
+                fxr_xf_madd(&t1, &a2, &b2);
+                if (fxr_xf_log2(&t1) > fxr_xf_log2(&nd) || (fxr_xf_log2(&t1) == fxr_xf_log2(&nd) && t1.m > nd.m)) {
+                    nd.m = t1.m;
+                    nd.e = t1.e;
+                }
+            }
+            fxr_xf_set(&t1, (int64_t)qx, 0);
+            fxr_xf_mul(&den, &nd, &t1);
+            fxr_xf_mul(&den, &den, &t1);
+            fxr_xf_set(&t2, qmin, 0);
+            fxr_xf_set(&num, (int64_t)FXR_TEX_PERSPECTIVE_MAX_ERROR << 12, 0);   /* 16 E' */
+            fxr_xf_mul(&num, &num, &t2);
+            fxr_xf_mul(&num, &num, &t2);
+            fxr_xf_mul(&num, &num, &t2);
+            if (den.m == 0) {
+                seg_log = TEX_MAX_SEG_LOG;
+            } else {
+                fxr_xf_div(&r, &num, &den);
+                int32_t lr = r.m == 0 ? -1 : fxr_xf_log2(&r);      /* R >= 2^lr */
+                seg_log = lr < 0 ? 0 : lr / 3;
+            }
+        }
+        if (seg_log > TEX_MAX_SEG_LOG) seg_log = TEX_MAX_SEG_LOG;
+    } else {
+        for (int k = 0; k < nv; k++)
+            plane64_setup(&pl[k], A[0][k], A[1][k], A[2][k], v0, v1, v2, area, lim);
+        seg_log = TEX_AFFINE_SEG_LOG;
+    }
+    int32_t seg = 1 << seg_log;
+
+    tex_rows R;
+    fxr_fast_px sl[1], sr[1];
+    R.l = sl;
+    R.r = sr;
+    R.nq = nq;
+    R.nrows = 1;
+    R.stride = fb->stride;
+    R.width = fb->width;
+    R.leq = ts->depth_func == FXR_DEPTH_LEQUAL;
+    R.fmt = fmt;
+    R.ts = ts;
+    R.tex = tex;
+    for (int q = 0; q < nq; q++)
+        R.gy[q] = 0;
+    int cur_level = -1, cur_quad = -1;
+    R.inside = 0;
+    tex_loop loop = 0;
+    int depth = FXR_ENABLE_DEPTH && ts->depth_test && fb->depth;
+    uint32_t zbias = (1u << 13) - (uint32_t)R.leq * (1u << 14);
+
+    fxr_edge longe, shorte;
+    int long_left = area > 0;
+    fxr_edge_init64(&longe, v0->x, v0->y, v2->x, v2->y, j0);
+    int upper = j0 < jmid;
+    if (upper)
+        fxr_edge_init64(&shorte, v0->x, v0->y, v1->x, v1->y, j0);
+    else
+        fxr_edge_init64(&shorte, v1->x, v1->y, v2->x, v2->y, j0);
+    uint32_t drawn = 0;
+    int64_t va[NQ], vb[NQ], vm[NQ], sv[NQ], sg[NQ], q2[NQ];
+    for (int32_t j = j0; j < j1; j++) {
+        if (upper && j == jmid) {
+            fxr_edge_init64(&shorte, v1->x, v1->y, v2->x, v2->y, j);
+            upper = 0;
+        }
+        int32_t il = long_left ? longe.i : shorte.i;
+        int32_t ir = long_left ? shorte.i : longe.i;
+        if (il < 0) il = 0;
+        if (ir > xmax) ir = xmax;
+        R.crow = (uint8_t *)fb->color + (size_t)(j - fb->y0) * (size_t)fb->stride;
+        R.drow = depth ? fb->depth + (size_t)(j - fb->y0) * (size_t)fb->width : NULL;
+        R.fy = j;
+        int have_a = 0;
+        for (int32_t x = il; x < ir;) {
+            int32_t L = ir - x < seg ? ir - x : seg;
+            int64_t zs = plane64_at(&pz, v0, x, j) + zoff;
+            int64_t ze = zs + pz.gx * (L - 1);
+            int zclamp = zs < 0 || zs > FXR_Z14_FAR || ze < 0 || ze > FXR_Z14_FAR;
+            int lvl = level;
+            if (use_persp) {
+                /* exact values at the nodes 0, m, 2m (2m: the next segment's
+                   first pixel, or the span's last or last but one); u and v
+                   the quadratic through them (forward differences: step
+                   alpha + beta, its change 2 beta), the others the chord */
+                int32_t n = x + L < ir ? L : L - 1;
+                if (!have_a)
+                    persp_eval(&P, v0, x, j, va);
+                if (n == 0) {
+                    for (int k = 0; k < na; k++)
+                        sg[k] = q2[k] = 0;
+                } else if (n == 1) {
+                    persp_eval(&P, v0, x + 1, j, vb);
+                    for (int k = 0; k < na; k++) {
+                        sg[k] = vb[k] - va[k];
+                        q2[k] = 0;
+                    }
+                } else {
+                    int32_t m = n >> 1;
+                    persp_eval(&P, v0, x + m, j, vm);
+                    persp_eval(&P, v0, x + 2 * m, j, vb);
+                    for (int k = 0; k < na; k++) {
+                        if (k >= nv) {
+                            int64_t d2 = vb[k] - 2 * vm[k] + va[k];
+                            int64_t t2 = (4 * vm[k] - 3 * va[k] - vb[k]) * m + d2;   /* (alpha + beta) 2 m^2 */
+                            sg[k] = div_small(t2, 2 * m * m);
+                            q2[k] = div_small(d2, m * m);
+                        } else {
+                            sg[k] = div_small(vb[k] - va[k], 2 * m);
+                            q2[k] = 0;
+                        }
+                    }
+                }
+                for (int k = 0; k < na; k++)
+                    sv[k] = va[k];
+                if (n == L && 2 * (n >> 1) == n && n >= 2) {
+                    for (int k = 0; k < na; k++)
+                        va[k] = vb[k];
+                    have_a = 1;
+                } else {
+                    have_a = 0;
+                }
+            } else {
+                for (int k = 0; k < na; k++) {
+                    int64_t g = pl[k].gx;
+                    sv[k] = plane64_at(&pl[k], v0, x, j);
+                    sg[k] = g > INT32_MAX ? INT32_MAX : g < INT32_MIN ? INT32_MIN : g;
+                    q2[k] = 0;
+                }
+            }
+            int64_t gz = pz.gx > INT32_MAX ? INT32_MAX : pz.gx < INT32_MIN ? INT32_MIN : pz.gx;
+            /* depth outside [0, FXR_Z14_FAR] (offsets, faces clipped at the
+               near/far planes): clamped fragment by fragment; stepped in 32
+               bits while the segment's values stay within +-2^30 */
+            int huge = zs < -((int64_t)1 << 30) || zs > ((int64_t)1 << 30) || ze < -((int64_t)1 << 30) ||
+                       ze > ((int64_t)1 << 30);
+            R.gx[QZ] = (uint32_t)(int32_t)gz;
+            R.c[QZ] = (uint32_t)zs + zbias - R.gx[QZ] * (uint32_t)x;
+            R.zclamp = zclamp;
+            /* sub-ranges of one level: the whole segment, or (perspective,
+               mipmapped) the runs of quads GL gives the same level; the
+               level at both ends equal means one run (along a row the
+               scale factor of a plane is monotonic but where a derivative
+               changes sign) */
+            int32_t xa = x, xend = x + L;
+            while (xa < xend) {
+                int32_t xb = xend;
+                if (use_persp && tex->nlevels > 1) {
+                    int32_t qa = xa >> 1, qe = (xend - 1) >> 1;
+                    lvl = quad_level(&P, tex, v0, nv, 2 * qa, j);
+                    if (qe > qa && quad_level(&P, tex, v0, nv, 2 * qe, j) != lvl) {
+                        /* level(lo) == lvl != level(hi): the first quad of another level */
+                        int32_t lo = qa, hi = qe;
+                        while (hi - lo > 1) {
+                            int32_t mid = lo + ((hi - lo) >> 1);
+                            if (quad_level(&P, tex, v0, nv, 2 * mid, j) == lvl) lo = mid;
+                            else hi = mid;
+                        }
+                        xb = 2 * hi;
+                    }
+                }
+                /* the values and steps at xa (t pixels into the segment) */
+                int64_t t = xa - x;
+                for (int k = 0; k < na; k++) {
+                    int64_t v = sv[k] + sg[k] * t + q2[k] * ((t * (t - 1)) >> 1), g = sg[k] + q2[k] * t, g2 = q2[k];
+                    if (k >= nv) { v >>= lvl; g >>= lvl; g2 >>= lvl; }
+                    g = g > INT32_MAX ? INT32_MAX : g < INT32_MIN ? INT32_MIN : g;
+                    R.gx[1 + k] = (uint32_t)(int32_t)g;
+                    R.c[1 + k] = (uint32_t)v - (uint32_t)(int32_t)g * (uint32_t)xa;
+                    if (k == nv) R.g2u = (uint32_t)(int32_t)g2;
+                    if (k == nv + 1) R.g2v = (uint32_t)(int32_t)g2;
+                }
+                int quad = (R.g2u | R.g2v) != 0;
+                int inside = 0;
+                if (lvl != cur_level) {
+                    lv_set(&R.lv, tex, lvl);
+                    cur_level = lvl;
+                    loop = 0;
+                }
+                if (tex->wrap_s == FXR_TEX_CLAMP && tex->wrap_t == FXR_TEX_CLAMP) {
+                    /* the values at both ends of the sub-range, and the
+                       quadratic's bulge (at most |g2| n^2 / 8), with the
+                       interpolation error bound as margin */
+                    int64_t n1 = xb - xa - 1;
+                    int64_t ua = (int32_t)R.c[nq - 2] + (int64_t)(int32_t)R.gx[nq - 2] * xa;
+                    int64_t va_ = (int32_t)R.c[nq - 1] + (int64_t)(int32_t)R.gx[nq - 1] * xa;
+                    int64_t ue = ua + (int64_t)(int32_t)R.gx[nq - 2] * n1 + (int64_t)(int32_t)R.g2u * ((n1 * (n1 - 1)) >> 1);
+                    int64_t ve = va_ + (int64_t)(int32_t)R.gx[nq - 1] * n1 + (int64_t)(int32_t)R.g2v * ((n1 * (n1 - 1)) >> 1);
+                    int64_t bu = uabs64((int32_t)R.g2u) * (uint64_t)(n1 * n1) / 8 + 1, bv = uabs64((int32_t)R.g2v) * (uint64_t)(n1 * n1) / 8 + 1;
+                    int64_t margin = ((int64_t)FXR_TEX_PERSPECTIVE_MAX_ERROR << 8) + 256;
+                    inside = tex_inside(tex, &R.lv, (ua < ue ? ua : ue) - bu, (ua < ue ? ue : ua) + bu, (va_ < ve ? va_ : ve) - bv,
+                                        (va_ < ve ? ve : va_) + bv, margin);
+                }
+                if (!loop || zclamp || quad != cur_quad || inside != R.inside) {
+                    R.inside = inside;
+                    cur_quad = quad;
+                    loop = pick_loop(&R);
+                }
+                if (zclamp && huge) {
+                    /* one fragment at a time: the steps of u, v after each */
+                    for (int32_t k = xa; k < xb; k++) {
+                        int64_t zk = zs + pz.gx * (k - x);
+                        zk = zk < -((int64_t)1 << 30) ? -((int64_t)1 << 30) : zk > ((int64_t)1 << 30) ? ((int64_t)1 << 30) : zk;
+                        R.gx[QZ] = 0;
+                        R.c[QZ] = (uint32_t)zk + zbias;
+                        sl[0] = (fxr_fast_px)k;
+                        sr[0] = (fxr_fast_px)(k + 1);
+                        drawn += loop(&R);
+                        /* value(k + 1) = c + g (k + 1) still; the step moves on by g2 */
+                        R.c[nq - 2] -= R.g2u * (uint32_t)(k + 1);
+                        R.gx[nq - 2] += R.g2u;
+                        R.c[nq - 1] -= R.g2v * (uint32_t)(k + 1);
+                        R.gx[nq - 1] += R.g2v;
+                    }
+                } else {
+                    sl[0] = (fxr_fast_px)xa;
+                    sr[0] = (fxr_fast_px)xb;
+                    drawn += loop(&R);
+                }
+                xa = xb;
+            }
+            if (zclamp)
+                loop = 0;
+            x += L;
+        }
+        fxr_edge_step(&longe);
+        fxr_edge_step(&shorte);
+    }
+    return drawn;
+}
+
+uint32_t fxr_tex_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_tex_state *ts,
+                          const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c)
+{
+    int64_t zoff = 0;
+    if (ts->offset_on)
+        zoff = fxr_polygon_offset_z14(a, b, c, ts->offset_factor, ts->offset_units);
+    if (!ts->frag || ts->env == FXR_TEX_REPLACE) {
+        int32_t n = tex_small(fb, frame_w, frame_h, ts, a, b, c, (int32_t)zoff);
+        if (n >= 0)
+            return (uint32_t)n;
+    }
+    return tex_general(fb, frame_w, frame_h, ts, a, b, c, zoff);
+}
+
+#else
+typedef int fxr_raster_tex_unused;
+#endif
