@@ -53,6 +53,8 @@ SWEEP = (
     + [('pow%d%s' % (n, 'lin' if lerp else 'near'), {'FXR_POW_TABLE_SIZE': n, 'FXR_POW_TABLE_LERP': lerp}, None)
        for n in (64, 256, 1024) for lerp in (0, 1)]
     + axis('FXR_RSQRT_NEWTON', (0, 1), 'newton%d')
+    + axis('FXR_PERSPECTIVE_MAX_ERROR', (0, 16), 'pmaxerr%d')
+    + axis('FXR_TEX_PERSPECTIVE_MAX_ERROR', (1, 32), 'texpersp%d')
     + [('shade-' + sh, {}, {'shading': sh}) for sh in ('flat', 'gouraud', 'phong')]
 )
 
