@@ -29,6 +29,58 @@ static inline int fxr_fmt_l8(int fmt)
 #define FXR_S FXR_SUBPIXEL_BITS
 #define FXR_HALF (1 << (FXR_S - 1))
 
+/* A window vertex the 64-bit general paths can take. */
+static inline int fxr_rvert_in_range(const fxr_rvert *v)
+{
+    return v->x >= -FXR_RASTER_COORD_MAX && v->x <= FXR_RASTER_COORD_MAX &&
+           v->y >= -FXR_RASTER_COORD_MAX && v->y <= FXR_RASTER_COORD_MAX;
+}
+
+/* The frame of a triangle for the general rasterizers (raster_tri.c,
+   raster_tex.c): vertices sorted by y, top first (ties keep input order,
+   which does not matter: coverage depends only on the edges); twice the
+   signed area in y-down coordinates (> 0: the long edge v0-v2 is on the
+   left); the rows with centres in [y0, y2), j in [ceil((y0 - HALF)/2^S),
+   ceil((y2 - HALF)/2^S)), cut to the band and the frame: [j0, j1), jmid the
+   first row below v1; xmax the columns both hold.  Returns 0 when there is
+   nothing to draw (a vertex out of range, zero area, no row in the band). */
+typedef struct {
+    const fxr_rvert *v0, *v1, *v2;
+    int64_t area;
+    int32_t jmid, j0, j1, xmax;
+} fxr_tri_frame;
+
+static inline int32_t fxr_row_ceil(int32_t y)
+{
+    return (int32_t)fxr_floordiv64((int64_t)y - FXR_HALF + (1 << FXR_S) - 1, 1 << FXR_S);
+}
+
+static inline int fxr_tri_frame_set(fxr_tri_frame *f, const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h,
+                                    const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c)
+{
+    const fxr_rvert *v0 = a, *v1 = b, *v2 = c, *t;
+    if (!fxr_rvert_in_range(a) || !fxr_rvert_in_range(b) || !fxr_rvert_in_range(c))
+        return 0;
+    if (v1->y < v0->y) { t = v0; v0 = v1; v1 = t; }
+    if (v2->y < v1->y) { t = v1; v1 = v2; v2 = t; }
+    if (v1->y < v0->y) { t = v0; v0 = v1; v1 = t; }
+    f->area = ((int64_t)v1->x - v0->x) * ((int64_t)v2->y - v0->y) - ((int64_t)v2->x - v0->x) * ((int64_t)v1->y - v0->y);
+    if (f->area == 0)
+        return 0;
+    int32_t jtop = fxr_row_ceil(v0->y), jbot = fxr_row_ceil(v2->y);
+    int32_t band_lo = fb->y0, band_hi = fb->y0 + fb->height;
+    if (band_hi > frame_h) band_hi = frame_h;
+    if (band_lo < 0) band_lo = 0;
+    f->j0 = jtop > band_lo ? jtop : band_lo;
+    f->j1 = jbot < band_hi ? jbot : band_hi;
+    if (f->j0 >= f->j1)
+        return 0;
+    f->jmid = fxr_row_ceil(v1->y);
+    f->xmax = frame_w < fb->width ? frame_w : fb->width;
+    f->v0 = v0; f->v1 = v1; f->v2 = v2;
+    return 1;
+}
+
 /* Span ends of one edge, row by row: i = ceil((x_edge(yc) - HALF) / 2^S)
    exactly, as quotient + remainder (Bresenham). */
 typedef struct {

@@ -693,12 +693,6 @@ static inline int64_t plane64_at(const plane64 *p, const fxr_rvert *v0, int32_t 
     return p->base + ((dx * p->gx + dy * p->gy) >> S);
 }
 
-static int in_range(const fxr_rvert *v)
-{
-    return v->x >= -FXR_RASTER_COORD_MAX && v->x <= FXR_RASTER_COORD_MAX &&
-           v->y >= -FXR_RASTER_COORD_MAX && v->y <= FXR_RASTER_COORD_MAX;
-}
-
 /* round(x / d) for d = 1..128 (|x| < 2^38): a shift for a power of two (the
    segments inside a span), else one 2^24 reciprocal (a span's last one). */
 static inline int64_t div_small(int64_t x, int32_t d)
@@ -840,26 +834,12 @@ static int quad_level(const persp64 *P, const fxr_texture *t, const fxr_rvert *v
 static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_tex_state *ts,
                             const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, int64_t zoff)
 {
-    const fxr_rvert *v0 = a, *v1 = b, *v2 = c, *t;
-    if (!in_range(a) || !in_range(b) || !in_range(c))
+    fxr_tri_frame F;
+    if (!fxr_tri_frame_set(&F, fb, frame_w, frame_h, a, b, c))
         return 0;
-    if (v1->y < v0->y) { t = v0; v0 = v1; v1 = t; }
-    if (v2->y < v1->y) { t = v1; v1 = v2; v2 = t; }
-    if (v1->y < v0->y) { t = v0; v0 = v1; v1 = t; }
-    int64_t area = ((int64_t)v1->x - v0->x) * ((int64_t)v2->y - v0->y) - ((int64_t)v2->x - v0->x) * ((int64_t)v1->y - v0->y);
-    if (area == 0)
-        return 0;
-    int32_t jtop = (int32_t)fxr_floordiv64((int64_t)v0->y - HALF + (1 << S) - 1, 1 << S);
-    int32_t jmid = (int32_t)fxr_floordiv64((int64_t)v1->y - HALF + (1 << S) - 1, 1 << S);
-    int32_t jbot = (int32_t)fxr_floordiv64((int64_t)v2->y - HALF + (1 << S) - 1, 1 << S);
-    int32_t band_lo = fb->y0, band_hi = fb->y0 + fb->height;
-    if (band_hi > frame_h) band_hi = frame_h;
-    if (band_lo < 0) band_lo = 0;
-    int32_t j0 = jtop > band_lo ? jtop : band_lo;
-    int32_t j1 = jbot < band_hi ? jbot : band_hi;
-    if (j0 >= j1)
-        return 0;
-    int32_t xmax = frame_w < fb->width ? frame_w : fb->width;
+    const fxr_rvert *v0 = F.v0, *v1 = F.v1, *v2 = F.v2;
+    const int64_t area = F.area;
+    const int32_t jmid = F.jmid, j0 = F.j0, j1 = F.j1, xmax = F.xmax;
     const fxr_texture *tex = ts->tex;
     int fmt = fb->format;
     int replace = ts->env == FXR_TEX_REPLACE;

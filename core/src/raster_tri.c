@@ -32,7 +32,6 @@ int64_t fxr_tri_area2(const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c
     return -(((int64_t)b->x - a->x) * ((int64_t)c->y - a->y) - ((int64_t)c->x - a->x) * ((int64_t)b->y - a->y));
 }
 
-static int64_t floordiv(int64_t n, int64_t d) { return fxr_floordiv64(n, d); }
 
 typedef fxr_edge edge_walk;
 #define edge_init fxr_edge_init64
@@ -95,18 +94,12 @@ static inline int64_t plane_at(const plane *p, const fxr_rvert *v0, int32_t i, i
     return p->base + ((dx * p->gx + dy * p->gy) >> S);
 }
 
-static int in_range(const fxr_rvert *v)
-{
-    return v->x >= -FXR_RASTER_COORD_MAX && v->x <= FXR_RASTER_COORD_MAX &&
-           v->y >= -FXR_RASTER_COORD_MAX && v->y <= FXR_RASTER_COORD_MAX;
-}
-
 int64_t fxr_polygon_offset_z14(const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c,
                                fxr_q16 factor, fxr_q16 units)
 {
     /* the slope of a triangle the rasterizer rejects (a vertex beyond
        FXR_RASTER_COORD_MAX) is not needed: 0, and no product can overflow */
-    int ok = in_range(a) && in_range(b) && in_range(c);
+    int ok = fxr_rvert_in_range(a) && fxr_rvert_in_range(b) && fxr_rvert_in_range(c);
     int64_t area = ok ? -fxr_tri_area2(a, b, c) : 0;
     int64_t m = 0;
     if (area != 0) {
@@ -365,31 +358,12 @@ uint32_t fxr_general_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_
                               const fxr_rvert *c, int channels)
 {
     FXR_CONFIG_REF();
-    /* sort by y (top first); ties keep input order, which does not matter:
-       coverage depends only on the edges */
-    const fxr_rvert *v0 = a, *v1 = b, *v2 = c, *t;
-    if (!in_range(a) || !in_range(b) || !in_range(c))
+    fxr_tri_frame F;
+    if (!fxr_tri_frame_set(&F, fb, frame_w, frame_h, a, b, c))
         return 0;
-    if (v1->y < v0->y) { t = v0; v0 = v1; v1 = t; }
-    if (v2->y < v1->y) { t = v1; v1 = v2; v2 = t; }
-    if (v1->y < v0->y) { t = v0; v0 = v1; v1 = t; }
-    /* area in y-down coordinates: > 0 means the long edge v0-v2 is on the left */
-    int64_t area = ((int64_t)v1->x - v0->x) * ((int64_t)v2->y - v0->y) - ((int64_t)v2->x - v0->x) * ((int64_t)v1->y - v0->y);
-    if (area == 0)
-        return 0;
-
-    /* rows with centres in [y0, y2): j in [ceil((y0 - HALF)/2^S), ceil((y2 - HALF)/2^S)) */
-    int32_t jtop = (int32_t)floordiv((int64_t)v0->y - HALF + (1 << S) - 1, 1 << S);
-    int32_t jmid = (int32_t)floordiv((int64_t)v1->y - HALF + (1 << S) - 1, 1 << S);
-    int32_t jbot = (int32_t)floordiv((int64_t)v2->y - HALF + (1 << S) - 1, 1 << S);
-    int32_t band_lo = fb->y0, band_hi = fb->y0 + fb->height;
-    if (band_hi > frame_h) band_hi = frame_h;
-    if (band_lo < 0) band_lo = 0;
-    int32_t j0 = jtop > band_lo ? jtop : band_lo;
-    int32_t j1 = jbot < band_hi ? jbot : band_hi;
-    if (j0 >= j1)
-        return 0;
-    int32_t xmax = frame_w < fb->width ? frame_w : fb->width;
+    const fxr_rvert *v0 = F.v0, *v1 = F.v1, *v2 = F.v2;
+    const int64_t area = F.area;
+    const int32_t jmid = F.jmid, j0 = F.j0, j1 = F.j1, xmax = F.xmax;
 
     plane pz, pv[FXR_MAX_VARYINGS];
     int nv = st->nvary;
