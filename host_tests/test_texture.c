@@ -422,6 +422,9 @@ static int render_frame(const fxr_scene *sc, int fmt, int rows, uint32_t scratch
    pixel value, bytes swapped). */
 FXR_TEST(tex_fast_loops_equal_generic)
 {
+#if !FXR_ENABLE_TEX_FAST_LOOPS
+    FXR_SKIP("FXR_ENABLE_TEX_FAST_LOOPS 0: no specialised loops, every format is drawn by the generic one");
+#endif
     const int shadings[3] = { FXR_SHADING_FLAT, FXR_SHADING_GOURAUD, FXR_SHADING_PHONG };
     int cases = 0, skipped = 0;
     for (int mip = 0; mip < 2; mip++)

@@ -66,7 +66,8 @@ enum { QZ = 0, QC = 1 };
 #define mfac6 fxr_tex_mfac6
 #define mfac8 fxr_tex_mfac8
 
-#if (FXR_FORMATS & (1 << FXR_FMT_RGB565)) && (FXR_TEX_FORMATS & (1 << FXR_TEX_RGB565)) && !FXR_DITHER
+#if (FXR_FORMATS & (1 << FXR_FMT_RGB565)) && (FXR_TEX_FORMATS & (1 << FXR_TEX_RGB565)) && !FXR_DITHER && \
+    FXR_ENABLE_TEX_FAST_LOOPS
 /* mfac5 / mfac6 of whole texel values (nearest: the RGB565 loops) */
 static const uint16_t m5tab[32] = {
     0, 132, 264, 396, 529, 661, 793, 925, 1057, 1189, 1321, 1453, 1586, 1718, 1850, 1982,
@@ -412,7 +413,8 @@ static inline int32_t clampi(int32_t i, int32_t hi)
 #define SHADE_L_REP ((MODCH(31u << 8, mfac5(Fr)) << 11) | (MODCH(63u << 8, mfac6(Fg)) << 5) | MODCH(31u << 8, mfac5(Fb)))
 
 /* (with FXR_DITHER the generic loop dithers; these loops are left out) */
-#if (FXR_FORMATS & (1 << FXR_FMT_RGB565)) && !FXR_DITHER
+/* (FXR_ENABLE_TEX_FAST_LOOPS 0: left out as well, for flash) */
+#if (FXR_FORMATS & (1 << FXR_FMT_RGB565)) && !FXR_DITHER && FXR_ENABLE_TEX_FAST_LOOPS
 #if FXR_TEX_FORMATS & (1 << FXR_TEX_RGB565)
 /* name: filter (n, l), wrap (mask, clamp), env (mod, rep), q: quadratic u, v */
 TEX565_BODY(rows565_n_mask_mod, ADDR_MASK, FETCH_N_MASK, SHADE_N_MOD, 0)

@@ -43,6 +43,17 @@
 #ifndef FXR_ENABLE_TEX_LINEAR
 #define FXR_ENABLE_TEX_LINEAR 1
 #endif
+/** The specialised RGB565 span loops (RGB565 texture on an RGB565
+    framebuffer: nearest / bilinear, repeat / clamp, modulate / replace)
+    compiled in: 1 (default) or 0 (every textured fragment goes through the
+    generic loop: the same pixels, more instructions per fragment and less
+    flash; docs/textures.md "Cost" measures both). */
+#ifndef FXR_ENABLE_TEX_FAST_LOOPS
+#define FXR_ENABLE_TEX_FAST_LOOPS 1
+#endif
+#if FXR_ENABLE_TEX_FAST_LOOPS != 0 && FXR_ENABLE_TEX_FAST_LOOPS != 1
+#error "FXR_ENABLE_TEX_FAST_LOOPS must be 0 or 1"
+#endif
 /** Mipmapped textures compiled in: 1 (default) or 0 (a texture with more
     than one level is FXR_ERR_FORMAT). */
 #ifndef FXR_ENABLE_TEX_MIPMAP
