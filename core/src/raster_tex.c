@@ -269,16 +269,47 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
    planes (C + gx l + gy n), so only the pixel loop's values are live
    across it. */
 #if UINTPTR_MAX > 0xFFFFFFFFu
-#define UV_DECL(U0, V0)                                                                    \
-    uint64_t P_ = ((uint64_t)((U0) + 0x80000000u) << 32) | (uint32_t)((V0) + 0x80000000u); \
-    uint64_t S_ = ((uint64_t)(int64_t)(int32_t)R->gx[4] << 32) + (uint64_t)(int64_t)(int32_t)R->gx[5]; \
-    const uint64_t S2_ = ((uint64_t)(int64_t)(int32_t)R->g2u << 32) + (uint64_t)(int64_t)(int32_t)R->g2v; \
+/* 64-bit hosts: the per-pixel values travel two to a word, so the loop's
+   values fit the registers (16 live 32-bit values spilled on x86-64).  A
+   word's high half is a 32-bit value stepped mod 2^32 (what carries out of
+   it falls off bit 63); its low half a value biased by 2^31 and stepped by
+   the sign-extended step, so it never carries into the high half while its
+   signed value stays within (-2^31, 2^31) along the span (u, v: |u|, |v| <
+   2^30 at covered pixels, as above; colour: every stepped value is a
+   covered pixel's, within the vertex colours (Q.8, below 2^17) up to the
+   planes' rounding: the small-triangle planes' 64 units, the general
+   path's segments start from exact values and step by a chord between
+   covered pixels, or by the plane's gradient, below 2^18 when a span has
+   two pixels).
+   Each half is exactly the 32-bit targets' value:
+     zc_  depth (high: the depth test's (int32) z >> 14 is zc_ >> 46,
+          arithmetic) and green (low);
+     crb_ red (high) and blue (low);
+     P_   v (high) and u (low); the nearest mask loops keep v scaled by w
+          (v 2^lw mod 2^32: its texel row, times w, is (P_ >> 48) & mv,
+          with lw + lh <= 16, pick_loop's condition) so one constant shift
+          and one mask address the texel. */
+#define TEX_PACK64 1
+#define UV_DECL(U0, V0, VSH)                                                               \
+    uint64_t P_ = ((uint64_t)((uint32_t)(V0) << (VSH)) << 32) | (uint32_t)((U0) + 0x80000000u); \
+    uint64_t S_ = ((uint64_t)(R->gx[5] << (VSH)) << 32) + (uint64_t)(int64_t)(int32_t)R->gx[4]; \
+    const uint64_t S2_ = ((uint64_t)(R->g2v << (VSH)) << 32) + (uint64_t)(int64_t)(int32_t)R->g2u; \
     (void)S2_;
-#define UB ((uint32_t)(P_ >> 32))
-#define VB ((uint32_t)P_)
+#define UB ((uint32_t)P_)
+#define VB ((uint32_t)(P_ >> 32) + 0x80000000u)
 #define UV_STEP(QUAD) do { P_ += S_; if (QUAD) S_ += S2_; } while (0)
+#define COL_DECL(Z0, C1, C2, C3, GZ, G1, G2, G3)                                           \
+    uint64_t zc_ = ((uint64_t)(Z0) << 32) | (uint32_t)((C2) + 0x80000000u);                 \
+    const uint64_t gzc_ = ((uint64_t)(GZ) << 32) + (uint64_t)(int64_t)(int32_t)(G2);        \
+    uint64_t crb_ = ((uint64_t)(C1) << 32) | (uint32_t)((C3) + 0x80000000u);                 \
+    const uint64_t grb_ = ((uint64_t)(G1) << 32) + (uint64_t)(int64_t)(int32_t)(G3);
+#define ZD ((int32_t)((int64_t)zc_ >> 46))
+#define CR1 ((uint32_t)(crb_ >> 32))
+#define CR2 ((uint32_t)zc_ ^ 0x80000000u)
+#define CR3 ((uint32_t)crb_ ^ 0x80000000u)
+#define COL_STEP do { zc_ += gzc_; crb_ += grb_; } while (0)
 #else
-#define UV_DECL(U0, V0)                                                                    \
+#define UV_DECL(U0, V0, VSH)                                                               \
     uint32_t ub_ = (U0) + 0x80000000u, vb_ = (V0) + 0x80000000u;                           \
     uint32_t su_ = R->gx[4], sv_ = R->gx[5];                                               \
     const uint32_t s2u_ = R->g2u, s2v_ = R->g2v;                                           \
@@ -286,53 +317,64 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
 #define UB ub_
 #define VB vb_
 #define UV_STEP(QUAD) do { ub_ += su_; vb_ += sv_; if (QUAD) { su_ += s2u_; sv_ += s2v_; } } while (0)
+#define COL_DECL(Z0, C1, C2, C3, GZ, G1, G2, G3)                                           \
+    uint32_t z_ = (Z0), r1_ = (C1), r2_ = (C2), r3_ = (C3);                                \
+    const uint32_t gz_ = (GZ), g1_ = (G1), g2_ = (G2), g3_ = (G3);
+#define ZD ((int32_t)z_ >> 14)
+#define CR1 r1_
+#define CR2 r2_
+#define CR3 r3_
+#define COL_STEP do { z_ += gz_; r1_ += g1_; r2_ += g2_; r3_ += g3_; } while (0)
 #endif
 
-#define TEX565_BODY(NAME, ADDR_DECL, FETCH, SHADE, QUAD)                                  \
+/* k runs from cl - cr up to 0 against row and depth pointers at the span's
+   end (one counter, no end value); the fragments drawn are the span's
+   length less the depth test's misses (counted on the rarer side). */
+#define TEX565_BODY(NAME, ADDR_DECL, VSH, FETCH, SHADE, QUAD)                             \
     static TEX_NOINLINE uint32_t NAME(const tex_rows *R)                                   \
     {                                                                                      \
         uint8_t *crow = R->crow;                                                           \
         uint16_t *drow = R->drow;                                                          \
         uint32_t drawn = 0;                                                                \
+        const uint8_t *tb = R->lv.base;                                                    \
+        const uint32_t ts_ = R->lv.stride;                                                 \
+        const uint32_t gz = R->gx[QZ], g1 = R->gx[1], g2 = R->gx[2], g3 = R->gx[3];        \
+        const int32_t leq = R->leq;                                                        \
+        ADDR_DECL                                                                          \
+        (void)ts_; (void)tb;                                                               \
         for (int32_t n = 0; n < R->nrows; n++) {                                           \
             int32_t cl = R->l[n], cr = R->r[n];                                            \
             if (cl < cr) {                                                                 \
-                const uint8_t *tb = R->lv.base;                                            \
-                const uint32_t ts_ = R->lv.stride;                                         \
-                ADDR_DECL                                                                  \
                 const uint32_t kk = (uint32_t)cl, nn = (uint32_t)n;                        \
-                const uint32_t gz = R->gx[QZ], g1 = R->gx[1], g2 = R->gx[2], g3 = R->gx[3]; \
-                uint32_t z = R->c[QZ] + gz * kk + R->gy[QZ] * nn;                          \
-                uint32_t r1 = R->c[1] + g1 * kk + R->gy[1] * nn;                           \
-                uint32_t r2 = R->c[2] + g2 * kk + R->gy[2] * nn;                           \
-                uint32_t r3 = R->c[3] + g3 * kk + R->gy[3] * nn;                           \
-                UV_DECL(R->c[4] + R->gx[4] * kk + R->gy[4] * nn, R->c[5] + R->gx[5] * kk + R->gy[5] * nn) \
-                uint16_t *row = (uint16_t *)(void *)crow;                                  \
-                (void)ts_; (void)tb; (void)r1; (void)r2; (void)r3;                         \
+                COL_DECL(R->c[QZ] + gz * kk + R->gy[QZ] * nn, R->c[1] + g1 * kk + R->gy[1] * nn, \
+                         R->c[2] + g2 * kk + R->gy[2] * nn, R->c[3] + g3 * kk + R->gy[3] * nn, gz, g1, g2, g3) \
+                UV_DECL(R->c[4] + R->gx[4] * kk + R->gy[4] * nn, R->c[5] + R->gx[5] * kk + R->gy[5] * nn, VSH) \
+                uint16_t *row = (uint16_t *)(void *)crow + cr;                             \
+                intptr_t k = (intptr_t)cl - (intptr_t)cr;                                  \
                 if (!drow) {                                                               \
-                    for (int32_t k = cl; k < cr; k++) {                                    \
+                    do {                                                                   \
                         FETCH;                                                             \
                         row[k] = (uint16_t)(SHADE);                                        \
                         UV_STEP(QUAD);                                                     \
-                        r1 += g1; r2 += g2; r3 += g3;                                      \
-                    }                                                                      \
+                        COL_STEP;                                                          \
+                    } while (++k);                                                         \
                     drawn += (uint32_t)(cr - cl);                                          \
                 } else {                                                                   \
-                    const int32_t leq = R->leq;                                            \
-                    uint16_t *dr = drow;                                                   \
-                    uint32_t dn = 0;                                                       \
-                    for (int32_t k = cl; k < cr; k++) {                                    \
-                        int32_t dd = (int32_t)z >> 14;                                     \
+                    uint16_t *dr = drow + cr;                                              \
+                    uint32_t miss = 0;                                                     \
+                    do {                                                                   \
+                        int32_t dd = ZD;                                                   \
                         if (dd < (int32_t)dr[k]) {                                         \
                             dr[k] = (uint16_t)(dd + leq);                                  \
                             FETCH;                                                         \
                             row[k] = (uint16_t)(SHADE);                                    \
-                            dn++;                                                          \
+                        } else {                                                           \
+                            miss++;                                                        \
                         }                                                                  \
-                        z += gz; r1 += g1; r2 += g2; r3 += g3;                             \
+                        COL_STEP;                                                          \
                         UV_STEP(QUAD);                                                     \
-                    }                                                                      \
-                    drawn += dn;                                                           \
+                    } while (++k);                                                         \
+                    drawn += (uint32_t)(cr - cl) - miss;                                   \
                 }                                                                          \
             }                                                                              \
             crow += R->stride;                                                             \
@@ -347,7 +389,8 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
     const uint32_t mw = (uint32_t)R->lv.w - 1u, sv = 16u - (uint32_t)R->lv.lw;             \
     const uint32_t mv = ((uint32_t)R->lv.h - 1u) << R->lv.lw;                              \
     const uint32_t mh1 = (uint32_t)R->lv.h - 1u, lw_ = (uint32_t)R->lv.lw;                 \
-    (void)mh1; (void)lw_; (void)sv; (void)mv;
+    (void)mh1; (void)lw_; (void)sv; (void)mv;                                              \
+    ADDR_MASK64
 #define ADDR_CLAMP                                                                         \
     const int32_t wmax = R->lv.w - 1, hmax = R->lv.h - 1;
 
@@ -360,9 +403,23 @@ static inline int32_t clampi(int32_t i, int32_t hi)
 #define UNBIAS16(b) ((int32_t)((b) ^ 0x80000000u) >> 16)
 
 /* nearest texel p */
+#if defined(TEX_PACK64)
+/* u's texel and v's row (v scaled by w: VSH_NM) in one masked word */
+#define ADDR_MASK64 const uint64_t mm_ = mw | ((uint64_t)mv << 32); (void)mm_;
+#define VSH_NM lw_
+#define FETCH_N_MASK                                                                       \
+    uint64_t x_ = (P_ >> 16) & mm_;                                                        \
+    uint32_t p = ((const uint16_t *)(const void *)tb)[(uint32_t)x_ | (uint32_t)(x_ >> 32)]
+/* the signed v >> 16 */
+#define VS16 ((int32_t)((int64_t)P_ >> 48))
+#else
+#define ADDR_MASK64
+#define VSH_NM 0
 #define FETCH_N_MASK uint32_t p = ((const uint16_t *)(const void *)tb)[((UB >> 16) & mw) | ((VB >> sv) & mv)]
+#define VS16 UNBIAS16(VB)
+#endif
 #define FETCH_N_CLAMP                                                                      \
-    uint32_t p = ((const uint16_t *)(const void *)(tb + (uint32_t)clampi(UNBIAS16(VB), hmax) * ts_)) \
+    uint32_t p = ((const uint16_t *)(const void *)(tb + (uint32_t)clampi(VS16, hmax) * ts_)) \
                      [clampi(UNBIAS16(UB), wmax)]
 
 /* bilinear: the three channel sums F (Q5.16, Q6.16, Q5.16) */
@@ -407,9 +464,9 @@ static inline int32_t clampi(int32_t i, int32_t hi)
 /* a slightly negative colour (a plane's rounding at an edge) wraps to
    2^32 - k m with k m < 2^19: the sum then wraps below 2^20 and gives 0 */
 #define MODCH(C, M) (((C) * (M) + (1u << 19)) >> 20)
-#define SHADE_N_MOD ((MODCH(r1, m5tab[p >> 11]) << 11) | (MODCH(r2, m6tab[(p >> 5) & 63u]) << 5) | MODCH(r3, m5tab[p & 31u]))
+#define SHADE_N_MOD ((MODCH(CR1, m5tab[p >> 11]) << 11) | (MODCH(CR2, m6tab[(p >> 5) & 63u]) << 5) | MODCH(CR3, m5tab[p & 31u]))
 #define SHADE_N_REP p
-#define SHADE_L_MOD ((MODCH(r1, mfac5(Fr)) << 11) | (MODCH(r2, mfac6(Fg)) << 5) | MODCH(r3, mfac5(Fb)))
+#define SHADE_L_MOD ((MODCH(CR1, mfac5(Fr)) << 11) | (MODCH(CR2, mfac6(Fg)) << 5) | MODCH(CR3, mfac5(Fb)))
 #define SHADE_L_REP ((MODCH(31u << 8, mfac5(Fr)) << 11) | (MODCH(63u << 8, mfac6(Fg)) << 5) | MODCH(31u << 8, mfac5(Fb)))
 
 /* (with FXR_DITHER the generic loop dithers; these loops are left out) */
@@ -417,23 +474,23 @@ static inline int32_t clampi(int32_t i, int32_t hi)
 #if (FXR_FORMATS & (1 << FXR_FMT_RGB565)) && !FXR_DITHER && FXR_ENABLE_TEX_FAST_LOOPS
 #if FXR_TEX_FORMATS & (1 << FXR_TEX_RGB565)
 /* name: filter (n, l), wrap (mask, clamp), env (mod, rep), q: quadratic u, v */
-TEX565_BODY(rows565_n_mask_mod, ADDR_MASK, FETCH_N_MASK, SHADE_N_MOD, 0)
-TEX565_BODY(rows565_n_mask_rep, ADDR_MASK, FETCH_N_MASK, SHADE_N_REP, 0)
-TEX565_BODY(rows565_n_clamp_mod, ADDR_CLAMP, FETCH_N_CLAMP, SHADE_N_MOD, 0)
-TEX565_BODY(rows565_n_clamp_rep, ADDR_CLAMP, FETCH_N_CLAMP, SHADE_N_REP, 0)
-TEX565_BODY(rows565_n_mask_mod_q, ADDR_MASK, FETCH_N_MASK, SHADE_N_MOD, 1)
-TEX565_BODY(rows565_n_mask_rep_q, ADDR_MASK, FETCH_N_MASK, SHADE_N_REP, 1)
-TEX565_BODY(rows565_n_clamp_mod_q, ADDR_CLAMP, FETCH_N_CLAMP, SHADE_N_MOD, 1)
-TEX565_BODY(rows565_n_clamp_rep_q, ADDR_CLAMP, FETCH_N_CLAMP, SHADE_N_REP, 1)
+TEX565_BODY(rows565_n_mask_mod, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_MOD, 0)
+TEX565_BODY(rows565_n_mask_rep, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_REP, 0)
+TEX565_BODY(rows565_n_clamp_mod, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_MOD, 0)
+TEX565_BODY(rows565_n_clamp_rep, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_REP, 0)
+TEX565_BODY(rows565_n_mask_mod_q, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_MOD, 1)
+TEX565_BODY(rows565_n_mask_rep_q, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_REP, 1)
+TEX565_BODY(rows565_n_clamp_mod_q, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_MOD, 1)
+TEX565_BODY(rows565_n_clamp_rep_q, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_REP, 1)
 #if FXR_ENABLE_TEX_LINEAR
-TEX565_BODY(rows565_l_mask_mod, ADDR_MASK, FETCH_L_MASK, SHADE_L_MOD, 0)
-TEX565_BODY(rows565_l_mask_rep, ADDR_MASK, FETCH_L_MASK, SHADE_L_REP, 0)
-TEX565_BODY(rows565_l_clamp_mod, ADDR_CLAMP, FETCH_L_CLAMP, SHADE_L_MOD, 0)
-TEX565_BODY(rows565_l_clamp_rep, ADDR_CLAMP, FETCH_L_CLAMP, SHADE_L_REP, 0)
-TEX565_BODY(rows565_l_mask_mod_q, ADDR_MASK, FETCH_L_MASK, SHADE_L_MOD, 1)
-TEX565_BODY(rows565_l_mask_rep_q, ADDR_MASK, FETCH_L_MASK, SHADE_L_REP, 1)
-TEX565_BODY(rows565_l_clamp_mod_q, ADDR_CLAMP, FETCH_L_CLAMP, SHADE_L_MOD, 1)
-TEX565_BODY(rows565_l_clamp_rep_q, ADDR_CLAMP, FETCH_L_CLAMP, SHADE_L_REP, 1)
+TEX565_BODY(rows565_l_mask_mod, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_MOD, 0)
+TEX565_BODY(rows565_l_mask_rep, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_REP, 0)
+TEX565_BODY(rows565_l_clamp_mod, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_MOD, 0)
+TEX565_BODY(rows565_l_clamp_rep, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_REP, 0)
+TEX565_BODY(rows565_l_mask_mod_q, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_MOD, 1)
+TEX565_BODY(rows565_l_mask_rep_q, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_REP, 1)
+TEX565_BODY(rows565_l_clamp_mod_q, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_MOD, 1)
+TEX565_BODY(rows565_l_clamp_rep_q, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_REP, 1)
 #endif
 #define TEX_HAVE_565 1
 #endif
@@ -467,6 +524,12 @@ static tex_loop pick_loop(const tex_rows *R)
         int lin = t->filter == FXR_TEX_LINEAR;
         int quad = (R->g2u | R->g2v) != 0;
         int pot = R->lv.lw >= 0 && R->lv.lh >= 0 && R->lv.stride == 2u * (uint32_t)R->lv.w;
+#if defined(TEX_PACK64)
+        /* v scaled by w keeps its texel row only with lw + lh <= 16
+           (TEX565_BODY's packed words) */
+        if (!lin && R->lv.lw + R->lv.lh > 16)
+            pot = 0;
+#endif
         if (pot && ((t->wrap_s == FXR_TEX_REPEAT && t->wrap_t == FXR_TEX_REPEAT) || R->inside))
             return mask[lin][quad][rep];
         if (t->wrap_s == FXR_TEX_CLAMP && t->wrap_t == FXR_TEX_CLAMP)
