@@ -68,17 +68,18 @@ enum { QZ = 0, QC = 1 };
 
 #if (FXR_FORMATS & (1 << FXR_FMT_RGB565)) && (FXR_TEX_FORMATS & (1 << FXR_TEX_RGB565)) && !FXR_DITHER && \
     FXR_ENABLE_TEX_FAST_LOOPS
-/* mfac5 / mfac6 of whole texel values (nearest: the RGB565 loops) */
-static const uint16_t m5tab[32] = {
+/* mfac5 / mfac6 of whole texel values (nearest: the RGB565 loops), one
+   array (one base register in the loops: m6tab is m5tab + 32) */
+static const uint16_t mtab[32 + 64] = {
     0, 132, 264, 396, 529, 661, 793, 925, 1057, 1189, 1321, 1453, 1586, 1718, 1850, 1982,
-    2114, 2246, 2378, 2510, 2643, 2775, 2907, 3039, 3171, 3303, 3435, 3567, 3700, 3832, 3964, 4096
-};
-static const uint16_t m6tab[64] = {
+    2114, 2246, 2378, 2510, 2643, 2775, 2907, 3039, 3171, 3303, 3435, 3567, 3700, 3832, 3964, 4096,
     0, 65, 130, 195, 260, 325, 390, 455, 520, 585, 650, 715, 780, 845, 910, 975,
     1040, 1105, 1170, 1235, 1300, 1365, 1430, 1495, 1560, 1625, 1690, 1755, 1820, 1885, 1950, 2015,
     2081, 2146, 2211, 2276, 2341, 2406, 2471, 2536, 2601, 2666, 2731, 2796, 2861, 2926, 2991, 3056,
     3121, 3186, 3251, 3316, 3381, 3446, 3511, 3576, 3641, 3706, 3771, 3836, 3901, 3966, 4031, 4096
 };
+#define m5tab mtab
+#define m6tab (mtab + 32)
 #endif
 
 /* A level as the loops read it. */
@@ -341,6 +342,7 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
         const uint32_t gz = R->gx[QZ], g1 = R->gx[1], g2 = R->gx[2], g3 = R->gx[3];        \
         const int32_t leq = R->leq;                                                        \
         ADDR_DECL                                                                          \
+        LOOP_DECL                                                                          \
         (void)ts_; (void)tb;                                                               \
         for (int32_t n = 0; n < R->nrows; n++) {                                           \
             int32_t cl = R->l[n], cr = R->r[n];                                            \
@@ -428,13 +430,18 @@ static inline int32_t clampi(int32_t i, int32_t hi)
    (blue, green, red) by one multiply, so each weight multiplies all three;
    the fields never carry (the sums stay below 2^21, 2^22, 2^21), so F is
    exactly the per-channel sum of the 32-bit targets. */
-#define SPREAD(t) (((uint64_t)(t) * 0x100010001u) & 0x0000F80007E0001Fu)
+/* The multiplier read once per call from a volatile object: the compiler
+   then multiplies (one instruction) instead of expanding the constant
+   into shifts and adds (four): spread_mul, next to the loops. */
+#define SPREAD(t) (((uint64_t)(t) * spread_k_) & 0x0000F80007E0001Fu)
+#define SPREAD_DECL const uint64_t spread_k_ = spread_mul;
 #define BILIN(P00, P10, P01, P11)                                                          \
     uint64_t top_ = SPREAD(P00) * (256u - a_) + SPREAD(P10) * a_;                          \
     uint64_t bot_ = SPREAD(P01) * (256u - a_) + SPREAD(P11) * a_;                          \
     uint64_t f_ = top_ * (256u - b_) + bot_ * b_;                                          \
     uint32_t Fr = (uint32_t)(f_ >> 43), Fg = (uint32_t)(f_ >> 21) & 0x3FFFFFu, Fb = (uint32_t)f_ & 0x1FFFFFu
 #else
+#define SPREAD_DECL
 #define CH565(P, SH, M) (((P) >> (SH)) & (M))
 #define BILIN(P00, P10, P01, P11)                                                          \
     uint32_t Fr = (CH565(P00, 11, 31u) * (256u - a_) + CH565(P10, 11, 31u) * a_) * (256u - b_) + \
@@ -445,12 +452,19 @@ static inline int32_t clampi(int32_t i, int32_t hi)
                   (CH565(P01, 0, 31u) * (256u - a_) + CH565(P11, 0, 31u) * a_) * b_
 #endif
 
+/* the texel rows: (64-bit hosts) times the stride, which leaves the shift
+   count's register free; (32-bit targets) shifted by lw, no multiply */
+#if defined(TEX_PACK64)
+#define LROW(r) (tb + ((r) & mh1) * ts_)
+#else
+#define LROW(r) (tb + 2u * (((r) & mh1) << lw_))
+#endif
 #define FETCH_L_MASK                                                                       \
     uint32_t us_ = UB - 32768u, vs_ = VB - 32768u;                                         \
     uint32_t a_ = (us_ >> 8) & 255u, b_ = (vs_ >> 8) & 255u;                               \
     uint32_t i0_ = (us_ >> 16) & mw, i1_ = ((us_ >> 16) + 1u) & mw;                        \
-    const uint16_t *ra_ = (const uint16_t *)(const void *)tb + (((vs_ >> 16) & mh1) << lw_); \
-    const uint16_t *rb_ = (const uint16_t *)(const void *)tb + ((((vs_ >> 16) + 1u) & mh1) << lw_); \
+    const uint16_t *ra_ = (const uint16_t *)(const void *)LROW(vs_ >> 16);                 \
+    const uint16_t *rb_ = (const uint16_t *)(const void *)LROW((vs_ >> 16) + 1u);          \
     BILIN(ra_[i0_], ra_[i1_], rb_[i0_], rb_[i1_])
 #define FETCH_L_CLAMP                                                                      \
     uint32_t us_ = UB - 32768u, vs_ = VB - 32768u;                                         \
@@ -474,6 +488,7 @@ static inline int32_t clampi(int32_t i, int32_t hi)
 #if (FXR_FORMATS & (1 << FXR_FMT_RGB565)) && !FXR_DITHER && FXR_ENABLE_TEX_FAST_LOOPS
 #if FXR_TEX_FORMATS & (1 << FXR_TEX_RGB565)
 /* name: filter (n, l), wrap (mask, clamp), env (mod, rep), q: quadratic u, v */
+#define LOOP_DECL
 TEX565_BODY(rows565_n_mask_mod, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_MOD, 0)
 TEX565_BODY(rows565_n_mask_rep, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_REP, 0)
 TEX565_BODY(rows565_n_clamp_mod, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_MOD, 0)
@@ -483,6 +498,11 @@ TEX565_BODY(rows565_n_mask_rep_q, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_REP, 
 TEX565_BODY(rows565_n_clamp_mod_q, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_MOD, 1)
 TEX565_BODY(rows565_n_clamp_rep_q, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_REP, 1)
 #if FXR_ENABLE_TEX_LINEAR
+#undef LOOP_DECL
+#define LOOP_DECL SPREAD_DECL
+#if defined(TEX_PACK64)
+static const volatile uint64_t spread_mul = 0x100010001u;
+#endif
 TEX565_BODY(rows565_l_mask_mod, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_MOD, 0)
 TEX565_BODY(rows565_l_mask_rep, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_REP, 0)
 TEX565_BODY(rows565_l_clamp_mod, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_MOD, 0)
