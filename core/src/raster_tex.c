@@ -344,13 +344,17 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
         ADDR_DECL                                                                          \
         LOOP_DECL                                                                          \
         (void)ts_; (void)tb;                                                               \
+        uint32_t b0 = R->c[QZ], b1 = R->c[1], b2 = R->c[2], b3 = R->c[3], b4 = R->c[4], b5 = R->c[5]; \
         for (int32_t n = 0; n < R->nrows; n++) {                                           \
             int32_t cl = R->l[n], cr = R->r[n];                                            \
+            if (n) {   /* the planes at the row's pixel 0 (row 0: c) */                    \
+                b0 += R->gy[QZ]; b1 += R->gy[1]; b2 += R->gy[2];                           \
+                b3 += R->gy[3]; b4 += R->gy[4]; b5 += R->gy[5];                            \
+            }                                                                              \
             if (cl < cr) {                                                                 \
-                const uint32_t kk = (uint32_t)cl, nn = (uint32_t)n;                        \
-                COL_DECL(R->c[QZ] + gz * kk + R->gy[QZ] * nn, R->c[1] + g1 * kk + R->gy[1] * nn, \
-                         R->c[2] + g2 * kk + R->gy[2] * nn, R->c[3] + g3 * kk + R->gy[3] * nn, gz, g1, g2, g3) \
-                UV_DECL(R->c[4] + R->gx[4] * kk + R->gy[4] * nn, R->c[5] + R->gx[5] * kk + R->gy[5] * nn, VSH) \
+                const uint32_t kk = (uint32_t)cl;                                          \
+                COL_DECL(b0 + gz * kk, b1 + g1 * kk, b2 + g2 * kk, b3 + g3 * kk, gz, g1, g2, g3) \
+                UV_DECL(b4 + R->gx[4] * kk, b5 + R->gx[5] * kk, VSH)                       \
                 uint16_t *row = (uint16_t *)(void *)crow + cr;                             \
                 intptr_t k = (intptr_t)cl - (intptr_t)cr;                                  \
                 if (!drow) {                                                               \
@@ -1185,9 +1189,13 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
                     }
                 }
                 /* the values and steps at xa (t pixels into the segment) */
-                int64_t t = xa - x;
+                int64_t t = xa - x, tt = (t * (t - 1)) >> 1;
                 for (int k = 0; k < na; k++) {
-                    int64_t v = sv[k] + sg[k] * t + q2[k] * ((t * (t - 1)) >> 1), g = sg[k] + q2[k] * t, g2 = q2[k];
+                    int64_t v = sv[k], g = sg[k], g2 = q2[k];
+                    if (t) {   /* (t = 0, the usual case: the segment's own values) */
+                        v += sg[k] * t + q2[k] * tt;
+                        g += q2[k] * t;
+                    }
                     if (k >= nv) { v >>= lvl; g >>= lvl; g2 >>= lvl; }
                     g = g > INT32_MAX ? INT32_MAX : g < INT32_MIN ? INT32_MIN : g;
                     R.gx[1 + k] = (uint32_t)(int32_t)g;
