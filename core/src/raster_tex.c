@@ -1055,6 +1055,17 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
         for (int k = 0; k < nv; k++)
             plane64_setup(&pl[k], A[0][k], A[1][k], A[2][k], v0, v1, v2, area, lim);
         seg_log = TEX_AFFINE_SEG_LOG;
+        /* Level 0 with 32-bit gradients: the 32-bit steps do not drift at
+           all (plane64_at(x + L) = plane64_at(x) + L gx exactly, and the
+           loops step mod 2^32), so a whole span is one segment: the same
+           values at every pixel, one loop call instead of one per 64
+           pixels.  (A level > 0 steps gx >> level: there the segments
+           bound the drift.) */
+        int exact = level == 0 && pz.gx >= INT32_MIN && pz.gx <= INT32_MAX;
+        for (int k = 0; k < na; k++)
+            exact = exact && pl[k].gx >= INT32_MIN && pl[k].gx <= INT32_MAX;
+        if (exact)
+            seg_log = 30;
     }
     int32_t seg = 1 << seg_log;
 
