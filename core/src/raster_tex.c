@@ -318,16 +318,9 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
 #define UB ub_
 #define VB vb_
 #define UV_STEP(QUAD) do { ub_ += su_; vb_ += sv_; if (QUAD) { su_ += s2u_; sv_ += s2v_; } } while (0)
-#define COL_DECL(Z0, C1, C2, C3, GZ, G1, G2, G3)                                           \
-    uint32_t z_ = (Z0), r1_ = (C1), r2_ = (C2), r3_ = (C3);                                \
-    const uint32_t gz_ = (GZ), g1_ = (G1), g2_ = (G2), g3_ = (G3);
-#define ZD ((int32_t)z_ >> 14)
-#define CR1 r1_
-#define CR2 r2_
-#define CR3 r3_
-#define COL_STEP do { z_ += gz_; r1_ += g1_; r2_ += g2_; r3_ += g3_; } while (0)
 #endif
 
+#if defined(TEX_PACK64)
 /* k runs from cl - cr up to 0 against row and depth pointers at the span's
    end (one counter, no end value); the fragments drawn are the span's
    length less the depth test's misses (counted on the rarer side). */
@@ -388,6 +381,64 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
         }                                                                                  \
         return drawn;                                                                      \
     }
+#else
+/* 32-bit targets: one register per value (the code the M0+ / M4 figures measure) */
+#define CR1 r1
+#define CR2 r2
+#define CR3 r3
+#define TEX565_BODY(NAME, ADDR_DECL, VSH, FETCH, SHADE, QUAD)                              \
+    static TEX_NOINLINE uint32_t NAME(const tex_rows *R)                                   \
+    {                                                                                      \
+        uint8_t *crow = R->crow;                                                           \
+        uint16_t *drow = R->drow;                                                          \
+        uint32_t drawn = 0;                                                                \
+        for (int32_t n = 0; n < R->nrows; n++) {                                           \
+            int32_t cl = R->l[n], cr = R->r[n];                                            \
+            if (cl < cr) {                                                                 \
+                const uint8_t *tb = R->lv.base;                                            \
+                const uint32_t ts_ = R->lv.stride;                                         \
+                ADDR_DECL                                                                  \
+                const uint32_t kk = (uint32_t)cl, nn = (uint32_t)n;                        \
+                const uint32_t gz = R->gx[QZ], g1 = R->gx[1], g2 = R->gx[2], g3 = R->gx[3]; \
+                uint32_t z = R->c[QZ] + gz * kk + R->gy[QZ] * nn;                          \
+                uint32_t r1 = R->c[1] + g1 * kk + R->gy[1] * nn;                           \
+                uint32_t r2 = R->c[2] + g2 * kk + R->gy[2] * nn;                           \
+                uint32_t r3 = R->c[3] + g3 * kk + R->gy[3] * nn;                           \
+                UV_DECL(R->c[4] + R->gx[4] * kk + R->gy[4] * nn, R->c[5] + R->gx[5] * kk + R->gy[5] * nn, VSH) \
+                uint16_t *row = (uint16_t *)(void *)crow;                                  \
+                (void)ts_; (void)tb; (void)r1; (void)r2; (void)r3;                         \
+                if (!drow) {                                                               \
+                    for (int32_t k = cl; k < cr; k++) {                                    \
+                        FETCH;                                                             \
+                        row[k] = (uint16_t)(SHADE);                                        \
+                        UV_STEP(QUAD);                                                     \
+                        r1 += g1; r2 += g2; r3 += g3;                                      \
+                    }                                                                      \
+                    drawn += (uint32_t)(cr - cl);                                          \
+                } else {                                                                   \
+                    const int32_t leq = R->leq;                                            \
+                    uint16_t *dr = drow;                                                   \
+                    uint32_t dn = 0;                                                       \
+                    for (int32_t k = cl; k < cr; k++) {                                    \
+                        int32_t dd = (int32_t)z >> 14;                                     \
+                        if (dd < (int32_t)dr[k]) {                                         \
+                            dr[k] = (uint16_t)(dd + leq);                                  \
+                            FETCH;                                                         \
+                            row[k] = (uint16_t)(SHADE);                                    \
+                            dn++;                                                          \
+                        }                                                                  \
+                        z += gz; r1 += g1; r2 += g2; r3 += g3;                             \
+                        UV_STEP(QUAD);                                                     \
+                    }                                                                      \
+                    drawn += dn;                                                           \
+                }                                                                          \
+            }                                                                              \
+            crow += R->stride;                                                             \
+            if (drow) drow += R->width;                                                    \
+        }                                                                                  \
+        return drawn;                                                                      \
+    }
+#endif
 
 /* repeat, power-of-two: u's texel (u >> 16) & (w - 1); v's row offset
    ((v >> (16 - lw)) & ((h - 1) << lw)) texels, rows packed (stride = 2 w) */
