@@ -13,9 +13,10 @@
  * starts from values evaluated exactly at its first pixel (affine: the
  * planes; perspective: perspective-correct barycentrics), steps linearly
  * to its end, and is drawn by the same row loops as one row.  Affine
- * segments are at most TEX_AFFINE_SEG pixels (the 32-bit steps then drift
- * by at most 32 units of 2^-16 texel); perspective segments are as long as
- * the FXR_TEX_PERSPECTIVE_MAX_ERROR bound allows.
+ * segments are whole spans at level 0 (the 32-bit steps are the exact plane
+ * values there), else at most TEX_AFFINE_SEG pixels (the steps of a level
+ * > 0 then drift by at most 32 units of 2^-16 texel); perspective segments
+ * are as long as the FXR_TEX_PERSPECTIVE_MAX_ERROR bound allows.
  *
  * The fragment (the semantics every loop computes exactly):
  *   texel factors  m per channel in [0, 4096] (4096 = 1.0): the texel, or
