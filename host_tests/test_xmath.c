@@ -21,7 +21,7 @@ FXR_TEST(xmath_split_products_exact)
     static const int32_t edge[] = { 0, 1, -1, 0xFFFF, 0x10000, -0x10000, 0x7FFF, -0x8000, (1 << 30) - 1, -(1 << 30),
                                     INT32_MAX, INT32_MIN };
     const int ne = (int)(sizeof edge / sizeof *edge);
-    long bad_u = 0, bad_s = 0, bad_16 = 0, bad_dot = 0, n = 0;
+    long bad_u = 0, bad_s = 0, bad_16 = 0, bad_dot = 0, bad_dot2 = 0, n = 0;
     for (long i = 0; i < 400000; i++) {
         int32_t a = i < ne * ne ? edge[i / ne] : rnd32(&s), b = i < ne * ne ? edge[i % ne] : rnd32(&s);
         n++;
@@ -32,11 +32,17 @@ FXR_TEST(xmath_split_products_exact)
         int32_t a0 = a >> 2, a1 = rnd32(&s) >> 2, a2 = rnd32(&s) >> 2, b1 = rnd32(&s), b2 = rnd32(&s);
         int64_t want = (int64_t)a0 * b + (int64_t)a1 * b1 + (int64_t)a2 * b2;
         bad_dot += fxr_sdot3_64(a0, b, a1, b1, a2, b2) != want;
+        /* sdot2_64's: |a| <= 2^30 (plane differences, gradients), b any int32 */
+        int32_t c0 = a >> 1, c1 = rnd32(&s) >> 1;
+        if (i < ne * ne) { c0 = edge[i / ne] == INT32_MIN ? -(1 << 30) : c0; c1 = (1 << 30) * ((i & 1) ? 1 : -1); }
+        bad_dot2 += fxr_sdot2_64(c0, b, c1, b1) != (int64_t)c0 * b + (int64_t)c1 * b1;
     }
     printf("xmath split products: %ld pairs (the %d x %d edge values first): umul64 %ld, smul64 %ld, smul32x16 %ld, "
-           "sdot3_64 %ld differ from the native product\n", n, ne, ne, bad_u, bad_s, bad_16, bad_dot);
+           "sdot3_64 %ld, sdot2_64 %ld differ from the native product\n", n, ne, ne, bad_u, bad_s, bad_16, bad_dot,
+           bad_dot2);
     FXR_CHECK_EQ_INT("fxr_umul64 split vs native: pairs differing", bad_u, 0);
     FXR_CHECK_EQ_INT("fxr_smul64 split vs native: pairs differing", bad_s, 0);
     FXR_CHECK_EQ_INT("fxr_smul32x16 split vs native: pairs differing", bad_16, 0);
     FXR_CHECK_EQ_INT("fxr_sdot3_64 split vs native: triples differing", bad_dot, 0);
+    FXR_CHECK_EQ_INT("fxr_sdot2_64 split vs native: pairs of products differing", bad_dot2, 0);
 }

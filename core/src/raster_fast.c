@@ -58,7 +58,7 @@ typedef struct {
     int32_t nrows;
     uint32_t c[NPL];            /* plane values at pixel 0 of the first row */
     uint32_t gx[NPL], gy[NPL];  /* per pixel, per row */
-    uint64_t gx64;              /* RGB565 on 64-bit hosts: the three colour steps in one word */
+    uint64_t c64, gx64, gy64;   /* RGB565 on 64-bit hosts: the three colour planes in one word */
     uint8_t *crow;              /* colour row of the first row */
     uint16_t *drow;             /* depth row of the first row, or NULL: no depth test */
     int32_t stride, width;
@@ -67,8 +67,10 @@ typedef struct {
 
 #if defined(__GNUC__)
 #define FXR_NOINLINE __attribute__((noinline))
+#define FXR_ALWAYS_INLINE inline __attribute__((always_inline))
 #else
 #define FXR_NOINLINE
+#define FXR_ALWAYS_INLINE inline
 #endif
 
 /* RGB565 on a 64-bit host: the three channels in one word, blue Q5.11 at
@@ -143,21 +145,107 @@ typedef struct { uint32_t r, g, b; } rgb3;
 
 #define NC3 0
 #if FXR_HAS_RGB565
-static FXR_NOINLINE uint32_t rows_565(const fast_rows *R)
 #if FXR_FAST_565_64
-#define CT uint64_t
-#define CINIT (((uint64_t)(v1 >> 16) << 33) | ((uint64_t)v2 << 17) | (v1 & 0xFFFFu))
-#define CSTEP c += R->gx64
-#define PXT uint16_t
-#define STORE row[k] = PX565_64(c)
-DEF_ROWS_BODY
+/* RGB565 on a 64-bit host: the packed word is linear in the three planes
+   (B + G 2^17 + R 2^33 mod 2^64, each the true signed plane value), so the
+   row's value steps by gy64 and a span's first value is c + gx64 cl: at a
+   covered pixel every field is inside [0, 2^16) and holds exactly the
+   channel of the 32-bit targets.  One body per depth mode (none, LESS,
+   LEQUAL), so no row tests it. */
+static FXR_ALWAYS_INLINE uint32_t rows_565_64(const fast_rows *R, const int dm)
+{
+    uint32_t cz = R->c[PZ];
+    uint64_t cc = R->c64;
+    const uint32_t gz = R->gx[PZ], gzy = R->gy[PZ];
+    const uint64_t gc = R->gx64, gcy = R->gy64, mask = PX565_MASK;
+    uint16_t *crow = (uint16_t *)(void *)R->crow;
+    uint16_t *drow = R->drow;
+    const size_t cstride = (size_t)R->stride / 2u, dstride = (size_t)R->width;
+    const fxr_fast_px *lp = R->l, *rp = R->r, *end = R->l + R->nrows;
+    uint32_t drawn = 0;
+    for (; lp < end; lp++, rp++) {
+        int32_t cl = *lp, cr = *rp;
+        if (cl < cr) {
+            uint32_t z = cz + gz * (uint32_t)cl;
+            uint64_t c = cc + gc * (uint64_t)(uint32_t)cl;
+            if (dm == 0) {
+                for (int32_t k = cl; k < cr; k++) { crow[k] = (uint16_t)(((c & mask) * 0x400801u) >> 33); c += gc; }
+                drawn += (uint32_t)(cr - cl);
+            } else {
+                for (int32_t k = cl; k < cr; k++) {
+                    int32_t dd = (int32_t)z >> 14;
+                    if (dm == 2 ? dd <= (int32_t)drow[k] : dd < (int32_t)drow[k]) {
+                        drow[k] = (uint16_t)dd;
+                        crow[k] = (uint16_t)(((c & mask) * 0x400801u) >> 33);
+                        drawn++;
+                    }
+                    z += gz; c += gc;
+                }
+            }
+        }
+        cz += gzy; cc += gcy;
+        crow += cstride;
+        if (dm) drow += dstride;
+    }
+    return drawn;
+}
+static FXR_NOINLINE uint32_t rows_565(const fast_rows *R)
+{
+    if (!R->drow) return rows_565_64(R, 0);
+    if (FXR_DEPTH_FUNCS == 2 || (FXR_DEPTH_FUNCS == 3 && R->leq)) return rows_565_64(R, 2);
+    return rows_565_64(R, 1);
+}
 #else
-#define CT rbg
-#define CINIT { v1, v2 }
-#define CSTEP (c.rb += g1, c.g += g2)
-#define PXT uint16_t
-#define STORE row[k] = (uint16_t)PX565(c.rb, c.g)
-DEF_ROWS_BODY
+/* RGB565 in 32 bits: red | blue packed (Q5.11 each), green Q6.10 kept in
+   the top half of its word (the plane times 2^16, mod 2^32: the same
+   16-bit value at a covered pixel), so each channel is two shifts and no
+   mask: red (rb >> 27) << 11, green (g >> 26) << 5, blue (rb << 16) >> 27.
+   One body per depth mode, as on 64-bit hosts. */
+static FXR_ALWAYS_INLINE uint32_t rows_565_32(const fast_rows *R, const int dm)
+{
+    uint32_t cz = R->c[PZ], crb = R->c[P1], cg = R->c[P2] << 16;
+    const uint32_t gz = R->gx[PZ], grb = R->gx[P1], gg = R->gx[P2] << 16;
+    const uint32_t gzy = R->gy[PZ], grby = R->gy[P1], ggy = R->gy[P2] << 16;
+    uint16_t *crow = (uint16_t *)(void *)R->crow;
+    uint16_t *drow = R->drow;
+    const int32_t cstride = R->stride / 2, dstride = R->width;
+    const fxr_fast_px *lp = R->l, *rp = R->r, *end = R->l + R->nrows;
+    uint32_t drawn = 0;
+    for (; lp < end; lp++, rp++) {
+        int32_t cl = *lp, cr = *rp;
+        if (cl < cr) {
+            uint32_t z = cz + gz * (uint32_t)cl;
+            uint32_t rb = crb + grb * (uint32_t)cl, g = cg + gg * (uint32_t)cl;
+            if (dm == 0) {
+                for (int32_t k = cl; k < cr; k++) {
+                    crow[k] = (uint16_t)(((rb >> 27) << 11) | ((g >> 26) << 5) | ((rb << 16) >> 27));
+                    rb += grb; g += gg;
+                }
+                drawn += (uint32_t)(cr - cl);
+            } else {
+                for (int32_t k = cl; k < cr; k++) {
+                    int32_t dd = (int32_t)z >> 14;
+                    if (dm == 2 ? dd <= (int32_t)drow[k] : dd < (int32_t)drow[k]) {
+                        drow[k] = (uint16_t)dd;
+                        crow[k] = (uint16_t)(((rb >> 27) << 11) | ((g >> 26) << 5) | ((rb << 16) >> 27));
+                        drawn++;
+                    }
+                    z += gz; rb += grb; g += gg;
+                }
+            }
+        }
+        cz += gzy; crb += grby; cg += ggy;
+        crow += cstride;
+        if (dm) drow += dstride;
+    }
+    return drawn;
+}
+static FXR_NOINLINE uint32_t rows_565(const fast_rows *R)
+{
+    if (!R->drow) return rows_565_32(R, 0);
+    if (FXR_DEPTH_FUNCS == 2 || (FXR_DEPTH_FUNCS == 3 && R->leq)) return rows_565_32(R, 2);
+    return rows_565_32(R, 1);
+}
 #endif
 #undef CT
 #undef CINIT
@@ -335,13 +423,13 @@ static inline int fast_plane(const fxr_fast_tri *t, int lg, int32_t a0, int32_t 
                              uint32_t *gx, uint32_t *gy)
 {
     int32_t d1 = a1 - a0, d2 = a2 - a0;
-    int64_t x = (fxr_smul64(d1, t->b1x) + fxr_smul64(d2, t->b2x) + t->half) >> t->T;
-    int64_t y = (fxr_smul64(d1, t->b1y) + fxr_smul64(d2, t->b2y) + t->half) >> t->T;
+    int64_t x = (fxr_sdot2_64(d1, t->b1x, d2, t->b2x) + t->half) >> t->T;
+    int64_t y = (fxr_sdot2_64(d1, t->b1y, d2, t->b2y) + t->half) >> t->T;
     if ((uint64_t)(x + ((int64_t)1 << lg)) >= ((uint64_t)2 << lg) || (uint64_t)(y + ((int64_t)1 << lg)) >= ((uint64_t)2 << lg))
         return 0;
     /* V(i, j) = a0 + floor((gx (xc - x0) + gy (yc - y0)) / 2^S) at pixel 0 of
        row j0: |gx|, |gy| < 2^30 and the offsets < 2^21, so the sum fits */
-    *c = (uint32_t)(int32_t)((int64_t)a0 + ((fxr_smul64((int32_t)x, t->ox) + fxr_smul64((int32_t)y, t->oy)) >> S));
+    *c = (uint32_t)(int32_t)((int64_t)a0 + (fxr_sdot2_64((int32_t)x, t->ox, (int32_t)y, t->oy) >> S));
     *gx = (uint32_t)(int32_t)x;
     *gy = (uint32_t)(int32_t)y;
     return 1;
@@ -550,6 +638,14 @@ static FXR_NOINLINE uint32_t rows_persp(const fast_rows *R, const persp_gouraud 
 
 /* ---- the Gouraud / flat fast path ---- */
 
+#if FXR_FAST_565_64
+/* the packed RGB565 word of three signed plane values (red, green, blue) */
+static inline uint64_t pack64(uint32_t r, uint32_t g, uint32_t b)
+{
+    return ((uint64_t)(int64_t)(int32_t)r << 33) + ((uint64_t)(int64_t)(int32_t)g << 17) + (uint64_t)(int64_t)(int32_t)b;
+}
+#endif
+
 int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_fast_state *st,
                           const fxr_vrec *a, const fxr_vrec *b, const fxr_vrec *c)
 {
@@ -613,7 +709,9 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
     pc[PZ] += (FXR_ENABLE_OFFSET ? (uint32_t)st->zoff : 0u) + (1u << 13);
     int is565 = fxr_fmt_565(fmt);
     pc[P3] = pgx[P3] = pgy[P3] = 0;
-    R.gx64 = 0;
+#if FXR_FAST_565_64
+    R.c64 = R.gx64 = R.gy64 = 0;
+#endif
     persp_gouraud G;
     if (persp) {
         if (!persp_planes(&T, v0->w, v1->w, v2->w, G.pc, G.pgx, G.pgy))
@@ -633,8 +731,9 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
             return -1;
         pc[P1] = (cr << 16) + cb; pgx[P1] = (gxr << 16) + gxb; pgy[P1] = (gyr << 16) + gyb;
 #if FXR_FAST_565_64
-        R.gx64 = ((uint64_t)(int64_t)(int32_t)gxr << 33) + ((uint64_t)(int64_t)(int32_t)pgx[P2] << 17) +
-                 (uint64_t)(int64_t)(int32_t)gxb;
+        R.c64 = pack64(cr, pc[P2], cb);
+        R.gx64 = pack64(gxr, pgx[P2], gxb);
+        R.gy64 = pack64(gyr, pgy[P2], gyb);
 #endif
     } else if (gouraud) {
         /* Q8.8 vertex colours, Q8.16 planes */
@@ -655,6 +754,9 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
         if (is565) {
             pc[P1] = ((uint32_t)st->flat[0] << 16) + st->flat[2];
             pc[P2] = st->flat[1];
+#if FXR_FAST_565_64
+            R.c64 = pack64(st->flat[0], st->flat[1], st->flat[2]);
+#endif
         } else {
             pc[P1] = (uint32_t)st->flat[0] << 8;
             pc[P2] = (uint32_t)st->flat[1] << 8;

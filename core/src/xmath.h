@@ -71,6 +71,24 @@ static inline int64_t fxr_sdot3_64(int32_t a0, int32_t b0, int32_t a1, int32_t b
 #endif
 }
 
+/* a0 b0 + a1 b1, exact where the sum fits in int64 (every |a| < 2^31 and
+   |b| < 2^31 with one of them below 2^30): one carry chain, as above */
+static inline int64_t fxr_sdot2_64(int32_t a0, int32_t b0, int32_t a1, int32_t b1)
+{
+#if FXR_NO_MUL64
+    int32_t ah0 = a0 >> 16, bh0 = b0 >> 16, ah1 = a1 >> 16, bh1 = b1 >> 16;
+    uint32_t al0 = (uint32_t)a0 & 0xFFFFu, bl0 = (uint32_t)b0 & 0xFFFFu, al1 = (uint32_t)a1 & 0xFFFFu;
+    uint32_t bl1 = (uint32_t)b1 & 0xFFFFu;
+    int64_t hh = (int64_t)(ah0 * bh0) + (ah1 * bh1);
+    int64_t mid = (int64_t)(ah0 * (int32_t)bl0) + (int64_t)((int32_t)al0 * bh0) + (int64_t)(ah1 * (int32_t)bl1) +
+                  (int64_t)((int32_t)al1 * bh1);
+    uint64_t ll = (uint64_t)(al0 * bl0) + (al1 * bl1);
+    return (int64_t)(((uint64_t)hh << 32) + ((uint64_t)mid << 16) + ll);
+#else
+    return (int64_t)a0 * b0 + (int64_t)a1 * b1;
+#endif
+}
+
 /* a (32-bit) times b (16-bit), exact: two 16 x 16 products where there is
    no 32x32->64 multiply */
 static inline int64_t fxr_smul32x16(int32_t a, int16_t b)
