@@ -335,14 +335,19 @@ static uint32_t rows(const fast_rows *R, int fmt)
 
 /* The spans of rows [j, jend) between edges a (left) and b (right),
    clamped to [0, xmax); appends to t->l, t->r. */
-static inline void walk(fxr_fast_tri *t, fxr_edge *a, fxr_edge *b, int32_t j, int32_t jend, int32_t xmax)
+static inline void walk(fxr_fast_tri *t, fxr_edge *a, fxr_edge *b, int32_t j, int32_t jend, int32_t xmax, int clamp)
 {
     int32_t ai = a->i, ae = a->e, aD = a->D, asq = a->sq, asr = a->sr;
     int32_t bi = b->i, be = b->e, bD = b->D, bsq = b->sq, bsr = b->sr;
     int32_t n = t->nrows;
     for (; j < jend; j++, n++) {
-        t->l[n] = (fxr_fast_px)(ai < 0 ? 0 : ai > xmax ? xmax : ai);
-        t->r[n] = (fxr_fast_px)(bi > xmax ? xmax : bi < 0 ? 0 : bi);
+        if (clamp) {
+            t->l[n] = (fxr_fast_px)(ai < 0 ? 0 : ai > xmax ? xmax : ai);
+            t->r[n] = (fxr_fast_px)(bi > xmax ? xmax : bi < 0 ? 0 : bi);
+        } else {
+            t->l[n] = (fxr_fast_px)ai;
+            t->r[n] = (fxr_fast_px)bi;
+        }
         ae += asr; ai += asq;
         if (ae > aD) { ae -= aD; ai++; }
         be += bsr; bi += bsq;
@@ -383,6 +388,7 @@ static inline int fast_begin(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t
     if (t->j0 >= t->j1)
         return 0;
     t->jmid = (v1->y - HALF + (1 << S) - 1) >> S;
+    t->xl = xl; t->xh = xh;
     /* reference pixel and coordinates relative to its corner (< 2^14) */
     t->io = xl >> S;
     t->jo = v0->y >> S;
@@ -489,16 +495,33 @@ static inline void fast_spans(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_
     shorte.i += io;
     t->nrows = 0;
     fxr_edge *le = long_left ? &longe : &shorte, *re = long_left ? &shorte : &longe;
+    /* every edge point of a covered row lies in [xl, xh], so with the
+       vertices inside [0, xmax] (subpixels) every span is already inside
+       the framebuffer: no clamping */
+    if (t->xl >= 0 && t->xh <= xmax * FXR_SUBPIXEL_ONE) {
+        if (upper) {
+            int32_t jm = t->jmid < t->j1 ? t->jmid : t->j1;
+            walk(t, le, re, t->j0, jm, xmax, 0);
+            if (t->jmid < t->j1) {
+                fxr_edge_init32(&shorte, X[1], Y[1], X[2], Y[2], t->jmid - t->jo);
+                shorte.i += io;
+                walk(t, le, re, t->jmid, t->j1, xmax, 0);
+            }
+        } else {
+            walk(t, le, re, t->j0, t->j1, xmax, 0);
+        }
+        return;
+    }
     if (upper) {
         int32_t jm = t->jmid < t->j1 ? t->jmid : t->j1;
-        walk(t, le, re, t->j0, jm, xmax);
+        walk(t, le, re, t->j0, jm, xmax, 1);
         if (t->jmid < t->j1) {
             fxr_edge_init32(&shorte, X[1], Y[1], X[2], Y[2], t->jmid - t->jo);
             shorte.i += io;
-            walk(t, le, re, t->jmid, t->j1, xmax);
+            walk(t, le, re, t->jmid, t->j1, xmax, 1);
         }
     } else {
-        walk(t, le, re, t->j0, t->j1, xmax);
+        walk(t, le, re, t->j0, t->j1, xmax, 1);
     }
 }
 

@@ -308,6 +308,7 @@ typedef struct {
     const fxr_vrec *v[3];               /* the vertices sorted top to bottom */
     int32_t X[3], Y[3];                 /* relative to the reference pixel's corner, < 2^14 */
     int32_t io, jo, j0, j1, jmid;       /* reference pixel; rows [j0, j1) in the band; middle row */
+    int32_t xl, xh;                     /* the vertices' x range, subpixels */
     int32_t area;                       /* y-down, > 0: the long edge v0-v2 is on the left */
     int32_t b1x, b2x, b1y, b2y, T, ox, oy;
     int32_t B1x, B2x, B1y, B2y, Tb;     /* the same to 14 bits (RGB565 colour planes) */
