@@ -697,16 +697,20 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
         if (v2->w < wlo) wlo = v2->w;
         if (v2->w > whi) whi = v2->w;
         if (whi != wlo) {
-            int32_t range = 0;
+            /* the largest channel range in the Q.16 scale (fxr_span_shift:
+               5, 6, 5 for RGB565, else 8) */
+            int32_t sh0 = fxr_span_shift(fmt, 0), sh1 = fxr_span_shift(fmt, 1);
+            int32_t rg[3];
             for (int k = 0; k < 3; k++) {
                 int32_t lo = v0->c[k], hi = v0->c[k];
                 if (v1->c[k] < lo) lo = v1->c[k];
                 if (v1->c[k] > hi) hi = v1->c[k];
                 if (v2->c[k] < lo) lo = v2->c[k];
                 if (v2->c[k] > hi) hi = v2->c[k];
-                int32_t rg = (hi - lo) << fxr_span_shift(fmt, k);
-                if (rg > range) range = rg;
+                rg[k] = hi - lo;
             }
+            int32_t rb = rg[0] > rg[2] ? rg[0] : rg[2];
+            int32_t range = (rb << sh0) > (rg[1] << sh1) ? rb << sh0 : rg[1] << sh1;
             persp = fxr_persp_colour(wlo, whi, whi, range);
         }
     }
@@ -752,12 +756,17 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
             !fast_plane16(&T, v0->c[1], v1->c[1], v2->c[1], &pc[P2], &pgx[P2], &pgy[P2]) ||
             !fast_plane16(&T, v0->c[2], v1->c[2], v2->c[2], &cb, &gxb, &gyb))
             return -1;
-        pc[P1] = (cr << 16) + cb; pgx[P1] = (gxr << 16) + gxb; pgy[P1] = (gyr << 16) + gyb;
 #if FXR_FAST_565_64
-        R.c64 = pack64(cr, pc[P2], cb);
-        R.gx64 = pack64(gxr, pgx[P2], gxb);
-        R.gy64 = pack64(gyr, pgy[P2], gyb);
+        if (fmt == FXR_FMT_RGB565) {
+            /* rows_565 reads only the 64-bit word */
+            R.c64 = pack64(cr, pc[P2], cb);
+            R.gx64 = pack64(gxr, pgx[P2], gxb);
+            R.gy64 = pack64(gyr, pgy[P2], gyb);
+        } else
 #endif
+        {
+            pc[P1] = (cr << 16) + cb; pgx[P1] = (gxr << 16) + gxb; pgy[P1] = (gyr << 16) + gyb;
+        }
     } else if (gouraud) {
         /* Q8.8 vertex colours, Q8.16 planes */
         if (!fast_plane(&T, 28, (int32_t)v0->c[0] << 8, (int32_t)v1->c[0] << 8, (int32_t)v2->c[0] << 8, &pc[P1],
