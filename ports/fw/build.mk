@@ -103,3 +103,7 @@ DEMO_TARGETS += fw-anim
 # Issue-14 reference-scene images (320 x 240, full-frame band, full scratch)
 # and the 160 x 120 full-scratch twin of the microbit's spheres.
 include ports/fw/reference.mk
+
+# The tools/texcost scenes on Cortex-M4F and M0+ (instructions per textured
+# fragment, `make tex-cost-fw`).
+include ports/fw/texcost.mk
