@@ -25,8 +25,12 @@ report:
 	python3 tools/report/sweep.py --build $(BUILD)/report --frames $(REPORT_FRAMES) \
 	    --md docs/error-vs-runtime.md --png docs/img/error-vs-runtime.png $(if $(REPORT_ONLY),--only $(REPORT_ONLY))
 
-# Instructions per textured fragment (docs/textures.md): callgrind on
-# fxr-report-probe for the scenes of tools/texcost/.  Not a test.
+# Instructions per textured fragment (docs/textures.md, docs/performance.md):
+# callgrind on fxr-report-probe for the scenes of tools/texcost/ (x86), and
+# the same scenes as firmware under QEMU on Cortex-M4F and M0+
+# (ports/fw/texcost.mk, tools/texcost/measure-fw.sh).  Prints the three
+# tables and writes them to tools/texcost/results.md (committed), which
+# `make bench` copies into docs/performance.md.  Not a test.
 .PHONY: tex-cost
-tex-cost: $(BUILD)/fxr-report-probe
-	@tools/texcost/measure.sh $(BUILD)/fxr-report-probe
+tex-cost: $(BUILD)/fxr-report-probe fw-texcost-build $(FW_PLUGIN)
+	@tools/texcost/report.sh $(BUILD)/fxr-report-probe $(FW_TC_OUT) "$(FW_TC_TARGETS)" $(FW_PLUGIN) "$(FW_TC_NAMES)" tools/texcost/results.md

@@ -36,3 +36,12 @@ fw-texcost-build:
 # docs/performance.md (tools/texcost/results.md, committed).
 tex-cost-fw: fw-texcost-build $(FW_PLUGIN) $(BUILD)/fxr-report-probe
 	@tools/texcost/measure-fw.sh $(FW_TC_OUT) "$(FW_TC_TARGETS)" $(FW_PLUGIN) $(BUILD)/fxr-report-probe "$(FW_TC_NAMES)"
+
+# The same images, checked only (no counting): each prints the CRC and
+# fragment count of its host build and of fxr-report-probe.  Not in `make
+# test`: building the eight images (a per-scene core each) takes minutes on
+# two cores; `make test-firmware` already runs textured scenes (texcube,
+# texground) on every target.
+.PHONY: test-texcost-fw
+test-texcost-fw: fw-texcost-build $(BUILD)/fxr-report-probe
+	@TEXCOST_CHECK=1 tools/texcost/measure-fw.sh $(FW_TC_OUT) "$(FW_TC_TARGETS)" - $(BUILD)/fxr-report-probe "$(FW_TC_NAMES)"

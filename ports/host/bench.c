@@ -1588,6 +1588,54 @@ static void targets_table(FILE *o, const row *rows, int nrows, const row *ref, c
     fprintf(o, "\n");
 }
 
+/* Issue 18's cost of a textured fragment: the tables `make tex-cost` writes
+   to TEXCOST_FILE (tools/texcost/report.sh: x86 callgrind, Cortex-M4F and
+   M0+ under QEMU), copied with where they come from.  Not measured here:
+   the firmware part builds eight images and runs QEMU (a few minutes). */
+#define TEXCOST_FILE "tools/texcost/results.md"
+static void texcost_section(FILE *o)
+{
+    fprintf(o, "## Textured fragments (issue 18)\n\n");
+    FILE *f = fopen(TEXCOST_FILE, "r");
+    char l[4096], rev[64] = "", tree[64] = "", date[64] = "", ccore[64] = "";
+    int have_data = 0;
+    if (f && fgets(l, sizeof l, f) && sscanf(l, "<!-- texcost-data git=%63s core=%63s date=%63s", rev, tree, date) == 3)
+        have_data = 1;
+    if (!have_data) {
+        fprintf(o, "Not measured: %s is missing or has no data line; `make tex-cost` measures the instructions per "
+                   "textured fragment on x86, Cortex-M4F and M0+ and writes it, and `make bench` copies it here.\n\n",
+                TEXCOST_FILE);
+        if (f)
+            fclose(f);
+        return;
+    }
+    core_tree(ccore, sizeof ccore);
+    fprintf(o, "Instructions per written fragment of one 320 x 240 frame, RGB565 colour + 16-bit depth, one RGB565 "
+               "texture (examples/textures/bricks.png, 64 x 64, repeat) modulated with the Gouraud colour, for the "
+               "four scenes of tools/texcost/: `nearest` and `linear` (bilinear) on a quad filling the frame and facing "
+               "the camera (constant w: affine spans), `nearest-persp` and `linear-persp` on a ground plane at a "
+               "grazing angle (perspective-correct: the span is cut into segments, affine or quadratic in x). Columns: fragments written (the frame's "
+               "`fxr_stats.pixels_drawn`); instructions in raster_tex.c's span loops (its `rows*` functions: per-row "
+               "set-up and the per-pixel loop); in the whole textured path (`fxr_tex_triangle` inclusive: triangle "
+               "set-up, perspective segments, loops, helpers); in the frame (clear, vertices, everything); each per "
+               "fragment.\n\n"
+               "x86-64: callgrind on `fxr-report-probe --rgb565` (the full core). Cortex-M4F and M0+: the same scenes "
+               "baked by fxr-bake into firmware (ports/fw/texcost.mk: one full-frame band, full vertex scratch, the "
+               "scene's pruned core), counted by the QEMU instruction-count plugin (tools/texcost/measure-fw.sh: the "
+               "loops by address range, `fxr_tex_triangle` from its entry to its return site, the frame between the "
+               "firmware's markers, band CRC callbacks excluded); the M0+ figures are a `-mcpu=cortex-m0plus` "
+               "Thumb-1 binary run on mps2-an385. Every firmware image printed the CRC and fragment count of the "
+               "host build of the same image and of fxr-report-probe: the same pixels on all three.\n\n"
+               "(Copied from %s, written by `make tex-cost` at git `%s` on %s, core/ tree `%s`%s. `make bench` does not "
+               "run it (it builds eight firmware images and runs QEMU): run `make tex-cost` first to refresh it.)\n\n",
+            TEXCOST_FILE, rev, date, tree,
+            strcmp(tree, ccore) == 0 && strcmp(ccore, "dirty") != 0 ? ": the same core/ as this run"
+                                                                    : ": **core/ differs from this run's**");
+    while (fgets(l, sizeof l, f))
+        fputs(l, o);   /* ### one table per target */
+    fclose(f);
+}
+
 static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], int quick, int have_valgrind, double secs)
 {
     char cpu[256], rev[64], b1[32];
@@ -1800,6 +1848,7 @@ static void write_report(FILE *o, const row *rows, int nrows, int sizes[][2], in
     else
         fprintf(o, "## Reference scene on Cortex-M\n\nNot in %s: `make firmware-report` measures the reference scene on "
                    "Cortex-M4F and M0+ under QEMU (ports/fw/reference.mk) and `make bench` then copies its section here.\n\n", FW_DOC);
+    texcost_section(o);
     copy_file_into(o, "ports/host/bench-notes.md", "<!-- notes -->", NULL);
 }
 

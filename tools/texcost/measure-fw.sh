@@ -33,6 +33,8 @@
 # the scene file (the x86 run the x86 table counts, full core): the same
 # pixels, so the same work.  Any mismatch or failed run: one message naming
 # target and scene, exit 1, nothing printed for it.
+# TEXCOST_CHECK=1 (`make test-texcost-fw`): only those checks, one line per
+# image, no counting.
 set -euo pipefail
 [ $# = 5 ] || { echo "usage: tools/texcost/measure-fw.sh FW_OUT \"TARGETS\" PLUGIN PROBE \"SCENES\"" >&2; exit 2; }
 out=$1 targets=$2 plugin=$3 probe=$4 scenes=$5
@@ -58,10 +60,12 @@ for t in $targets; do
     m0plus) title="Cortex-M0+ (Thumb-1 \`-mcpu=cortex-m0plus\` binary on QEMU mps2-an385)" ;;
     *) title="$t" ;;
   esac
-  echo "### $title"
-  echo
-  echo "| scene | fragments | span loops / fragment | textured path / fragment | frame / fragment | loops used |"
-  echo "|---|---:|---:|---:|---:|---|"
+  if [ "${TEXCOST_CHECK:-0}" = 0 ]; then
+    echo "### $title"
+    echo
+    echo "| scene | fragments | span loops / fragment | textured path / fragment | frame / fragment | loops used |"
+    echo "|---|---:|---:|---:|---:|---|"
+  fi
   for s in $scenes; do
     ex=tc${s//-/}
     elf=$out/$t/$ex.elf
@@ -72,6 +76,14 @@ for t in $targets; do
     hfrag=$(printf '%s\n' "$want" | sed -n 's/.* pixels=\([0-9]*\).*/\1/p')
     [ "$hcrc" = "${pcrc[$s]}" ] && [ "$hfrag" = "${pfrag[$s]}" ] ||
       die "$t $s: the firmware host build gives crc=$hcrc pixels=$hfrag, fxr-report-probe crc=${pcrc[$s]} pixels=${pfrag[$s]}"
+    if [ "${TEXCOST_CHECK:-0}" != 0 ]; then
+      got=$("$root/scripts/fw-run" "$t" "$elf" 2>&1) || die "$t $s: exit status $? under QEMU: $(printf '%s\n' "$got" | head -3)"
+      line=$(printf '%s\n' "$got" | grep "^fxr example=$ex " | head -1 || true)
+      [ "$line" = "$want" ] || die "$t $s: firmware printed '${line:-<no result line>}', the host build '$want'"
+      echo "test-texcost-fw: ok $t $s crc=$hcrc pixels=$hfrag (= host build = fxr-report-probe)"
+      nok=$((${nok:-0} + 1))
+      continue
+    fi
     # symbols: the rows* loops of raster_tex.o, and fxr_tex_triangle, in the ELF
     nm -S --defined-only "$elf" 2>/dev/null > "$tmp/nm" || arm-none-eabi-nm -S --defined-only "$elf" > "$tmp/nm"
     names=$(arm-none-eabi-nm --defined-only "$texo" | awk '$2 ~ /^[tT]$/ && $3 ~ /^rows/ {print $3}' | sort -u)
@@ -121,5 +133,6 @@ for t in $targets; do
     awk -v s="$s" -v f="$hfrag" -v l="$loops" -v t="$tri" -v a="$frame" -v n="$used" \
       'BEGIN { printf "| %s | %d | %.1f | %.1f | %.1f | %s|\n", s, f, l / f, t / f, a / f, n }'
   done
-  echo
+  [ "${TEXCOST_CHECK:-0}" = 0 ] && echo
 done
+if [ "${TEXCOST_CHECK:-0}" != 0 ]; then echo "test-texcost-fw: ok (${nok:-0} images, every CRC and fragment count equals the host's and fxr-report-probe's)"; fi
