@@ -58,7 +58,7 @@ typedef struct {
     int32_t nrows;
     uint32_t c[NPL];            /* plane values at pixel 0 of the first row */
     uint32_t gx[NPL], gy[NPL];  /* per pixel, per row */
-    uint64_t gx64;              /* RGB565 on 64-bit hosts: the three colour steps in one word */
+    uint64_t c64, gx64, gy64;   /* RGB565 on 64-bit hosts: the three colour planes in one word */
     uint8_t *crow;              /* colour row of the first row */
     uint16_t *drow;             /* depth row of the first row, or NULL: no depth test */
     int32_t stride, width;
@@ -67,8 +67,10 @@ typedef struct {
 
 #if defined(__GNUC__)
 #define FXR_NOINLINE __attribute__((noinline))
+#define FXR_ALWAYS_INLINE inline __attribute__((always_inline))
 #else
 #define FXR_NOINLINE
+#define FXR_ALWAYS_INLINE inline
 #endif
 
 /* RGB565 on a 64-bit host: the three channels in one word, blue Q5.11 at
@@ -143,21 +145,107 @@ typedef struct { uint32_t r, g, b; } rgb3;
 
 #define NC3 0
 #if FXR_HAS_RGB565
-static FXR_NOINLINE uint32_t rows_565(const fast_rows *R)
 #if FXR_FAST_565_64
-#define CT uint64_t
-#define CINIT (((uint64_t)(v1 >> 16) << 33) | ((uint64_t)v2 << 17) | (v1 & 0xFFFFu))
-#define CSTEP c += R->gx64
-#define PXT uint16_t
-#define STORE row[k] = PX565_64(c)
-DEF_ROWS_BODY
+/* RGB565 on a 64-bit host: the packed word is linear in the three planes
+   (B + G 2^17 + R 2^33 mod 2^64, each the true signed plane value), so the
+   row's value steps by gy64 and a span's first value is c + gx64 cl: at a
+   covered pixel every field is inside [0, 2^16) and holds exactly the
+   channel of the 32-bit targets.  One body per depth mode (none, LESS,
+   LEQUAL), so no row tests it. */
+static FXR_ALWAYS_INLINE uint32_t rows_565_64(const fast_rows *R, const int dm)
+{
+    uint32_t cz = R->c[PZ];
+    uint64_t cc = R->c64;
+    const uint32_t gz = R->gx[PZ], gzy = R->gy[PZ];
+    const uint64_t gc = R->gx64, gcy = R->gy64, mask = PX565_MASK;
+    uint16_t *crow = (uint16_t *)(void *)R->crow;
+    uint16_t *drow = R->drow;
+    const size_t cstride = (size_t)R->stride / 2u, dstride = (size_t)R->width;
+    const fxr_fast_px *lp = R->l, *rp = R->r, *end = R->l + R->nrows;
+    uint32_t drawn = 0;
+    for (; lp < end; lp++, rp++) {
+        int32_t cl = *lp, cr = *rp;
+        if (cl < cr) {
+            uint32_t z = cz + gz * (uint32_t)cl;
+            uint64_t c = cc + gc * (uint64_t)(uint32_t)cl;
+            if (dm == 0) {
+                for (int32_t k = cl; k < cr; k++) { crow[k] = (uint16_t)(((c & mask) * 0x400801u) >> 33); c += gc; }
+                drawn += (uint32_t)(cr - cl);
+            } else {
+                for (int32_t k = cl; k < cr; k++) {
+                    int32_t dd = (int32_t)z >> 14;
+                    if (dm == 2 ? dd <= (int32_t)drow[k] : dd < (int32_t)drow[k]) {
+                        drow[k] = (uint16_t)dd;
+                        crow[k] = (uint16_t)(((c & mask) * 0x400801u) >> 33);
+                        drawn++;
+                    }
+                    z += gz; c += gc;
+                }
+            }
+        }
+        cz += gzy; cc += gcy;
+        crow += cstride;
+        if (dm) drow += dstride;
+    }
+    return drawn;
+}
+static FXR_NOINLINE uint32_t rows_565(const fast_rows *R)
+{
+    if (!R->drow) return rows_565_64(R, 0);
+    if (FXR_DEPTH_FUNCS == 2 || (FXR_DEPTH_FUNCS == 3 && R->leq)) return rows_565_64(R, 2);
+    return rows_565_64(R, 1);
+}
 #else
-#define CT rbg
-#define CINIT { v1, v2 }
-#define CSTEP (c.rb += g1, c.g += g2)
-#define PXT uint16_t
-#define STORE row[k] = (uint16_t)PX565(c.rb, c.g)
-DEF_ROWS_BODY
+/* RGB565 in 32 bits: red | blue packed (Q5.11 each), green Q6.10 kept in
+   the top half of its word (the plane times 2^16, mod 2^32: the same
+   16-bit value at a covered pixel), so each channel is two shifts and no
+   mask: red (rb >> 27) << 11, green (g >> 26) << 5, blue (rb << 16) >> 27.
+   One body per depth mode, as on 64-bit hosts. */
+static FXR_ALWAYS_INLINE uint32_t rows_565_32(const fast_rows *R, const int dm)
+{
+    uint32_t cz = R->c[PZ], crb = R->c[P1], cg = R->c[P2] << 16;
+    const uint32_t gz = R->gx[PZ], grb = R->gx[P1], gg = R->gx[P2] << 16;
+    const uint32_t gzy = R->gy[PZ], grby = R->gy[P1], ggy = R->gy[P2] << 16;
+    uint16_t *crow = (uint16_t *)(void *)R->crow;
+    uint16_t *drow = R->drow;
+    const int32_t cstride = R->stride / 2, dstride = R->width;
+    const fxr_fast_px *lp = R->l, *rp = R->r, *end = R->l + R->nrows;
+    uint32_t drawn = 0;
+    for (; lp < end; lp++, rp++) {
+        int32_t cl = *lp, cr = *rp;
+        if (cl < cr) {
+            uint32_t z = cz + gz * (uint32_t)cl;
+            uint32_t rb = crb + grb * (uint32_t)cl, g = cg + gg * (uint32_t)cl;
+            if (dm == 0) {
+                for (int32_t k = cl; k < cr; k++) {
+                    crow[k] = (uint16_t)(((rb >> 27) << 11) | ((g >> 26) << 5) | ((rb << 16) >> 27));
+                    rb += grb; g += gg;
+                }
+                drawn += (uint32_t)(cr - cl);
+            } else {
+                for (int32_t k = cl; k < cr; k++) {
+                    int32_t dd = (int32_t)z >> 14;
+                    if (dm == 2 ? dd <= (int32_t)drow[k] : dd < (int32_t)drow[k]) {
+                        drow[k] = (uint16_t)dd;
+                        crow[k] = (uint16_t)(((rb >> 27) << 11) | ((g >> 26) << 5) | ((rb << 16) >> 27));
+                        drawn++;
+                    }
+                    z += gz; rb += grb; g += gg;
+                }
+            }
+        }
+        cz += gzy; crb += grby; cg += ggy;
+        crow += cstride;
+        if (dm) drow += dstride;
+    }
+    return drawn;
+}
+static FXR_NOINLINE uint32_t rows_565(const fast_rows *R)
+{
+    if (!R->drow) return rows_565_32(R, 0);
+    if (FXR_DEPTH_FUNCS == 2 || (FXR_DEPTH_FUNCS == 3 && R->leq)) return rows_565_32(R, 2);
+    return rows_565_32(R, 1);
+}
 #endif
 #undef CT
 #undef CINIT
@@ -247,14 +335,19 @@ static uint32_t rows(const fast_rows *R, int fmt)
 
 /* The spans of rows [j, jend) between edges a (left) and b (right),
    clamped to [0, xmax); appends to t->l, t->r. */
-static inline void walk(fxr_fast_tri *t, fxr_edge *a, fxr_edge *b, int32_t j, int32_t jend, int32_t xmax)
+static inline void walk(fxr_fast_tri *t, fxr_edge *a, fxr_edge *b, int32_t j, int32_t jend, int32_t xmax, int clamp)
 {
     int32_t ai = a->i, ae = a->e, aD = a->D, asq = a->sq, asr = a->sr;
     int32_t bi = b->i, be = b->e, bD = b->D, bsq = b->sq, bsr = b->sr;
     int32_t n = t->nrows;
     for (; j < jend; j++, n++) {
-        t->l[n] = (fxr_fast_px)(ai < 0 ? 0 : ai > xmax ? xmax : ai);
-        t->r[n] = (fxr_fast_px)(bi > xmax ? xmax : bi < 0 ? 0 : bi);
+        if (clamp) {
+            t->l[n] = (fxr_fast_px)(ai < 0 ? 0 : ai > xmax ? xmax : ai);
+            t->r[n] = (fxr_fast_px)(bi > xmax ? xmax : bi < 0 ? 0 : bi);
+        } else {
+            t->l[n] = (fxr_fast_px)ai;
+            t->r[n] = (fxr_fast_px)bi;
+        }
         ae += asr; ai += asq;
         if (ae > aD) { ae -= aD; ai++; }
         be += bsr; bi += bsq;
@@ -295,6 +388,7 @@ static inline int fast_begin(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t
     if (t->j0 >= t->j1)
         return 0;
     t->jmid = (v1->y - HALF + (1 << S) - 1) >> S;
+    t->xl = xl; t->xh = xh;
     /* reference pixel and coordinates relative to its corner (< 2^14) */
     t->io = xl >> S;
     t->jo = v0->y >> S;
@@ -335,13 +429,13 @@ static inline int fast_plane(const fxr_fast_tri *t, int lg, int32_t a0, int32_t 
                              uint32_t *gx, uint32_t *gy)
 {
     int32_t d1 = a1 - a0, d2 = a2 - a0;
-    int64_t x = (fxr_smul64(d1, t->b1x) + fxr_smul64(d2, t->b2x) + t->half) >> t->T;
-    int64_t y = (fxr_smul64(d1, t->b1y) + fxr_smul64(d2, t->b2y) + t->half) >> t->T;
+    int64_t x = (fxr_sdot2_64(d1, t->b1x, d2, t->b2x) + t->half) >> t->T;
+    int64_t y = (fxr_sdot2_64(d1, t->b1y, d2, t->b2y) + t->half) >> t->T;
     if ((uint64_t)(x + ((int64_t)1 << lg)) >= ((uint64_t)2 << lg) || (uint64_t)(y + ((int64_t)1 << lg)) >= ((uint64_t)2 << lg))
         return 0;
     /* V(i, j) = a0 + floor((gx (xc - x0) + gy (yc - y0)) / 2^S) at pixel 0 of
        row j0: |gx|, |gy| < 2^30 and the offsets < 2^21, so the sum fits */
-    *c = (uint32_t)(int32_t)((int64_t)a0 + ((fxr_smul64((int32_t)x, t->ox) + fxr_smul64((int32_t)y, t->oy)) >> S));
+    *c = (uint32_t)(int32_t)((int64_t)a0 + (fxr_sdot2_64((int32_t)x, t->ox, (int32_t)y, t->oy) >> S));
     *gx = (uint32_t)(int32_t)x;
     *gy = (uint32_t)(int32_t)y;
     return 1;
@@ -401,16 +495,33 @@ static inline void fast_spans(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_
     shorte.i += io;
     t->nrows = 0;
     fxr_edge *le = long_left ? &longe : &shorte, *re = long_left ? &shorte : &longe;
+    /* every edge point of a covered row lies in [xl, xh], so with the
+       vertices inside [0, xmax] (subpixels) every span is already inside
+       the framebuffer: no clamping */
+    if (t->xl >= 0 && t->xh <= xmax * FXR_SUBPIXEL_ONE) {
+        if (upper) {
+            int32_t jm = t->jmid < t->j1 ? t->jmid : t->j1;
+            walk(t, le, re, t->j0, jm, xmax, 0);
+            if (t->jmid < t->j1) {
+                fxr_edge_init32(&shorte, X[1], Y[1], X[2], Y[2], t->jmid - t->jo);
+                shorte.i += io;
+                walk(t, le, re, t->jmid, t->j1, xmax, 0);
+            }
+        } else {
+            walk(t, le, re, t->j0, t->j1, xmax, 0);
+        }
+        return;
+    }
     if (upper) {
         int32_t jm = t->jmid < t->j1 ? t->jmid : t->j1;
-        walk(t, le, re, t->j0, jm, xmax);
+        walk(t, le, re, t->j0, jm, xmax, 1);
         if (t->jmid < t->j1) {
             fxr_edge_init32(&shorte, X[1], Y[1], X[2], Y[2], t->jmid - t->jo);
             shorte.i += io;
-            walk(t, le, re, t->jmid, t->j1, xmax);
+            walk(t, le, re, t->jmid, t->j1, xmax, 1);
         }
     } else {
-        walk(t, le, re, t->j0, t->j1, xmax);
+        walk(t, le, re, t->j0, t->j1, xmax, 1);
     }
 }
 
@@ -550,6 +661,14 @@ static FXR_NOINLINE uint32_t rows_persp(const fast_rows *R, const persp_gouraud 
 
 /* ---- the Gouraud / flat fast path ---- */
 
+#if FXR_FAST_565_64
+/* the packed RGB565 word of three signed plane values (red, green, blue) */
+static inline uint64_t pack64(uint32_t r, uint32_t g, uint32_t b)
+{
+    return ((uint64_t)(int64_t)(int32_t)r << 33) + ((uint64_t)(int64_t)(int32_t)g << 17) + (uint64_t)(int64_t)(int32_t)b;
+}
+#endif
+
 int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_fast_state *st,
                           const fxr_vrec *a, const fxr_vrec *b, const fxr_vrec *c)
 {
@@ -578,16 +697,20 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
         if (v2->w < wlo) wlo = v2->w;
         if (v2->w > whi) whi = v2->w;
         if (whi != wlo) {
-            int32_t range = 0;
+            /* the largest channel range in the Q.16 scale (fxr_span_shift:
+               5, 6, 5 for RGB565, else 8) */
+            int32_t sh0 = fxr_span_shift(fmt, 0), sh1 = fxr_span_shift(fmt, 1);
+            int32_t rg[3];
             for (int k = 0; k < 3; k++) {
                 int32_t lo = v0->c[k], hi = v0->c[k];
                 if (v1->c[k] < lo) lo = v1->c[k];
                 if (v1->c[k] > hi) hi = v1->c[k];
                 if (v2->c[k] < lo) lo = v2->c[k];
                 if (v2->c[k] > hi) hi = v2->c[k];
-                int32_t rg = (hi - lo) << fxr_span_shift(fmt, k);
-                if (rg > range) range = rg;
+                rg[k] = hi - lo;
             }
+            int32_t rb = rg[0] > rg[2] ? rg[0] : rg[2];
+            int32_t range = (rb << sh0) > (rg[1] << sh1) ? rb << sh0 : rg[1] << sh1;
             persp = fxr_persp_colour(wlo, whi, whi, range);
         }
     }
@@ -613,7 +736,9 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
     pc[PZ] += (FXR_ENABLE_OFFSET ? (uint32_t)st->zoff : 0u) + (1u << 13);
     int is565 = fxr_fmt_565(fmt);
     pc[P3] = pgx[P3] = pgy[P3] = 0;
-    R.gx64 = 0;
+#if FXR_FAST_565_64
+    R.c64 = R.gx64 = R.gy64 = 0;
+#endif
     persp_gouraud G;
     if (persp) {
         if (!persp_planes(&T, v0->w, v1->w, v2->w, G.pc, G.pgx, G.pgy))
@@ -631,11 +756,17 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
             !fast_plane16(&T, v0->c[1], v1->c[1], v2->c[1], &pc[P2], &pgx[P2], &pgy[P2]) ||
             !fast_plane16(&T, v0->c[2], v1->c[2], v2->c[2], &cb, &gxb, &gyb))
             return -1;
-        pc[P1] = (cr << 16) + cb; pgx[P1] = (gxr << 16) + gxb; pgy[P1] = (gyr << 16) + gyb;
 #if FXR_FAST_565_64
-        R.gx64 = ((uint64_t)(int64_t)(int32_t)gxr << 33) + ((uint64_t)(int64_t)(int32_t)pgx[P2] << 17) +
-                 (uint64_t)(int64_t)(int32_t)gxb;
+        if (fmt == FXR_FMT_RGB565) {
+            /* rows_565 reads only the 64-bit word */
+            R.c64 = pack64(cr, pc[P2], cb);
+            R.gx64 = pack64(gxr, pgx[P2], gxb);
+            R.gy64 = pack64(gyr, pgy[P2], gyb);
+        } else
 #endif
+        {
+            pc[P1] = (cr << 16) + cb; pgx[P1] = (gxr << 16) + gxb; pgy[P1] = (gyr << 16) + gyb;
+        }
     } else if (gouraud) {
         /* Q8.8 vertex colours, Q8.16 planes */
         if (!fast_plane(&T, 28, (int32_t)v0->c[0] << 8, (int32_t)v1->c[0] << 8, (int32_t)v2->c[0] << 8, &pc[P1],
@@ -655,6 +786,9 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
         if (is565) {
             pc[P1] = ((uint32_t)st->flat[0] << 16) + st->flat[2];
             pc[P2] = st->flat[1];
+#if FXR_FAST_565_64
+            R.c64 = pack64(st->flat[0], st->flat[1], st->flat[2]);
+#endif
         } else {
             pc[P1] = (uint32_t)st->flat[0] << 8;
             pc[P2] = (uint32_t)st->flat[1] << 8;
