@@ -69,18 +69,25 @@ enum { QZ = 0, QC = 1 };
 
 #if (FXR_FORMATS & (1 << FXR_FMT_RGB565)) && (FXR_TEX_FORMATS & (1 << FXR_TEX_RGB565)) && !FXR_DITHER && \
     FXR_ENABLE_TEX_FAST_LOOPS
-/* mfac5 / mfac6 of whole texel values (nearest: the RGB565 loops), one
-   array (one base register in the loops: m6tab is m5tab + 32) */
-static const uint16_t mtab[32 + 64] = {
-    0, 132, 264, 396, 529, 661, 793, 925, 1057, 1189, 1321, 1453, 1586, 1718, 1850, 1982,
-    2114, 2246, 2378, 2510, 2643, 2775, 2907, 3039, 3171, 3303, 3435, 3567, 3700, 3832, 3964, 4096,
-    0, 65, 130, 195, 260, 325, 390, 455, 520, 585, 650, 715, 780, 845, 910, 975,
-    1040, 1105, 1170, 1235, 1300, 1365, 1430, 1495, 1560, 1625, 1690, 1755, 1820, 1885, 1950, 2015,
-    2081, 2146, 2211, 2276, 2341, 2406, 2471, 2536, 2601, 2666, 2731, 2796, 2861, 2926, 2991, 3056,
+/* mfac5 / mfac6 of whole texel values (nearest: the RGB565 loops).  64-bit
+   hosts: one array (one base register in the loops: m6tab is m5tab + 32);
+   32-bit targets: two (Thumb's register-offset loads take no displacement) */
+#define M5_VALUES \
+    0, 132, 264, 396, 529, 661, 793, 925, 1057, 1189, 1321, 1453, 1586, 1718, 1850, 1982,\
+    2114, 2246, 2378, 2510, 2643, 2775, 2907, 3039, 3171, 3303, 3435, 3567, 3700, 3832, 3964, 4096
+#define M6_VALUES \
+    0, 65, 130, 195, 260, 325, 390, 455, 520, 585, 650, 715, 780, 845, 910, 975,\
+    1040, 1105, 1170, 1235, 1300, 1365, 1430, 1495, 1560, 1625, 1690, 1755, 1820, 1885, 1950, 2015,\
+    2081, 2146, 2211, 2276, 2341, 2406, 2471, 2536, 2601, 2666, 2731, 2796, 2861, 2926, 2991, 3056,\
     3121, 3186, 3251, 3316, 3381, 3446, 3511, 3576, 3641, 3706, 3771, 3836, 3901, 3966, 4031, 4096
-};
+#if UINTPTR_MAX > 0xFFFFFFFFu
+static const uint16_t mtab[32 + 64] = { M5_VALUES, M6_VALUES };
 #define m5tab mtab
 #define m6tab (mtab + 32)
+#else
+static const uint16_t m5tab[32] = { M5_VALUES };
+static const uint16_t m6tab[64] = { M6_VALUES };
+#endif
 #endif
 
 /* A level as the loops read it. */
