@@ -414,10 +414,11 @@ static inline void fast_bary(fxr_fast_tri *t)
     int32_t r = (int32_t)fxr_recip31(am);            /* <= 2^31 - 1 */
     if (t->area < 0) r = -r;
     int32_t sb = bitlen32(uabs32(x10) | uabs32(y10) | uabs32(x20) | uabs32(y20));
-    t->b1x = (int32_t)(fxr_smul64(y20, r) >> sb);
-    t->b2x = (int32_t)(fxr_smul64(-y10, r) >> sb);
-    t->b1y = (int32_t)(fxr_smul64(-x20, r) >> sb);
-    t->b2y = (int32_t)(fxr_smul64(x10, r) >> sb);
+    /* |x10| ... |y20| < 2^14: 32 x 16 products (two 16 x 16 on the M0) */
+    t->b1x = (int32_t)(fxr_smul32x16(r, (int16_t)y20) >> sb);
+    t->b2x = (int32_t)(fxr_smul32x16(r, (int16_t)-y10) >> sb);
+    t->b1y = (int32_t)(fxr_smul32x16(r, (int16_t)-x20) >> sb);
+    t->b2y = (int32_t)(fxr_smul32x16(r, (int16_t)x10) >> sb);
     t->T = 61 + ea - sb - S;
     t->half = (int64_t)1 << (t->T - 1);
     /* from vertex 0 to the centre of pixel 0 of row j0, subpixels */
