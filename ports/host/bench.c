@@ -458,6 +458,16 @@ static void map_file(const char *rel)
             b--;
         if (b == e || (e - b) >= 96)
             continue;
+        /* `int (name)(...)`: a definition protected from a macro of the same name */
+        if (p[1] == '_' || (p[1] >= 'a' && p[1] <= 'z') || (p[1] >= 'A' && p[1] <= 'Z')) {
+            const char *q = p + 1;
+            while (*q == '_' || (*q >= 'a' && *q <= 'z') || (*q >= 'A' && *q <= 'Z') || (*q >= '0' && *q <= '9'))
+                q++;
+            if (q[0] == ')' && q[1] == '(' && q - p - 1 < 96) {
+                b = p + 1;
+                e = q;
+            }
+        }
         char name[96];
         memcpy(name, b, (size_t)(e - b));
         name[e - b] = 0;
