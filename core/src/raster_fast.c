@@ -189,12 +189,6 @@ static FXR_ALWAYS_INLINE uint32_t rows_565_64(const fast_rows *R, const int dm)
     }
     return drawn;
 }
-static FXR_NOINLINE uint32_t rows_565(const fast_rows *R)
-{
-    if (!R->drow) return rows_565_64(R, 0);
-    if (FXR_DEPTH_FUNCS == 2 || (FXR_DEPTH_FUNCS == 3 && R->leq)) return rows_565_64(R, 2);
-    return rows_565_64(R, 1);
-}
 #else
 /* RGB565 in 32 bits: red | blue packed (Q5.11 each), green Q6.10 kept in
    the top half of its word (the plane times 2^16, mod 2^32: the same
@@ -240,13 +234,19 @@ static FXR_ALWAYS_INLINE uint32_t rows_565_32(const fast_rows *R, const int dm)
     }
     return drawn;
 }
+#endif
 static FXR_NOINLINE uint32_t rows_565(const fast_rows *R)
 {
-    if (!R->drow) return rows_565_32(R, 0);
-    if (FXR_DEPTH_FUNCS == 2 || (FXR_DEPTH_FUNCS == 3 && R->leq)) return rows_565_32(R, 2);
-    return rows_565_32(R, 1);
-}
+#if FXR_FAST_565_64
+#define ROWS_565_BODY rows_565_64
+#else
+#define ROWS_565_BODY rows_565_32
 #endif
+    if (!R->drow) return ROWS_565_BODY(R, 0);
+    if (FXR_DEPTH_FUNCS == 2 || (FXR_DEPTH_FUNCS == 3 && R->leq)) return ROWS_565_BODY(R, 2);
+    return ROWS_565_BODY(R, 1);
+#undef ROWS_565_BODY
+}
 #undef CT
 #undef CINIT
 #undef CSTEP
