@@ -481,6 +481,25 @@ static inline int fast_plane16(const fxr_fast_tri *t, int32_t a0, int32_t a1, in
     return 1;
 }
 
+/* the rows [j0, j1): the upper part between the long and the first short
+   edge (when j0 is above the middle vertex), then the lower part with the
+   second short edge in shorte */
+static inline void walk_rows(fxr_fast_tri *t, fxr_edge *le, fxr_edge *re, fxr_edge *shorte, const int32_t *X,
+                              const int32_t *Y, int32_t io, int32_t xmax, int upper, const int clamp)
+{
+    if (upper) {
+        int32_t jm = t->jmid < t->j1 ? t->jmid : t->j1;
+        walk(t, le, re, t->j0, jm, xmax, clamp);
+        if (t->jmid < t->j1) {
+            fxr_edge_init32(shorte, X[1], Y[1], X[2], Y[2], t->jmid - t->jo);
+            shorte->i += io;
+            walk(t, le, re, t->jmid, t->j1, xmax, clamp);
+        }
+    } else {
+        walk(t, le, re, t->j0, t->j1, xmax, clamp);
+    }
+}
+
 static inline void fast_spans(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t frame_w)
 {
     int32_t jr0 = t->j0 - t->jo, io = t->io;
@@ -499,31 +518,10 @@ static inline void fast_spans(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_
     /* every edge point of a covered row lies in [xl, xh], so with the
        vertices inside [0, xmax] (subpixels) every span is already inside
        the framebuffer: no clamping */
-    if (t->xl >= 0 && t->xh <= xmax * FXR_SUBPIXEL_ONE) {
-        if (upper) {
-            int32_t jm = t->jmid < t->j1 ? t->jmid : t->j1;
-            walk(t, le, re, t->j0, jm, xmax, 0);
-            if (t->jmid < t->j1) {
-                fxr_edge_init32(&shorte, X[1], Y[1], X[2], Y[2], t->jmid - t->jo);
-                shorte.i += io;
-                walk(t, le, re, t->jmid, t->j1, xmax, 0);
-            }
-        } else {
-            walk(t, le, re, t->j0, t->j1, xmax, 0);
-        }
-        return;
-    }
-    if (upper) {
-        int32_t jm = t->jmid < t->j1 ? t->jmid : t->j1;
-        walk(t, le, re, t->j0, jm, xmax, 1);
-        if (t->jmid < t->j1) {
-            fxr_edge_init32(&shorte, X[1], Y[1], X[2], Y[2], t->jmid - t->jo);
-            shorte.i += io;
-            walk(t, le, re, t->jmid, t->j1, xmax, 1);
-        }
-    } else {
-        walk(t, le, re, t->j0, t->j1, xmax, 1);
-    }
+    if (t->xl >= 0 && t->xh <= xmax * FXR_SUBPIXEL_ONE)
+        walk_rows(t, le, re, &shorte, X, Y, io, xmax, upper, 0);
+    else
+        walk_rows(t, le, re, &shorte, X, Y, io, xmax, upper, 1);
 }
 
 /* the same for the other fast spans (raster_phong.c, textures) */
