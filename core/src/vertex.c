@@ -148,9 +148,12 @@ void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int f
        KB): MV, then the rows of P * MV as they are needed */
     xmat MV;
     xmat_mul_q16(&MV, &s->view, &o->model);
-    P->compact = (uint8_t)(o->mesh->positions == NULL);
-    xmat MVc;
+    /* compact only when the build takes compact meshes (FXR_MESH_FORMS:
+       check_scene refuses them otherwise) */
+    P->compact = (uint8_t)((FXR_MESH_FORMS & 2) && o->mesh->positions == NULL);
     const xmat *MP = &MV;             /* the matrix positions go through */
+#if FXR_MESH_FORMS & 2
+    xmat MVc;
     if (P->compact) {
         /* p = offset + diag(2^e) p16 with p16 fed in as raw Q16.16
            (value p16 2^-16): MV T(offset) S(2^(e + 16)) */
@@ -170,6 +173,7 @@ void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int f
         }
         MP = &MVc;
     }
+#endif
 
     P->o = o;
     P->fmt = (uint8_t)fmt;
