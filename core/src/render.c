@@ -25,6 +25,11 @@
 #define HAS_MODE(m) (((FXR_RENDER_MODES) & (m)) != 0)
 #define HAS_FULL_MODE (HAS_MODE(FXR_RENDER_BINNED) || HAS_MODE(FXR_RENDER_FRAME))
 #define HAS_BAND_MODE (HAS_MODE(FXR_RENDER_FRAME) || HAS_MODE(FXR_RENDER_OBJECT) || HAS_MODE(FXR_RENDER_CACHE))
+/* What check_scene's refusals let the compiler fold: an object is filled
+   when lines and points are compiled out; the general path has 3 varyings
+   (colours) without per-pixel shading */
+#define IS_FILL(o) (!FXR_ENABLE_LINES || (o)->mode == FXR_MODE_FILL)
+#define NVARY3(d) (!FXR_ENABLE_PERPIXEL || (d)->nvary == 3)
 
 #if FXR_CLIP_MAX_ATTR < FXR_MAX_VARYINGS
 #error "FXR_CLIP_MAX_ATTR must be >= FXR_MAX_VARYINGS (render.c carries up to that many attributes through clipping)"
@@ -205,6 +210,10 @@ typedef struct {
 /* Options that make a frame fail when a triangle needs what they leave out */
 #define RENDER_CAN_FAIL (!FXR_ENABLE_CLIP || !FXR_ENABLE_FAST_PATH || !FXR_ENABLE_GENERAL_PATH)
 
+/* noinline: binned mode calls it from two loops */
+#if HAS_MODE(FXR_RENDER_BINNED) && defined(__GNUC__)
+__attribute__((noinline))
+#endif
 static void set_state(draw_ctx *d, const fxr_scene *s, const vtx_prep *P)
 {
     const fxr_object *o = P->o;
@@ -283,8 +292,8 @@ static void to_rvert(fxr_rvert *r, const vrec *v)
    position Q16.16, vertex colour Q1.14 */
 static void rec_vary(const draw_ctx *d, const vrec *v, int32_t *out)
 {
-    if (d->nvary == 3) {
-        if (d->P->o->mode == FXR_MODE_FILL) {
+    if (NVARY3(d)) {
+        if (IS_FILL(d->P->o)) {
             int fmt = d->fb->format;
             for (int k = 0; k < 3; k++)
                 out[k] = (int32_t)((uint32_t)v->c[k] << fxr_span_shift(fmt, k));
@@ -304,7 +313,7 @@ static void rec_vary(const draw_ctx *d, const vrec *v, int32_t *out)
 /* A flat colour (Q1.14) as rec_vary would give it for a record */
 static void flat_vary(const draw_ctx *d, const uint16_t *c14, int32_t *out)
 {
-    if (d->P->o->mode == FXR_MODE_FILL) {
+    if (IS_FILL(d->P->o)) {
         uint16_t sp[3];
         int fmt = d->fb->format;
         fxr_span_from_c14(fmt, c14[0], c14[1], c14[2], sp);
@@ -387,15 +396,15 @@ static void draw_rverts(draw_ctx *d, const fxr_rvert *a, const fxr_rvert *b, con
         return;
     }
 #endif
-    if (d->P->o->mode == FXR_MODE_FILL) {
+    if (IS_FILL(d->P->o)) {
         unsigned paths = 0;
         if (general) {
             paths = FXR_PATH_GENERAL;
 #if FXR_ENABLE_GENERAL_PATH
-            n = fxr_general_triangle(d->fb, s->width, s->height, &d->st, a, b, c, d->nvary == 3);
+            n = fxr_general_triangle(d->fb, s->width, s->height, &d->st, a, b, c, NVARY3(d));
 #endif
         } else {
-            n = fxr_tri_draw(d->fb, s->width, s->height, &d->st, a, b, c, d->nvary == 3, &paths);
+            n = fxr_tri_draw(d->fb, s->width, s->height, &d->st, a, b, c, NVARY3(d), &paths);
         }
         d->stats->paths |= paths;
         if ((!FXR_ENABLE_GENERAL_PATH && (paths & FXR_PATH_GENERAL)) || (!FXR_ENABLE_FAST_PATH && (paths & FXR_PATH_SMALL)))
@@ -447,7 +456,7 @@ static void draw_recs(draw_ctx *d, const vrec *r0, const vrec *r1, const vrec *r
     }
 #endif
 #if FXR_ENABLE_FAST_PATH
-    if (o->mode == FXR_MODE_FILL && d->nvary == 3 && !FXR_DITHER) {
+    if (IS_FILL(o) && NVARY3(d) && !FXR_DITHER) {
         if (flat) {
             d->fs.colour = FXR_FAST_FLAT;
             fxr_span_from_c14(d->fb->format, flat[0], flat[1], flat[2], d->fs.flat);
@@ -490,7 +499,7 @@ static void draw_recs(draw_ctx *d, const vrec *r0, const vrec *r1, const vrec *r
 #else
     /* no fast path: a triangle it would have taken (its attempt below the
        size limit) could get other pixels from the general path */
-    if (o->mode == FXR_MODE_FILL && ((d->nvary == 3 && !FXR_DITHER) || (d->nvary > 3 && !d->st.offset_on)) &&
+    if (IS_FILL(o) && ((NVARY3(d) && !FXR_DITHER) || (!NVARY3(d) && !d->st.offset_on)) &&
         fxr_fast_small(r0->x, r0->y, r1->x, r1->y, r2->x, r2->y)) {
         d->stats->paths |= FXR_PATH_SMALL;
         d->err = FXR_ERR_FORMAT;
@@ -499,7 +508,9 @@ static void draw_recs(draw_ctx *d, const vrec *r0, const vrec *r1, const vrec *r
 #endif
     fxr_rvert a, b, c;
     to_rvert(&a, r0); to_rvert(&b, r1); to_rvert(&c, r2);
-    if (flat) {
+    /* without Gouraud and per-pixel shading every object is flat
+       (check_scene): flat is set */
+    if (flat || !(FXR_ENABLE_GOURAUD || FXR_ENABLE_PERPIXEL)) {
         int32_t fv[3];
         flat_vary(d, flat, fv);
         for (int q = 0; q < 3; q++) a.v[q] = b.v[q] = c.v[q] = fv[q];

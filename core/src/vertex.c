@@ -443,7 +443,7 @@ void fxr_vtx_light(const vtx_prep *P, uint32_t i, vrec *r)
         }
     } else {
         fxr_shade_eval(&P->sp, &e, &n, kp, &col);
-        if (P->o->mode == FXR_MODE_FILL) {
+        if (!FXR_ENABLE_LINES || P->o->mode == FXR_MODE_FILL) {   /* lines compiled out: fill only (fxr_render) */
             fxr_span_from_c14(P->fmt, col.r, col.g, col.b, r->c);
         } else {
             r->c[0] = (uint16_t)col.r; r->c[1] = (uint16_t)col.g; r->c[2] = (uint16_t)col.b;   /* lines, points: Q1.14 */
