@@ -349,10 +349,10 @@ typedef struct {
 int32_t fxr_fast_phong(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_phong_state *st,
                        const fxr_vrec_pp *a, const fxr_vrec_pp *b, const fxr_vrec_pp *c);
 
-/* The general path with the varyings either as fxr_raster_triangle takes
-   them (channels 0: Q8.16 colours, or the callback's varyings) or already
-   in the channel scale with the half (channels 1: Gouraud colours from the
-   span format shifted back, fxr_render's clipped triangles). */
+/* The general path: the callback's varyings, or Gouraud colours already
+   in the channel scale with the half (the span format shifted back;
+   fxr_raster_triangle converts its Q8.16 colours first).  channels: 1
+   (kept for the callers; raster_tri.c no longer converts). */
 uint32_t fxr_general_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h,
                               const fxr_raster_state *st, const fxr_rvert *a, const fxr_rvert *b,
                               const fxr_rvert *c, int channels);

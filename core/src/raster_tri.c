@@ -371,25 +371,14 @@ uint32_t fxr_general_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_
     plane_setup(&pz, v0->z14, v1->z14, v2->z14, v0, v1, v2, area, lim);
     /* varying values at the three vertices: as given for per-pixel shading,
        in the framebuffer's channel scale (rounding half pre-added: the fast
-       span truncates) for Gouraud colours */
+       span truncates) for Gouraud colours: fxr_render gives them so, and
+       fxr_raster_triangle converts its Q8.16 colours before it calls */
     int64_t a0[FXR_MAX_VARYINGS], a1[FXR_MAX_VARYINGS], a2[FXR_MAX_VARYINGS];
-    if (st->frag) {
-        for (int k = 0; k < nv; k++) {
-            a0[k] = v0->v[k]; a1[k] = v1->v[k]; a2[k] = v2->v[k];
-        }
-    } else if (channels) {
+    (void)channels;                  /* always 1 without a callback (fxr_raster_triangle converts) */
+    if (!st->frag)
         nv = 3;
-        for (int k = 0; k < 3; k++) {
-            a0[k] = v0->v[k]; a1[k] = v1->v[k]; a2[k] = v2->v[k];
-        }
-    } else {
-        nv = 3;
-        fxr_to_channels(fb->format, v0->v, a0);
-        fxr_to_channels(fb->format, v1->v, a1);
-        fxr_to_channels(fb->format, v2->v, a2);
-        for (int k = 0; k < 3; k++) {
-            a0[k] += 32768; a1[k] += 32768; a2[k] += 32768;
-        }
+    for (int k = 0; k < nv; k++) {
+        a0[k] = v0->v[k]; a1[k] = v1->v[k]; a2[k] = v2->v[k];
     }
 #if FXR_PERSPECTIVE
     /* perspective correction where it changes a pixel (raster_internal.h):
@@ -475,22 +464,15 @@ uint32_t fxr_general_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_
     return drawn;
 }
 
-/* rvert -> fast-path vertex: colours from Q8.16 (channels 0) or already in
-   the channel scale with the half (1), into the span format; false when a
-   value is out of the fast path's range */
+/* rvert -> fast-path vertex: colours in the channel scale with the half,
+   into the span format; false when a value is out of the fast path's range */
 #if FXR_ENABLE_FAST_PATH
-static int vrec_from(fxr_vrec *f, const fxr_rvert *v, int fmt, int channels)
+static int vrec_from(fxr_vrec *f, const fxr_rvert *v, int fmt)
 {
     int64_t ch[3];
     if (v->z14 < 0 || v->z14 > FXR_Z14_FAR)
         return 0;
-    if (channels) {
-        ch[0] = v->v[0]; ch[1] = v->v[1]; ch[2] = v->v[2];
-    } else {
-        fxr_to_channels(fmt, v->v, ch);
-        for (int k = 0; k < 3; k++)
-            ch[k] += 32768;
-    }
+    ch[0] = v->v[0]; ch[1] = v->v[1]; ch[2] = v->v[2];
     f->x = v->x; f->y = v->y; f->w = v->w;
     f->zf = (uint32_t)v->z14;
     for (int k = 0; k < 3; k++) {
@@ -518,8 +500,7 @@ uint32_t fxr_tri_draw(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_
            more often: a vertex out of its value range) */
         fxr_vrec fa, fbv, fc;
         unsigned small = FXR_PATH_SMALL;
-        if (vrec_from(&fa, a, fb->format, channels) && vrec_from(&fbv, b, fb->format, channels) &&
-            vrec_from(&fc, c, fb->format, channels)) {
+        if (vrec_from(&fa, a, fb->format) && vrec_from(&fbv, b, fb->format) && vrec_from(&fc, c, fb->format)) {
             fxr_fast_state fs;
             fs.depth_test = st->depth_test;
             fs.depth_func = st->depth_func;
@@ -554,5 +535,20 @@ uint32_t fxr_raster_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t
                              const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c)
 {
     unsigned paths = 0;
-    return fxr_tri_draw(fb, frame_w, frame_h, st, a, b, c, 0, &paths);
+    if (st->frag)
+        return fxr_tri_draw(fb, frame_w, frame_h, st, a, b, c, 1, &paths);   /* varyings as given */
+    /* Q8.16 colours into the channel scale with the half, as fxr_render
+       gives them: then both take the same code (and a build that only
+       renders scenes carries no conversion); saturated, so colours beyond
+       the Q8.16 range stay defined */
+    fxr_rvert v[3];
+    const fxr_rvert *in[3] = { a, b, c };
+    for (int k = 0; k < 3; k++) {
+        int64_t ch[3];
+        v[k] = *in[k];
+        fxr_to_channels(fb->format, in[k]->v, ch);
+        for (int q = 0; q < 3; q++)
+            v[k].v[q] = fxr_sat64(ch[q] + 32768);
+    }
+    return fxr_tri_draw(fb, frame_w, frame_h, st, &v[0], &v[1], &v[2], 1, &paths);
 }
