@@ -20,6 +20,7 @@
  * the division is one more 32-bit multiply (unitfix).
  */
 #include "fxr/shade.h"
+#include "fxr/render.h"   /* FXR_ENABLE_VERTEX_COLORS */
 #include "fxr/config_id.h"
 #include "shade_internal.h"
 #include "fixed_tables.h"
@@ -244,7 +245,12 @@ void fxr_shade_eval(const fxr_shade_prep *P, const fxr_vec3 *p, const fxr_vec3q1
     nn.z = n->z < -32767 ? -32767 : n->z > 32767 ? 32767 : n->z;
 
     uint32_t acc[3];
-    if (P->simple && !kad) {
+    /* without vertex colours no caller in the core passes kad (and a build
+       without specular and point lights has only simple preps): the
+       general loop below is then compiled out */
+    if (!FXR_ENABLE_VERTEX_COLORS)
+        kad = NULL;
+    if ((P->simple || !(FXR_ENABLE_SPECULAR || FXR_ENABLE_POINT)) && !kad) {
         /* directional lights, no specular: the general path below with
            att * spot = 1 and sfac = 0, term by term (same bits) */
         uint32_t a0 = P->base[0], a1 = P->base[1], a2 = P->base[2];
