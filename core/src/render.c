@@ -352,7 +352,7 @@ static void flat_colour(const draw_ctx *d, uint32_t t, const fxr_index *idx, uin
         d->stats->paths |= FXR_PATH_FACE_CROSS;
 #endif
     }
-    if (P->sp.need_pos)
+    if (FXR_VTX_EYE_USED && P->sp.need_pos)
         fxr_vtx_eye(P, idx[2], &e);
     else
         e.x = e.y = e.z = 0;

@@ -177,7 +177,7 @@ void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int f
 
     P->o = o;
     P->fmt = (uint8_t)fmt;
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 3 && FXR_VTX_EYE_USED; i++)
         row_store(&P->eye, i, MP->a[i]);
 
     /* viewport folded in: X = Kx (x + w), Y = Ky (w - y), Z = Kz (z + w) */
@@ -420,7 +420,7 @@ void fxr_vtx_light(const vtx_prep *P, uint32_t i, vrec *r)
     fxr_rgb14 kad, col;
     fxr_mesh_normal(m, i, &n0);
     fxr_vtx_normal(P, &n0, &n);
-    if (P->need_eye)
+    if (FXR_VTX_EYE_USED && P->need_eye)
         fxr_vtx_eye(P, i, &e);
     else
         e.x = e.y = e.z = 0;

@@ -95,6 +95,10 @@ static inline uint32_t fxr_vtx_rec_bytes(const fxr_object *o)
 void fxr_vtx_position(const vtx_prep *P, uint32_t i, vrec *r);
 /* Light vertex i of the object into r (Gouraud colour or per-pixel varyings) and set VF_LIT. */
 void fxr_vtx_light(const vtx_prep *P, uint32_t i, vrec *r);
+/* Whether a build can need eye positions: point and spot lights, specular
+   (sp.need_pos, need_eye are then 0), per-pixel shading, flat normals by
+   cross product */
+#define FXR_VTX_EYE_USED (FXR_ENABLE_POINT || FXR_ENABLE_SPECULAR || FXR_ENABLE_PERPIXEL || FXR_ENABLE_FACE_CROSS)
 /* Eye position (Q16.16, saturated) and clip coordinates (Q16.16) of vertex i. */
 void fxr_vtx_eye(const vtx_prep *P, uint32_t i, fxr_vec3 *eye);
 void fxr_vtx_clip(const vtx_prep *P, uint32_t i, fxr_vec4 *clip);
