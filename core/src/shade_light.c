@@ -169,8 +169,11 @@ void fxr_shade_prepare(fxr_shade_prep *P, const fxr_lighting *L, const fxr_mater
         /* Global ambient Ia * ka, Q2.28 -> Q1.14. */
         uint32_t t = ((uint32_t)(ga[c] * ka[c]) + (1u << 13)) >> 14;
         P->base[c] = (uint16_t)(t > FXR_Q14_ONE ? FXR_Q14_ONE : t);
-        P->ga[c] = (uint16_t)ga[c];
-        P->ks[c] = (uint16_t)ks[c];
+        /* what only vertex colours (kad) and specular read */
+        if (FXR_ENABLE_VERTEX_COLORS)
+            P->ga[c] = (uint16_t)ga[c];
+        if (FXR_ENABLE_SPECULAR)
+            P->ks[c] = (uint16_t)ks[c];
     }
     int nl = L->nlights < 0 ? 0 : L->nlights > FXR_MAX_LIGHTS ? FXR_MAX_LIGHTS : L->nlights;
     P->need_pos = P->shin != NULL && nl > 0;
@@ -214,13 +217,18 @@ void fxr_shade_prepare(fxr_shade_prep *P, const fxr_lighting *L, const fxr_mater
         const int32_t la[3] = { col(lac->r, 32767), col(lac->g, 32767), col(lac->b, 32767) };
         const int32_t lc[3] = { col(lcc->r, 32767), col(lcc->g, 32767), col(lcc->b, 32767) };
         for (int c = 0; c < 3; c++) {
-            q->la[c] = (uint16_t)la[c];
-            q->lc[c] = (uint16_t)lc[c];
+            /* la, lc: only vertex colours read them; sk, sk14: specular */
+            if (FXR_ENABLE_VERTEX_COLORS) {
+                q->la[c] = (uint16_t)la[c];
+                q->lc[c] = (uint16_t)lc[c];
+            }
             q->ak[c] = (uint32_t)(la[c] * ka[c]);
             q->dk[c] = (uint32_t)(lc[c] * kd[c]);     /* Q2.28 light x material, < 2^29 */
-            q->sk[c] = (uint32_t)(lc[c] * ks[c]);
+            if (FXR_ENABLE_SPECULAR)
+                q->sk[c] = (uint32_t)(lc[c] * ks[c]);
             q->dk14[c] = (uint16_t)((q->dk[c] + (1u << 13)) >> 14);
-            q->sk14[c] = (uint16_t)((q->sk[c] + (1u << 13)) >> 14);
+            if (FXR_ENABLE_SPECULAR)
+                q->sk14[c] = (uint16_t)((q->sk[c] + (1u << 13)) >> 14);
             q->ak14[c] = (uint16_t)((q->ak[c] + (1u << 13)) >> 14);
         }
         k++;
@@ -383,7 +391,8 @@ void fxr_shade_eval(const fxr_shade_prep *P, const fxr_vec3 *p, const fxr_vec3q1
             uint32_t contrib;
             if (a <= 65536) {
                 /* att * spot <= 1: all 32-bit.  Terms < 2^29 + 2^30 + 2^29. */
-                uint32_t term = ak + (uint32_t)dfac * dk14 + (uint32_t)sfac * q->sk14[c];   /* Q2.28 */
+                /* Q2.28; sfac is 0 and sk14 unset without specular */
+                uint32_t term = ak + (uint32_t)dfac * dk14 + (FXR_ENABLE_SPECULAR ? (uint32_t)sfac * q->sk14[c] : 0u);
                 uint32_t t14 = (term + (1u << 13)) >> 14;                                  /* < 2^17 */
                 contrib = a == 65536 ? t14 : (t14 * ((a + 2) >> 2) + (1u << 13)) >> 14;
             } else {
@@ -391,7 +400,8 @@ void fxr_shade_eval(const fxr_shade_prep *P, const fxr_vec3 *p, const fxr_vec3q1
                    amplifies every rounding, so keep the products unrounded
                    and n.s at 28 bits (Q.56 sum < 2^60). */
                 uint32_t ns28 = nsc > 0 ? (uint32_t)(nsc > (1 << 30) ? (1 << 30) : nsc) : 0;
-                uint64_t t = ((uint64_t)ak << 28) + (uint64_t)ns28 * dk + ((uint64_t)(uint32_t)sfac * q->sk[c] << 14);
+                uint64_t t = ((uint64_t)ak << 28) + (uint64_t)ns28 * dk +
+                             (FXR_ENABLE_SPECULAR ? (uint64_t)(uint32_t)sfac * q->sk[c] << 14 : 0u);
                 uint64_t qq = ((t >> 28) * a + (1u << 29)) >> 30;                          /* Q1.14 */
                 contrib = qq > FXR_Q14_ONE ? FXR_Q14_ONE : (uint32_t)qq;
             }
@@ -531,6 +541,8 @@ void fxr_shade_eval_dir(const fxr_shade_prep *P, const fxr_vec3q14 *n, const fxr
 {
     uint32_t acc[3];
     int32_t kv[3] = { 0, 0, 0 };
+    if (!FXR_ENABLE_VERTEX_COLORS)
+        kad = NULL;                                   /* no caller passes one (ga, la, lc unset) */
     if (kad) {
         kv[0] = col(kad->r, FXR_Q14_ONE); kv[1] = col(kad->g, FXR_Q14_ONE); kv[2] = col(kad->b, FXR_Q14_ONE);
         for (int c = 0; c < 3; c++) {
@@ -579,7 +591,8 @@ void fxr_shade_eval_dir(const fxr_shade_prep *P, const fxr_vec3q14 *n, const fxr
                 ak = (uint32_t)((int32_t)q->la[c] * kv[c]);
                 dk14 = ((uint32_t)((int32_t)q->lc[c] * kv[c]) + (1u << 13)) >> 14;
             }
-            acc[c] += (ak + dfac * dk14 + sfac * q->sk14[c] + (1u << 13)) >> 14;
+            /* sfac is 0 and sk14 unset without specular */
+            acc[c] += (ak + dfac * dk14 + (FXR_ENABLE_SPECULAR ? sfac * q->sk14[c] : 0u) + (1u << 13)) >> 14;
             if (acc[c] > FXR_Q14_ONE)
                 acc[c] = FXR_Q14_ONE;
         }
