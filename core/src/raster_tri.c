@@ -85,8 +85,12 @@ static void plane_setup(plane *p, int64_t a0, int64_t a1, int64_t a2,
     p->gy = grad(a2 - a0, a1 - a0, x20, x10, area, lim);
 }
 
-/* Value of the plane at the centre of pixel (i, j). */
-static inline int64_t plane_at(const plane *p, const fxr_rvert *v0, int32_t i, int32_t j)
+/* Value of the plane at the centre of pixel (i, j).  Out of line in a
+   build for size (-Os): once per span start, and six call sites. */
+#if defined(__GNUC__) && defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline))
+#endif
+static int64_t plane_at(const plane *p, const fxr_rvert *v0, int32_t i, int32_t j)
 {
     int64_t dx = (int64_t)i * (1 << S) + HALF - v0->x;
     int64_t dy = (int64_t)j * (1 << S) + HALF - v0->y;
