@@ -34,6 +34,16 @@ static uint32_t uabs32(int32_t v) { return v < 0 ? 0u - (uint32_t)v : (uint32_t)
    inputs cannot overflow the 32-bit colour sums below. */
 static int32_t col(fxr_q14 c, int32_t lim) { return c < 0 ? 0 : c > lim ? lim : c; }
 
+/* The three components of c through col(); out of line in a build for size
+   (-Os): the per-object set-up clamps five colours */
+#if defined(__GNUC__) && defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline))
+#endif
+static void col3(const fxr_rgb14 *c, int32_t lim, int32_t *o)
+{
+    o[0] = col(c->r, lim); o[1] = col(c->g, lim); o[2] = col(c->b, lim);
+}
+
 /* x (Q2.28) divided by the length of a vector whose squared length is
    1 + e (e Q2.28, small): x (1 - e/2).  (x >> 14) * (e >> 2) stays below
    2^30 for |x| < 2^30 and |e| < 2^16 (vectors within 2^-13 of unit). */
@@ -154,17 +164,19 @@ static int32_t sat_neg(int32_t v) { return v == INT32_MIN ? INT32_MAX : -v; }
 void fxr_shade_prepare(fxr_shade_prep *P, const fxr_lighting *L, const fxr_material *m)
 {
     FXR_CONFIG_REF();
-    const int32_t ka[3] = { col(m->ambient.r, FXR_Q14_ONE), col(m->ambient.g, FXR_Q14_ONE), col(m->ambient.b, FXR_Q14_ONE) };
-    const int32_t kd[3] = { col(m->diffuse.r, FXR_Q14_ONE), col(m->diffuse.g, FXR_Q14_ONE), col(m->diffuse.b, FXR_Q14_ONE) };
+    int32_t ka[3], kd[3];
+    col3(&m->ambient, FXR_Q14_ONE, ka);
+    col3(&m->diffuse, FXR_Q14_ONE, kd);
     int32_t ks[3] = { 0, 0, 0 };
     P->shin = NULL;
 #if FXR_ENABLE_SPECULAR
-    ks[0] = col(m->specular.r, FXR_Q14_ONE); ks[1] = col(m->specular.g, FXR_Q14_ONE); ks[2] = col(m->specular.b, FXR_Q14_ONE);
+    col3(&m->specular, FXR_Q14_ONE, ks);
     if (m->shininess != NULL && (ks[0] | ks[1] | ks[2]) != 0)
         P->shin = m->shininess;
 #endif
     P->model = m->model;
-    const int32_t ga[3] = { col(L->global_ambient.r, 32767), col(L->global_ambient.g, 32767), col(L->global_ambient.b, 32767) };
+    int32_t ga[3];
+    col3(&L->global_ambient, 32767, ga);
     for (int c = 0; c < 3; c++) {
         /* Global ambient Ia * ka, Q2.28 -> Q1.14. */
         uint32_t t = ((uint32_t)(ga[c] * ka[c]) + (1u << 13)) >> 14;
@@ -213,9 +225,9 @@ void fxr_shade_prepare(fxr_shade_prep *P, const fxr_lighting *L, const fxr_mater
         } else {
             continue;                                 /* unknown type */
         }
-        const fxr_rgb14 *lac = &l->ambient, *lcc = &l->color;
-        const int32_t la[3] = { col(lac->r, 32767), col(lac->g, 32767), col(lac->b, 32767) };
-        const int32_t lc[3] = { col(lcc->r, 32767), col(lcc->g, 32767), col(lcc->b, 32767) };
+        int32_t la[3], lc[3];
+        col3(&l->ambient, 32767, la);
+        col3(&l->color, 32767, lc);
         for (int c = 0; c < 3; c++) {
             /* la, lc: only vertex colours read them; sk, sk14: specular */
             if (FXR_ENABLE_VERTEX_COLORS) {
@@ -283,7 +295,7 @@ void fxr_shade_eval(const fxr_shade_prep *P, const fxr_vec3 *p, const fxr_vec3q1
     }
     int32_t kv[3] = { 0, 0, 0 };                      /* per-point ka = kd (vertex colours) */
     if (kad) {
-        kv[0] = col(kad->r, FXR_Q14_ONE); kv[1] = col(kad->g, FXR_Q14_ONE); kv[2] = col(kad->b, FXR_Q14_ONE);
+        col3(kad, FXR_Q14_ONE, kv);
         for (int c = 0; c < 3; c++) {
             uint32_t t = ((uint32_t)((int32_t)P->ga[c] * kv[c]) + (1u << 13)) >> 14;
             acc[c] = t > FXR_Q14_ONE ? FXR_Q14_ONE : t;
@@ -544,7 +556,7 @@ void fxr_shade_eval_dir(const fxr_shade_prep *P, const fxr_vec3q14 *n, const fxr
     if (!FXR_ENABLE_VERTEX_COLORS)
         kad = NULL;                                   /* no caller passes one (ga, la, lc unset) */
     if (kad) {
-        kv[0] = col(kad->r, FXR_Q14_ONE); kv[1] = col(kad->g, FXR_Q14_ONE); kv[2] = col(kad->b, FXR_Q14_ONE);
+        col3(kad, FXR_Q14_ONE, kv);
         for (int c = 0; c < 3; c++) {
             uint32_t t = ((uint32_t)((int32_t)P->ga[c] * kv[c]) + (1u << 13)) >> 14;
             acc[c] = t > FXR_Q14_ONE ? FXR_Q14_ONE : t;
