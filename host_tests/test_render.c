@@ -563,6 +563,10 @@ FXR_TEST(render_compact_meshes)
     m->pos_exp[1] = -14;
     m->positions16 = NULL;
     FXR_CHECK_EQ_INT("no positions in either form", render_frame(&ts.scene, b), FXR_ERR_ARG);
+    uint32_t ntris = m->ntris;           /* vertices to transform but no triangles: still refused */
+    m->ntris = 0;
+    FXR_CHECK_EQ_INT("vertices without positions in either form, no triangles", render_frame(&ts.scene, b), FXR_ERR_ARG);
+    m->ntris = ntris;
     m->positions16 = p16; m->normals16 = NULL;
     int smooth = 0;                     /* the sphere drawn smooth (a build may have flat only) */
     for (uint32_t o = 0; o < ts.scene.nobjects; o++)

@@ -800,8 +800,9 @@ static int check_scene(const fxr_scene *s, const fxr_target *t)
     for (uint32_t i = 0; i < s->nobjects; i++) {
         const fxr_object *o = &s->objects[i];
         if (!o->mesh || !o->material || o->shading > FXR_SHADING_PHONG || o->mode > FXR_MODE_POINT ||
-            (o->mesh->ntris && (!o->mesh->indices || (!o->mesh->positions && !o->mesh->positions16))) ||
-            (!o->mesh->positions && !exps_ok(o->mesh)))
+            (o->mesh->ntris && !o->mesh->indices) ||
+            ((o->mesh->ntris || o->mesh->nverts) && !o->mesh->positions && !o->mesh->positions16) ||
+            ((FXR_MESH_FORMS & 2) && !o->mesh->positions && !exps_ok(o->mesh)))
             return FXR_ERR_ARG;
         if (!forms_ok(o->mesh))
             return FXR_ERR_FORMAT;            /* mesh form compiled out */
