@@ -148,9 +148,12 @@ void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int f
        KB): MV, then the rows of P * MV as they are needed */
     xmat MV;
     xmat_mul_q16(&MV, &s->view, &o->model);
-    P->compact = (uint8_t)(o->mesh->positions == NULL);
-    xmat MVc;
+    /* compact only when the build takes compact meshes (FXR_MESH_FORMS:
+       check_scene refuses them otherwise) */
+    P->compact = (uint8_t)((FXR_MESH_FORMS & 2) && o->mesh->positions == NULL);
     const xmat *MP = &MV;             /* the matrix positions go through */
+#if FXR_MESH_FORMS & 2
+    xmat MVc;
     if (P->compact) {
         /* p = offset + diag(2^e) p16 with p16 fed in as raw Q16.16
            (value p16 2^-16): MV T(offset) S(2^(e + 16)) */
@@ -170,10 +173,11 @@ void fxr_vtx_prepare(vtx_prep *P, const fxr_scene *s, const fxr_object *o, int f
         }
         MP = &MVc;
     }
+#endif
 
     P->o = o;
     P->fmt = (uint8_t)fmt;
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 3 && FXR_VTX_EYE_USED; i++)
         row_store(&P->eye, i, MP->a[i]);
 
     /* viewport folded in: X = Kx (x + w), Y = Ky (w - y), Z = Kz (z + w) */
@@ -416,7 +420,7 @@ void fxr_vtx_light(const vtx_prep *P, uint32_t i, vrec *r)
     fxr_rgb14 kad, col;
     fxr_mesh_normal(m, i, &n0);
     fxr_vtx_normal(P, &n0, &n);
-    if (P->need_eye)
+    if (FXR_VTX_EYE_USED && P->need_eye)
         fxr_vtx_eye(P, i, &e);
     else
         e.x = e.y = e.z = 0;
@@ -439,7 +443,7 @@ void fxr_vtx_light(const vtx_prep *P, uint32_t i, vrec *r)
         }
     } else {
         fxr_shade_eval(&P->sp, &e, &n, kp, &col);
-        if (P->o->mode == FXR_MODE_FILL) {
+        if (!FXR_ENABLE_LINES || P->o->mode == FXR_MODE_FILL) {   /* lines compiled out: fill only (fxr_render) */
             fxr_span_from_c14(P->fmt, col.r, col.g, col.b, r->c);
         } else {
             r->c[0] = (uint16_t)col.r; r->c[1] = (uint16_t)col.g; r->c[2] = (uint16_t)col.b;   /* lines, points: Q1.14 */
