@@ -189,12 +189,6 @@ static FXR_ALWAYS_INLINE uint32_t rows_565_64(const fast_rows *R, const int dm)
     }
     return drawn;
 }
-static FXR_NOINLINE uint32_t rows_565(const fast_rows *R)
-{
-    if (!R->drow) return rows_565_64(R, 0);
-    if (FXR_DEPTH_FUNCS == 2 || (FXR_DEPTH_FUNCS == 3 && R->leq)) return rows_565_64(R, 2);
-    return rows_565_64(R, 1);
-}
 #else
 /* RGB565 in 32 bits: red | blue packed (Q5.11 each), green Q6.10 kept in
    the top half of its word (the plane times 2^16, mod 2^32: the same
@@ -240,13 +234,19 @@ static FXR_ALWAYS_INLINE uint32_t rows_565_32(const fast_rows *R, const int dm)
     }
     return drawn;
 }
+#endif
 static FXR_NOINLINE uint32_t rows_565(const fast_rows *R)
 {
-    if (!R->drow) return rows_565_32(R, 0);
-    if (FXR_DEPTH_FUNCS == 2 || (FXR_DEPTH_FUNCS == 3 && R->leq)) return rows_565_32(R, 2);
-    return rows_565_32(R, 1);
-}
+#if FXR_FAST_565_64
+#define ROWS_565_BODY rows_565_64
+#else
+#define ROWS_565_BODY rows_565_32
 #endif
+    if (!R->drow) return ROWS_565_BODY(R, 0);
+    if (FXR_DEPTH_FUNCS == 2 || (FXR_DEPTH_FUNCS == 3 && R->leq)) return ROWS_565_BODY(R, 2);
+    return ROWS_565_BODY(R, 1);
+#undef ROWS_565_BODY
+}
 #undef CT
 #undef CINIT
 #undef CSTEP
@@ -414,10 +414,11 @@ static inline void fast_bary(fxr_fast_tri *t)
     int32_t r = (int32_t)fxr_recip31(am);            /* <= 2^31 - 1 */
     if (t->area < 0) r = -r;
     int32_t sb = bitlen32(uabs32(x10) | uabs32(y10) | uabs32(x20) | uabs32(y20));
-    t->b1x = (int32_t)(fxr_smul64(y20, r) >> sb);
-    t->b2x = (int32_t)(fxr_smul64(-y10, r) >> sb);
-    t->b1y = (int32_t)(fxr_smul64(-x20, r) >> sb);
-    t->b2y = (int32_t)(fxr_smul64(x10, r) >> sb);
+    /* |x10| ... |y20| < 2^14: 32 x 16 products (two 16 x 16 on the M0) */
+    t->b1x = (int32_t)(fxr_smul32x16(r, (int16_t)y20) >> sb);
+    t->b2x = (int32_t)(fxr_smul32x16(r, (int16_t)-y10) >> sb);
+    t->b1y = (int32_t)(fxr_smul32x16(r, (int16_t)-x20) >> sb);
+    t->b2y = (int32_t)(fxr_smul32x16(r, (int16_t)x10) >> sb);
     t->T = 61 + ea - sb - S;
     t->half = (int64_t)1 << (t->T - 1);
     /* from vertex 0 to the centre of pixel 0 of row j0, subpixels */
@@ -480,6 +481,25 @@ static inline int fast_plane16(const fxr_fast_tri *t, int32_t a0, int32_t a1, in
     return 1;
 }
 
+/* the rows [j0, j1): the upper part between the long and the first short
+   edge (when j0 is above the middle vertex), then the lower part with the
+   second short edge in shorte */
+static inline void walk_rows(fxr_fast_tri *t, fxr_edge *le, fxr_edge *re, fxr_edge *shorte, const int32_t *X,
+                              const int32_t *Y, int32_t io, int32_t xmax, int upper, const int clamp)
+{
+    if (upper) {
+        int32_t jm = t->jmid < t->j1 ? t->jmid : t->j1;
+        walk(t, le, re, t->j0, jm, xmax, clamp);
+        if (t->jmid < t->j1) {
+            fxr_edge_init32(shorte, X[1], Y[1], X[2], Y[2], t->jmid - t->jo);
+            shorte->i += io;
+            walk(t, le, re, t->jmid, t->j1, xmax, clamp);
+        }
+    } else {
+        walk(t, le, re, t->j0, t->j1, xmax, clamp);
+    }
+}
+
 static inline void fast_spans(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t frame_w)
 {
     int32_t jr0 = t->j0 - t->jo, io = t->io;
@@ -498,31 +518,10 @@ static inline void fast_spans(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_
     /* every edge point of a covered row lies in [xl, xh], so with the
        vertices inside [0, xmax] (subpixels) every span is already inside
        the framebuffer: no clamping */
-    if (t->xl >= 0 && t->xh <= xmax * FXR_SUBPIXEL_ONE) {
-        if (upper) {
-            int32_t jm = t->jmid < t->j1 ? t->jmid : t->j1;
-            walk(t, le, re, t->j0, jm, xmax, 0);
-            if (t->jmid < t->j1) {
-                fxr_edge_init32(&shorte, X[1], Y[1], X[2], Y[2], t->jmid - t->jo);
-                shorte.i += io;
-                walk(t, le, re, t->jmid, t->j1, xmax, 0);
-            }
-        } else {
-            walk(t, le, re, t->j0, t->j1, xmax, 0);
-        }
-        return;
-    }
-    if (upper) {
-        int32_t jm = t->jmid < t->j1 ? t->jmid : t->j1;
-        walk(t, le, re, t->j0, jm, xmax, 1);
-        if (t->jmid < t->j1) {
-            fxr_edge_init32(&shorte, X[1], Y[1], X[2], Y[2], t->jmid - t->jo);
-            shorte.i += io;
-            walk(t, le, re, t->jmid, t->j1, xmax, 1);
-        }
-    } else {
-        walk(t, le, re, t->j0, t->j1, xmax, 1);
-    }
+    if (t->xl >= 0 && t->xh <= xmax * FXR_SUBPIXEL_ONE)
+        walk_rows(t, le, re, &shorte, X, Y, io, xmax, upper, 0);
+    else
+        walk_rows(t, le, re, &shorte, X, Y, io, xmax, upper, 1);
 }
 
 /* the same for the other fast spans (raster_phong.c, textures) */

@@ -20,6 +20,7 @@
  * the division is one more 32-bit multiply (unitfix).
  */
 #include "fxr/shade.h"
+#include "fxr/render.h"   /* FXR_ENABLE_VERTEX_COLORS */
 #include "fxr/config_id.h"
 #include "shade_internal.h"
 #include "fixed_tables.h"
@@ -32,6 +33,16 @@ static uint32_t uabs32(int32_t v) { return v < 0 ? 0u - (uint32_t)v : (uint32_t)
 /* Colour component clamped to [0, lim] (Q1.14): negative or oversized
    inputs cannot overflow the 32-bit colour sums below. */
 static int32_t col(fxr_q14 c, int32_t lim) { return c < 0 ? 0 : c > lim ? lim : c; }
+
+/* The three components of c through col(); out of line in a build for size
+   (-Os): the per-object set-up clamps five colours */
+#if defined(__GNUC__) && defined(__OPTIMIZE_SIZE__)
+__attribute__((noinline))
+#endif
+static void col3(const fxr_rgb14 *c, int32_t lim, int32_t *o)
+{
+    o[0] = col(c->r, lim); o[1] = col(c->g, lim); o[2] = col(c->b, lim);
+}
 
 /* x (Q2.28) divided by the length of a vector whose squared length is
    1 + e (e Q2.28, small): x (1 - e/2).  (x >> 14) * (e >> 2) stays below
@@ -153,23 +164,28 @@ static int32_t sat_neg(int32_t v) { return v == INT32_MIN ? INT32_MAX : -v; }
 void fxr_shade_prepare(fxr_shade_prep *P, const fxr_lighting *L, const fxr_material *m)
 {
     FXR_CONFIG_REF();
-    const int32_t ka[3] = { col(m->ambient.r, FXR_Q14_ONE), col(m->ambient.g, FXR_Q14_ONE), col(m->ambient.b, FXR_Q14_ONE) };
-    const int32_t kd[3] = { col(m->diffuse.r, FXR_Q14_ONE), col(m->diffuse.g, FXR_Q14_ONE), col(m->diffuse.b, FXR_Q14_ONE) };
+    int32_t ka[3], kd[3];
+    col3(&m->ambient, FXR_Q14_ONE, ka);
+    col3(&m->diffuse, FXR_Q14_ONE, kd);
     int32_t ks[3] = { 0, 0, 0 };
     P->shin = NULL;
 #if FXR_ENABLE_SPECULAR
-    ks[0] = col(m->specular.r, FXR_Q14_ONE); ks[1] = col(m->specular.g, FXR_Q14_ONE); ks[2] = col(m->specular.b, FXR_Q14_ONE);
+    col3(&m->specular, FXR_Q14_ONE, ks);
     if (m->shininess != NULL && (ks[0] | ks[1] | ks[2]) != 0)
         P->shin = m->shininess;
 #endif
     P->model = m->model;
-    const int32_t ga[3] = { col(L->global_ambient.r, 32767), col(L->global_ambient.g, 32767), col(L->global_ambient.b, 32767) };
+    int32_t ga[3];
+    col3(&L->global_ambient, 32767, ga);
     for (int c = 0; c < 3; c++) {
         /* Global ambient Ia * ka, Q2.28 -> Q1.14. */
         uint32_t t = ((uint32_t)(ga[c] * ka[c]) + (1u << 13)) >> 14;
         P->base[c] = (uint16_t)(t > FXR_Q14_ONE ? FXR_Q14_ONE : t);
-        P->ga[c] = (uint16_t)ga[c];
-        P->ks[c] = (uint16_t)ks[c];
+        /* what only vertex colours (kad) and specular read */
+        if (FXR_ENABLE_VERTEX_COLORS)
+            P->ga[c] = (uint16_t)ga[c];
+        if (FXR_ENABLE_SPECULAR)
+            P->ks[c] = (uint16_t)ks[c];
     }
     int nl = L->nlights < 0 ? 0 : L->nlights > FXR_MAX_LIGHTS ? FXR_MAX_LIGHTS : L->nlights;
     P->need_pos = P->shin != NULL && nl > 0;
@@ -209,17 +225,22 @@ void fxr_shade_prepare(fxr_shade_prep *P, const fxr_lighting *L, const fxr_mater
         } else {
             continue;                                 /* unknown type */
         }
-        const fxr_rgb14 *lac = &l->ambient, *lcc = &l->color;
-        const int32_t la[3] = { col(lac->r, 32767), col(lac->g, 32767), col(lac->b, 32767) };
-        const int32_t lc[3] = { col(lcc->r, 32767), col(lcc->g, 32767), col(lcc->b, 32767) };
+        int32_t la[3], lc[3];
+        col3(&l->ambient, 32767, la);
+        col3(&l->color, 32767, lc);
         for (int c = 0; c < 3; c++) {
-            q->la[c] = (uint16_t)la[c];
-            q->lc[c] = (uint16_t)lc[c];
+            /* la, lc: only vertex colours read them; sk, sk14: specular */
+            if (FXR_ENABLE_VERTEX_COLORS) {
+                q->la[c] = (uint16_t)la[c];
+                q->lc[c] = (uint16_t)lc[c];
+            }
             q->ak[c] = (uint32_t)(la[c] * ka[c]);
             q->dk[c] = (uint32_t)(lc[c] * kd[c]);     /* Q2.28 light x material, < 2^29 */
-            q->sk[c] = (uint32_t)(lc[c] * ks[c]);
+            if (FXR_ENABLE_SPECULAR)
+                q->sk[c] = (uint32_t)(lc[c] * ks[c]);
             q->dk14[c] = (uint16_t)((q->dk[c] + (1u << 13)) >> 14);
-            q->sk14[c] = (uint16_t)((q->sk[c] + (1u << 13)) >> 14);
+            if (FXR_ENABLE_SPECULAR)
+                q->sk14[c] = (uint16_t)((q->sk[c] + (1u << 13)) >> 14);
             q->ak14[c] = (uint16_t)((q->ak[c] + (1u << 13)) >> 14);
         }
         k++;
@@ -244,7 +265,12 @@ void fxr_shade_eval(const fxr_shade_prep *P, const fxr_vec3 *p, const fxr_vec3q1
     nn.z = n->z < -32767 ? -32767 : n->z > 32767 ? 32767 : n->z;
 
     uint32_t acc[3];
-    if (P->simple && !kad) {
+    /* without vertex colours no caller in the core passes kad (and a build
+       without specular and point lights has only simple preps): the
+       general loop below is then compiled out */
+    if (!FXR_ENABLE_VERTEX_COLORS)
+        kad = NULL;
+    if ((P->simple || !(FXR_ENABLE_SPECULAR || FXR_ENABLE_POINT)) && !kad) {
         /* directional lights, no specular: the general path below with
            att * spot = 1 and sfac = 0, term by term (same bits) */
         uint32_t a0 = P->base[0], a1 = P->base[1], a2 = P->base[2];
@@ -269,7 +295,7 @@ void fxr_shade_eval(const fxr_shade_prep *P, const fxr_vec3 *p, const fxr_vec3q1
     }
     int32_t kv[3] = { 0, 0, 0 };                      /* per-point ka = kd (vertex colours) */
     if (kad) {
-        kv[0] = col(kad->r, FXR_Q14_ONE); kv[1] = col(kad->g, FXR_Q14_ONE); kv[2] = col(kad->b, FXR_Q14_ONE);
+        col3(kad, FXR_Q14_ONE, kv);
         for (int c = 0; c < 3; c++) {
             uint32_t t = ((uint32_t)((int32_t)P->ga[c] * kv[c]) + (1u << 13)) >> 14;
             acc[c] = t > FXR_Q14_ONE ? FXR_Q14_ONE : t;
@@ -377,7 +403,8 @@ void fxr_shade_eval(const fxr_shade_prep *P, const fxr_vec3 *p, const fxr_vec3q1
             uint32_t contrib;
             if (a <= 65536) {
                 /* att * spot <= 1: all 32-bit.  Terms < 2^29 + 2^30 + 2^29. */
-                uint32_t term = ak + (uint32_t)dfac * dk14 + (uint32_t)sfac * q->sk14[c];   /* Q2.28 */
+                /* Q2.28; sfac is 0 and sk14 unset without specular */
+                uint32_t term = ak + (uint32_t)dfac * dk14 + (FXR_ENABLE_SPECULAR ? (uint32_t)sfac * q->sk14[c] : 0u);
                 uint32_t t14 = (term + (1u << 13)) >> 14;                                  /* < 2^17 */
                 contrib = a == 65536 ? t14 : (t14 * ((a + 2) >> 2) + (1u << 13)) >> 14;
             } else {
@@ -385,7 +412,8 @@ void fxr_shade_eval(const fxr_shade_prep *P, const fxr_vec3 *p, const fxr_vec3q1
                    amplifies every rounding, so keep the products unrounded
                    and n.s at 28 bits (Q.56 sum < 2^60). */
                 uint32_t ns28 = nsc > 0 ? (uint32_t)(nsc > (1 << 30) ? (1 << 30) : nsc) : 0;
-                uint64_t t = ((uint64_t)ak << 28) + (uint64_t)ns28 * dk + ((uint64_t)(uint32_t)sfac * q->sk[c] << 14);
+                uint64_t t = ((uint64_t)ak << 28) + (uint64_t)ns28 * dk +
+                             (FXR_ENABLE_SPECULAR ? (uint64_t)(uint32_t)sfac * q->sk[c] << 14 : 0u);
                 uint64_t qq = ((t >> 28) * a + (1u << 29)) >> 30;                          /* Q1.14 */
                 contrib = qq > FXR_Q14_ONE ? FXR_Q14_ONE : (uint32_t)qq;
             }
@@ -525,8 +553,10 @@ void fxr_shade_eval_dir(const fxr_shade_prep *P, const fxr_vec3q14 *n, const fxr
 {
     uint32_t acc[3];
     int32_t kv[3] = { 0, 0, 0 };
+    if (!FXR_ENABLE_VERTEX_COLORS)
+        kad = NULL;                                   /* no caller passes one (ga, la, lc unset) */
     if (kad) {
-        kv[0] = col(kad->r, FXR_Q14_ONE); kv[1] = col(kad->g, FXR_Q14_ONE); kv[2] = col(kad->b, FXR_Q14_ONE);
+        col3(kad, FXR_Q14_ONE, kv);
         for (int c = 0; c < 3; c++) {
             uint32_t t = ((uint32_t)((int32_t)P->ga[c] * kv[c]) + (1u << 13)) >> 14;
             acc[c] = t > FXR_Q14_ONE ? FXR_Q14_ONE : t;
@@ -573,7 +603,8 @@ void fxr_shade_eval_dir(const fxr_shade_prep *P, const fxr_vec3q14 *n, const fxr
                 ak = (uint32_t)((int32_t)q->la[c] * kv[c]);
                 dk14 = ((uint32_t)((int32_t)q->lc[c] * kv[c]) + (1u << 13)) >> 14;
             }
-            acc[c] += (ak + dfac * dk14 + sfac * q->sk14[c] + (1u << 13)) >> 14;
+            /* sfac is 0 and sk14 unset without specular */
+            acc[c] += (ak + dfac * dk14 + (FXR_ENABLE_SPECULAR ? sfac * q->sk14[c] : 0u) + (1u << 13)) >> 14;
             if (acc[c] > FXR_Q14_ONE)
                 acc[c] = FXR_Q14_ONE;
         }
