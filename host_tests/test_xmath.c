@@ -46,3 +46,35 @@ FXR_TEST(xmath_split_products_exact)
     FXR_CHECK_EQ_INT("fxr_sdot3_64 split vs native: triples differing", bad_dot, 0);
     FXR_CHECK_EQ_INT("fxr_sdot2_64 split vs native: pairs of products differing", bad_dot2, 0);
 }
+
+/* the size build's 64-bit division (FXR_SMALL_DIV64, xmath.c) against C's:
+   the general path's set-up and the per-object set-up divide through it on
+   32-bit targets built with -Os, so it must give C's quotient and remainder */
+FXR_TEST(xmath_small_div64_exact)
+{
+    uint64_t s = 0xd1f64u;
+    long bad_q = 0, bad_r = 0, n = 0;
+    static const uint64_t edge[] = { 1, 2, 3, 0xFFFFFFFFu, 0x100000000u, 0x7FFFFFFFFFFFFFFFu, 0x8000000000000000u,
+                                     0xFFFFFFFFFFFFFFFFu, (uint64_t)1 << 61, 12345 };
+    const int ne = (int)(sizeof edge / sizeof *edge);
+    for (long i = 0; i < 200000; i++) {
+        uint64_t a, b;
+        if (i < ne * ne) {
+            a = edge[i / ne];
+            b = edge[i % ne];
+        } else {
+            uint64_t r = fxr_rand_u64(&s);
+            a = fxr_rand_u64(&s) >> (r % 64);
+            b = fxr_rand_u64(&s) >> ((r >> 8) % 64);
+            if (!b) b = 1;
+        }
+        uint64_t rem, q = fxr_udivmod64_sub(a, b, &rem);
+        n++;
+        bad_q += q != a / b;
+        bad_r += rem != a % b;
+    }
+    printf("xmath small div64: %ld pairs (the %d x %d edge values first): %ld quotients, %ld remainders differ from C's\n",
+           n, ne, ne, bad_q, bad_r);
+    FXR_CHECK_EQ_INT("fxr_udivmod64_sub vs C: quotients differing", bad_q, 0);
+    FXR_CHECK_EQ_INT("fxr_udivmod64_sub vs C: remainders differing", bad_r, 0);
+}

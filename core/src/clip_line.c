@@ -5,6 +5,7 @@
  * Cyrus-Beck parameters t Q2.30 (1.0 = 2^30).
  */
 #include "clip_internal.h"
+#include "xmath.h"
 
 unsigned fxr_cs_outcode(const fxr_rect *r, fxr_q16 x, fxr_q16 y)
 {
@@ -136,7 +137,7 @@ static fxr_q16 ratio_q16(int64_t num, int64_t den)
     if (s2 > s) s = s2;
     if (s > 0) { un >>= s; ud >>= s; }
     if (ud == 0) return num < 0 ? FXR_Q16_MIN : FXR_Q16_MAX;
-    int64_t q = (int64_t)(((un << 16) + ud / 2) / ud);
+    int64_t q = (int64_t)fxr_udiv64((un << 16) + ud / 2, ud);
     return fxr_sat64(num < 0 ? -q : q);
 }
 

@@ -1,13 +1,14 @@
 /* Fixed-point scalar functions that are too big to inline (see fxr/fixed.h). */
 #include "fxr/fixed.h"
 #include "fixed_tables.h"
+#include "xmath.h"
 
 int64_t fxr_div64_round(int64_t n, int64_t d)
 {
     /* Work on magnitudes so rounding is symmetric; |n| < 2^63 by contract. */
     uint64_t un = n < 0 ? (uint64_t)0 - (uint64_t)n : (uint64_t)n;
     uint64_t ud = d < 0 ? (uint64_t)0 - (uint64_t)d : (uint64_t)d;
-    uint64_t q = (un + ud / 2) / ud;
+    uint64_t q = fxr_udiv64(un + ud / 2, ud);
     return ((n < 0) != (d < 0)) ? -(int64_t)q : (int64_t)q;
 }
 

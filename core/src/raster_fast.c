@@ -570,8 +570,9 @@ static int persp_planes(const fxr_fast_tri *T, int32_t w0, int32_t w1, int32_t w
     if (w2 < wlo) wlo = w2;
     if (wlo < 1 || w1 < 1 || w2 < 1)
         return 0;
-    int32_t q0 = (int32_t)(((int64_t)wlo << 30) / w0), q1 = (int32_t)(((int64_t)wlo << 30) / w1);
-    int32_t q2 = (int32_t)(((int64_t)wlo << 30) / w2);                 /* Q0.30, <= 2^30 */
+    int32_t q0 = (int32_t)fxr_udiv64((uint64_t)wlo << 30, (uint32_t)w0);
+    int32_t q1 = (int32_t)fxr_udiv64((uint64_t)wlo << 30, (uint32_t)w1);
+    int32_t q2 = (int32_t)fxr_udiv64((uint64_t)wlo << 30, (uint32_t)w2);   /* Q0.30, <= 2^30 */
     return fast_plane(T, 30, 0, q1, 0, &pc[0], &pgx[0], &pgy[0]) && fast_plane(T, 30, 0, 0, q2, &pc[1], &pgx[1], &pgy[1]) &&
            fast_plane(T, 30, q0, q1, q2, &pc[2], &pgx[2], &pgy[2]);
 }

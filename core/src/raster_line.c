@@ -8,6 +8,7 @@
  * along the line.  A point covers the pixel that contains it.
  */
 #include "fxr/raster.h"
+#include "xmath.h"
 #include "fxr/config_id.h"
 #include "fb_pack.h"
 
@@ -15,11 +16,7 @@
 #define HALF (1 << (S - 1))
 
 #if FXR_ENABLE_LINES
-static int64_t floordiv(int64_t n, int64_t d)
-{
-    int64_t q = n / d;
-    return (n % d != 0 && n < 0) ? q - 1 : q;
-}
+#define floordiv fxr_floordiv64
 
 static uint32_t plot(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_raster_state *st,
                      int32_t px, int32_t py, int64_t z14, const int32_t *v)

@@ -1015,7 +1015,7 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
         if (v2->x < xl) xl = v2->x;
         if (v2->x > xh) xh = v2->x;
         int64_t e = (int64_t)xh - xl > (int64_t)yh - yl ? (int64_t)xh - xl : (int64_t)yh - yl;
-        lim = ((int64_t)1 << 61) / (e + 2 * (1 << S));
+        lim = (int64_t)fxr_udiv64((uint64_t)1 << 61, (uint64_t)(e + 2 * (1 << S)));
     }
     plane64 pz, pl[NQ];
     plane64_setup(&pz, v0->z14, v1->z14, v2->z14, v0, v1, v2, area, lim);

@@ -72,7 +72,7 @@ static int64_t grad_limit(const fxr_rvert *v0, const fxr_rvert *v1, const fxr_rv
         if (vs[k]->y > yh) yh = vs[k]->y;
     }
     int64_t ext = (int64_t)xh - xl > (int64_t)yh - yl ? (int64_t)xh - xl : (int64_t)yh - yl;
-    return ((int64_t)1 << 61) / (ext + 2 * (1 << S));
+    return (int64_t)fxr_udiv64((uint64_t)1 << 61, (uint64_t)(ext + 2 * (1 << S)));
 }
 
 static void plane_setup(plane *p, int64_t a0, int64_t a1, int64_t a2,

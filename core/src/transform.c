@@ -1,6 +1,7 @@
 /* Model, view and projection matrices; perspective divide and viewport
    (see fxr/transform.h for the spaces and formats). */
 #include "fxr/transform.h"
+#include "xmath.h"
 
 static fxr_q16 ratio(int64_t num_q32, int64_t den_q16)
 {
@@ -65,13 +66,14 @@ bool fxr_mat4_look_at(fxr_mat4 *m, const fxr_vec3 *eye, const fxr_vec3 *target, 
 static int64_t ratio_sh(int64_t num, int64_t den, int sh)
 {
     if (den < 0) { num = -num; den = -den; }
-    int64_t q = num / den, r = num % den;               /* r has num's sign */
+    int64_t r, q = fxr_sdivmod64(num, den, &r);         /* r has num's sign */
     for (int k = 16; k < sh; k += 16) {
         if (q > (INT64_MAX >> 16) || q < (INT64_MIN >> 16))
             return q > 0 ? INT64_MAX : INT64_MIN;
         int64_t r1 = r * 65536;
-        q = q * 65536 + r1 / den;
-        r = r1 % den;
+        int64_t r2;
+        q = q * 65536 + fxr_sdivmod64(r1, den, &r2);
+        r = r2;
     }
     if (q > (INT64_MAX >> 16) || q < (INT64_MIN >> 16))
         return q > 0 ? INT64_MAX : INT64_MIN;

@@ -75,6 +75,27 @@ void fxr_xf_madd(fxr_xf *o, const fxr_xf *a, const fxr_xf *b)
     fxr_xf_add(o, o, &t);
 }
 
+uint64_t fxr_udivmod64_sub(uint64_t n, uint64_t d, uint64_t *rem)
+{
+    uint64_t q = 0;
+    if (d <= n) {
+        /* align d's top bit with n's, then one quotient bit per step */
+        int s = fxr_clz64(d) - fxr_clz64(n);
+        d <<= s;
+        for (; s >= 0; s--) {
+            q <<= 1;
+            if (n >= d) {
+                n -= d;
+                q |= 1u;
+            }
+            d >>= 1;
+        }
+    }
+    if (rem)
+        *rem = n;
+    return q;
+}
+
 void fxr_xf_div(fxr_xf *o, const fxr_xf *a, const fxr_xf *b)
 {
     if (a->m == 0 || b->m == 0) {
@@ -84,7 +105,8 @@ void fxr_xf_div(fxr_xf *o, const fxr_xf *a, const fxr_xf *b)
     /* a->m (< 2^62) over the 31-bit b mantissa: a quotient in (2^30, 2^32),
        i.e. 31-32 significant bits */
     int64_t bm = b->m >> 31;                       /* |bm| in [2^30, 2^31) */
-    int64_t q = a->m / bm;
+    int64_t r, q = fxr_sdivmod64(a->m, bm, &r);
+    (void)r;
     xf_norm(o, q, a->e - b->e - 31);
 }
 

@@ -117,6 +117,45 @@ static inline int64_t fxr_shr_round64(int64_t x, int s)
     return (x + ((int64_t)1 << (s - 1))) >> s;
 }
 
+/* 64-bit division.  On 32-bit targets C's int64 `/` and `%` call libgcc's
+   __udivmoddi4 (about 900 bytes of M4 code with its wrappers); a build for
+   size (-Os) on a 32-bit target takes the core's own shift-and-subtract
+   division instead (xmath.c, a few dozen bytes, one quotient bit per step:
+   slower, used only by the general triangle path's set-up and per-object
+   set-up).  Both give C's exact quotient and remainder, so the frame bytes
+   do not depend on the choice (host_tests/test_xmath.c compares them).
+   FXR_SMALL_DIV64 (0 or 1) overrides the choice. */
+#ifndef FXR_SMALL_DIV64
+#if defined(__OPTIMIZE_SIZE__) && UINTPTR_MAX <= 0xFFFFFFFFu
+#define FXR_SMALL_DIV64 1
+#else
+#define FXR_SMALL_DIV64 0
+#endif
+#endif
+/* n / d (d != 0), the remainder in *rem (may be NULL) */
+uint64_t fxr_udivmod64_sub(uint64_t n, uint64_t d, uint64_t *rem);
+static inline uint64_t fxr_udiv64(uint64_t n, uint64_t d)
+{
+#if FXR_SMALL_DIV64
+    return fxr_udivmod64_sub(n, d, NULL);
+#else
+    return n / d;
+#endif
+}
+/* C's truncating n / d and n % d for d != 0 (n / d representable) */
+static inline int64_t fxr_sdivmod64(int64_t n, int64_t d, int64_t *rem)
+{
+#if FXR_SMALL_DIV64
+    uint64_t un = n < 0 ? 0u - (uint64_t)n : (uint64_t)n, ud = d < 0 ? 0u - (uint64_t)d : (uint64_t)d, ur;
+    uint64_t q = fxr_udivmod64_sub(un, ud, &ur);
+    *rem = n < 0 ? -(int64_t)ur : (int64_t)ur;
+    return (n < 0) != (d < 0) ? -(int64_t)q : (int64_t)q;
+#else
+    *rem = n % d;
+    return n / d;
+#endif
+}
+
 /* floor(n / d) for d > 0 */
 static inline int32_t fxr_floordiv32(int32_t n, int32_t d)
 {
@@ -125,8 +164,8 @@ static inline int32_t fxr_floordiv32(int32_t n, int32_t d)
 }
 static inline int64_t fxr_floordiv64(int64_t n, int64_t d)
 {
-    int64_t q = n / d;
-    return (n % d != 0 && n < 0) ? q - 1 : q;
+    int64_t r, q = fxr_sdivmod64(n, d, &r);
+    return (r != 0 && n < 0) ? q - 1 : q;
 }
 
 /* ~2^61 / m for m in [2^30, 2^31), in (2^30, 2^31]: a 64-entry seed and
