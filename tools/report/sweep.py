@@ -179,8 +179,8 @@ def fw_count(fb, plugin):
 
 def scene_variants(build_root, scenes, vname, edits):
     """Copies of the scenes with the object keywords of `edits` set on every
-    object (appended where missing); mesh paths made absolute so the copies
-    load from anywhere."""
+    object (appended where missing); mesh and texture image paths made
+    absolute so the copies load from anywhere."""
     vdir = os.path.join(build_root, 'scenes-' + vname)
     os.makedirs(vdir, exist_ok=True)
     out = []
@@ -190,6 +190,11 @@ def scene_variants(build_root, scenes, vname, edits):
         base = os.path.dirname(src)
         lines = []
         for line in text.splitlines():
+            if line.startswith('texture '):
+                parts = line.split()
+                if len(parts) > 2 and not os.path.isabs(parts[2]):
+                    parts[2] = os.path.join(base, parts[2])
+                    line = ' '.join(parts)
             if line.startswith('object '):
                 parts = line.split()
                 if parts[1].endswith('.ply') and not os.path.isabs(parts[1]):
