@@ -157,7 +157,7 @@ static FXR_ALWAYS_INLINE uint32_t rows_565_64(const fast_rows *R, const int dm)
     uint32_t cz = R->c[PZ];
     uint64_t cc = R->c64;
     const uint32_t gz = R->gx[PZ], gzy = R->gy[PZ];
-    const uint64_t gc = R->gx64, gcy = R->gy64, mask = PX565_MASK;
+    const uint64_t gc = R->gx64, gcy = R->gy64;
     uint16_t *crow = (uint16_t *)(void *)R->crow;
     uint16_t *drow = R->drow;
     const size_t cstride = (size_t)R->stride / 2u, dstride = (size_t)R->width;
@@ -169,14 +169,14 @@ static FXR_ALWAYS_INLINE uint32_t rows_565_64(const fast_rows *R, const int dm)
             uint32_t z = cz + gz * (uint32_t)cl;
             uint64_t c = cc + gc * (uint64_t)(uint32_t)cl;
             if (dm == 0) {
-                for (int32_t k = cl; k < cr; k++) { crow[k] = (uint16_t)(((c & mask) * 0x400801u) >> 33); c += gc; }
+                for (int32_t k = cl; k < cr; k++) { crow[k] = PX565_64(c); c += gc; }
                 drawn += (uint32_t)(cr - cl);
             } else {
                 for (int32_t k = cl; k < cr; k++) {
                     int32_t dd = (int32_t)z >> 14;
                     if (dm == 2 ? dd <= (int32_t)drow[k] : dd < (int32_t)drow[k]) {
                         drow[k] = (uint16_t)dd;
-                        crow[k] = (uint16_t)(((c & mask) * 0x400801u) >> 33);
+                        crow[k] = PX565_64(c);
                         drawn++;
                     }
                     z += gz; c += gc;
