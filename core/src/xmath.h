@@ -120,9 +120,10 @@ static inline int64_t fxr_shr_round64(int64_t x, int s)
 /* 64-bit division.  On 32-bit targets C's int64 `/` and `%` call libgcc's
    __udivmoddi4 (about 900 bytes of M4 code with its wrappers); a build for
    size (-Os) on a 32-bit target takes the core's own shift-and-subtract
-   division instead (xmath.c, a few dozen bytes, one quotient bit per step:
-   slower, used only by the general triangle path's set-up and per-object
-   set-up).  Both give C's exact quotient and remainder, so the frame bytes
+   division instead (xmath.c, 126 bytes of M4 code, one quotient bit per
+   step: slower, and only in set-up code: per object, per general-path or
+   perspective-corrected triangle, per line or clipped edge; never per
+   pixel).  Both give C's exact quotient and remainder, so the frame bytes
    do not depend on the choice (host_tests/test_xmath.c compares them).
    FXR_SMALL_DIV64 (0 or 1) overrides the choice. */
 #ifndef FXR_SMALL_DIV64
@@ -148,8 +149,8 @@ static inline int64_t fxr_sdivmod64(int64_t n, int64_t d, int64_t *rem)
 #if FXR_SMALL_DIV64
     uint64_t un = n < 0 ? 0u - (uint64_t)n : (uint64_t)n, ud = d < 0 ? 0u - (uint64_t)d : (uint64_t)d, ur;
     uint64_t q = fxr_udivmod64_sub(un, ud, &ur);
-    *rem = n < 0 ? -(int64_t)ur : (int64_t)ur;
-    return (n < 0) != (d < 0) ? -(int64_t)q : (int64_t)q;
+    *rem = n < 0 ? (int64_t)(0u - ur) : (int64_t)ur;
+    return (n < 0) != (d < 0) ? (int64_t)(0u - q) : (int64_t)q;
 #else
     *rem = n % d;
     return n / d;
