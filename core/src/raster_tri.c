@@ -549,7 +549,10 @@ uint32_t fxr_raster_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t
     const fxr_rvert *in[3] = { a, b, c };
     for (int k = 0; k < 3; k++) {
         int64_t ch[3];
-        v[k] = *in[k];
+        /* field by field: a struct copy is a memcpy call on some targets */
+        v[k].x = in[k]->x; v[k].y = in[k]->y; v[k].z14 = in[k]->z14; v[k].w = in[k]->w;
+        for (int q = 3; q < FXR_MAX_VARYINGS; q++)
+            v[k].v[q] = in[k]->v[q];
         fxr_to_channels(fb->format, in[k]->v, ch);
         for (int q = 0; q < 3; q++)
             v[k].v[q] = fxr_sat64(ch[q] + 32768);
