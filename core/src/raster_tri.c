@@ -492,6 +492,7 @@ static int vrec_from(fxr_vrec *f, const fxr_rvert *v, int fmt)
 uint32_t fxr_tri_draw(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_raster_state *st,
                       const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c, int channels, unsigned *paths)
 {
+    (void)channels;                          /* read only by the general path */
     if (!FXR_ENABLE_OFFSET && st->offset_on) {
         *paths |= FXR_PATH_GENERAL;          /* compiled out: nothing drawn (fxr_render refuses such objects) */
         return 0;
