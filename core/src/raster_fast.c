@@ -145,19 +145,38 @@ typedef struct { uint32_t r, g, b; } rgb3;
 
 #define NC3 0
 #if FXR_HAS_RGB565
+/* The RGB565 colour state of a span (C565_*), then one rows body for both.
+   64-bit hosts: the packed word is linear in the three planes (B + G 2^17 +
+   R 2^33 mod 2^64, each the true signed plane value), so the row's value
+   steps by gy64 and a span's first value is c + gx64 cl: at a covered pixel
+   every field is inside [0, 2^16) and holds exactly the channel of the
+   32-bit targets.  32-bit targets: red | blue packed (Q5.11 each), green
+   Q6.10 kept in the top half of its word (the plane times 2^16, mod 2^32:
+   the same 16-bit value at a covered pixel), so each channel is two shifts
+   and no mask: red (rb >> 27) << 11, green (g >> 26) << 5, blue
+   (rb << 16) >> 27. */
 #if FXR_FAST_565_64
-/* RGB565 on a 64-bit host: the packed word is linear in the three planes
-   (B + G 2^17 + R 2^33 mod 2^64, each the true signed plane value), so the
-   row's value steps by gy64 and a span's first value is c + gx64 cl: at a
-   covered pixel every field is inside [0, 2^16) and holds exactly the
-   channel of the 32-bit targets.  One body per depth mode (none, LESS,
-   LEQUAL), so no row tests it. */
-static FXR_ALWAYS_INLINE uint32_t rows_565_64(const fast_rows *R, const int dm)
+#define C565_ROWS  uint64_t cc = R->c64; const uint64_t gc = R->gx64, gcy = R->gy64
+#define C565_SPAN  uint64_t c = cc + gc * (uint64_t)(uint32_t)cl
+#define C565_PX    PX565_64(c)
+#define C565_STEP  (c += gc)
+#define C565_ROW   (cc += gcy)
+#else
+#define C565_ROWS                                                                         \
+    uint32_t crb = R->c[P1], cg = R->c[P2] << 16;                                         \
+    const uint32_t grb = R->gx[P1], gg = R->gx[P2] << 16, grby = R->gy[P1], ggy = R->gy[P2] << 16
+#define C565_SPAN  uint32_t rb = crb + grb * (uint32_t)cl, g = cg + gg * (uint32_t)cl
+#define C565_PX    (uint16_t)(((rb >> 27) << 11) | ((g >> 26) << 5) | ((rb << 16) >> 27))
+#define C565_STEP  (rb += grb, g += gg)
+#define C565_ROW   (crb += grby, cg += ggy)
+#endif
+
+/* One body per depth mode (dm: none, LESS, LEQUAL), so no row tests it. */
+static FXR_ALWAYS_INLINE uint32_t rows_565_dm(const fast_rows *R, const int dm)
 {
     uint32_t cz = R->c[PZ];
-    uint64_t cc = R->c64;
     const uint32_t gz = R->gx[PZ], gzy = R->gy[PZ];
-    const uint64_t gc = R->gx64, gcy = R->gy64;
+    C565_ROWS;
     uint16_t *crow = (uint16_t *)(void *)R->crow;
     uint16_t *drow = R->drow;
     const size_t cstride = (size_t)R->stride / 2u, dstride = (size_t)R->width;
@@ -167,85 +186,38 @@ static FXR_ALWAYS_INLINE uint32_t rows_565_64(const fast_rows *R, const int dm)
         int32_t cl = *lp, cr = *rp;
         if (cl < cr) {
             uint32_t z = cz + gz * (uint32_t)cl;
-            uint64_t c = cc + gc * (uint64_t)(uint32_t)cl;
+            C565_SPAN;
             if (dm == 0) {
-                for (int32_t k = cl; k < cr; k++) { crow[k] = PX565_64(c); c += gc; }
+                for (int32_t k = cl; k < cr; k++) { crow[k] = C565_PX; C565_STEP; }
                 drawn += (uint32_t)(cr - cl);
             } else {
                 for (int32_t k = cl; k < cr; k++) {
                     int32_t dd = (int32_t)z >> 14;
                     if (dm == 2 ? dd <= (int32_t)drow[k] : dd < (int32_t)drow[k]) {
                         drow[k] = (uint16_t)dd;
-                        crow[k] = PX565_64(c);
+                        crow[k] = C565_PX;
                         drawn++;
                     }
-                    z += gz; c += gc;
+                    z += gz; C565_STEP;
                 }
             }
         }
-        cz += gzy; cc += gcy;
+        cz += gzy; C565_ROW;
         crow += cstride;
         if (dm) drow += dstride;
     }
     return drawn;
 }
-#else
-/* RGB565 in 32 bits: red | blue packed (Q5.11 each), green Q6.10 kept in
-   the top half of its word (the plane times 2^16, mod 2^32: the same
-   16-bit value at a covered pixel), so each channel is two shifts and no
-   mask: red (rb >> 27) << 11, green (g >> 26) << 5, blue (rb << 16) >> 27.
-   One body per depth mode, as on 64-bit hosts. */
-static FXR_ALWAYS_INLINE uint32_t rows_565_32(const fast_rows *R, const int dm)
-{
-    uint32_t cz = R->c[PZ], crb = R->c[P1], cg = R->c[P2] << 16;
-    const uint32_t gz = R->gx[PZ], grb = R->gx[P1], gg = R->gx[P2] << 16;
-    const uint32_t gzy = R->gy[PZ], grby = R->gy[P1], ggy = R->gy[P2] << 16;
-    uint16_t *crow = (uint16_t *)(void *)R->crow;
-    uint16_t *drow = R->drow;
-    const int32_t cstride = R->stride / 2, dstride = R->width;
-    const fxr_fast_px *lp = R->l, *rp = R->r, *end = R->l + R->nrows;
-    uint32_t drawn = 0;
-    for (; lp < end; lp++, rp++) {
-        int32_t cl = *lp, cr = *rp;
-        if (cl < cr) {
-            uint32_t z = cz + gz * (uint32_t)cl;
-            uint32_t rb = crb + grb * (uint32_t)cl, g = cg + gg * (uint32_t)cl;
-            if (dm == 0) {
-                for (int32_t k = cl; k < cr; k++) {
-                    crow[k] = (uint16_t)(((rb >> 27) << 11) | ((g >> 26) << 5) | ((rb << 16) >> 27));
-                    rb += grb; g += gg;
-                }
-                drawn += (uint32_t)(cr - cl);
-            } else {
-                for (int32_t k = cl; k < cr; k++) {
-                    int32_t dd = (int32_t)z >> 14;
-                    if (dm == 2 ? dd <= (int32_t)drow[k] : dd < (int32_t)drow[k]) {
-                        drow[k] = (uint16_t)dd;
-                        crow[k] = (uint16_t)(((rb >> 27) << 11) | ((g >> 26) << 5) | ((rb << 16) >> 27));
-                        drawn++;
-                    }
-                    z += gz; rb += grb; g += gg;
-                }
-            }
-        }
-        cz += gzy; crb += grby; cg += ggy;
-        crow += cstride;
-        if (dm) drow += dstride;
-    }
-    return drawn;
-}
-#endif
+#undef C565_ROWS
+#undef C565_SPAN
+#undef C565_PX
+#undef C565_STEP
+#undef C565_ROW
 static FXR_NOINLINE uint32_t rows_565(const fast_rows *R)
 {
-#if FXR_FAST_565_64
-#define ROWS_565_BODY rows_565_64
-#else
-#define ROWS_565_BODY rows_565_32
-#endif
-    if (!R->drow) return ROWS_565_BODY(R, 0);
-    if (FXR_DEPTH_FUNCS == 2 || (FXR_DEPTH_FUNCS == 3 && R->leq)) return ROWS_565_BODY(R, 2);
-    return ROWS_565_BODY(R, 1);
-#undef ROWS_565_BODY
+    if (!R->drow) return rows_565_dm(R, 0);
+    if (FXR_DEPTH_FUNCS == 2 || (FXR_DEPTH_FUNCS == 3 && R->leq)) return rows_565_dm(R, 2);
+    return rows_565_dm(R, 1);
 }
 #undef CT
 #undef CINIT
@@ -380,13 +352,10 @@ static inline int fast_begin(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t
     /* rows with centres in [y0, y2): j in [ceil((y0 - HALF)/2^S), ceil((y2 - HALF)/2^S)) */
     int32_t jtop = (v0->y - HALF + (1 << S) - 1) >> S;
     int32_t jbot = (v2->y - HALF + (1 << S) - 1) >> S;
-    int32_t band_lo = fb->y0, band_hi = fb->y0 + fb->height;
-    if (band_hi > frame_h) band_hi = frame_h;
-    if (band_lo < 0) band_lo = 0;
-    t->j0 = jtop > band_lo ? jtop : band_lo;
-    t->j1 = jbot < band_hi ? jbot : band_hi;
-    if (t->j0 >= t->j1)
+    int32_t j0, j1;                /* locals (fxr_band_rows) */
+    if (!fxr_band_rows(fb, frame_h, jtop, jbot, &j0, &j1))
         return 0;
+    t->j0 = j0; t->j1 = j1;
     t->jmid = (v1->y - HALF + (1 << S) - 1) >> S;
     t->xl = xl; t->xh = xh;
     /* reference pixel and coordinates relative to its corner (< 2^14) */

@@ -55,6 +55,20 @@ static inline int32_t fxr_row_ceil(int32_t y)
     return (int32_t)fxr_floordiv64((int64_t)y - FXR_HALF + (1 << FXR_S) - 1, 1 << FXR_S);
 }
 
+/* Rows [jtop, jbot) cut to the band and the frame: [*j0, *j1), 0 when empty.
+   Give it locals: a store through a plain int32_t pointer may alias fb's
+   fields, and the compiler then reloads them after it. */
+static inline int fxr_band_rows(const fxr_framebuffer *fb, int32_t frame_h, int32_t jtop, int32_t jbot, int32_t *j0,
+                                int32_t *j1)
+{
+    int32_t band_lo = fb->y0, band_hi = fb->y0 + fb->height;
+    if (band_hi > frame_h) band_hi = frame_h;
+    if (band_lo < 0) band_lo = 0;
+    *j0 = jtop > band_lo ? jtop : band_lo;
+    *j1 = jbot < band_hi ? jbot : band_hi;
+    return *j0 < *j1;
+}
+
 static inline int fxr_tri_frame_set(fxr_tri_frame *f, const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h,
                                     const fxr_rvert *a, const fxr_rvert *b, const fxr_rvert *c)
 {
@@ -67,14 +81,10 @@ static inline int fxr_tri_frame_set(fxr_tri_frame *f, const fxr_framebuffer *fb,
     f->area = ((int64_t)v1->x - v0->x) * ((int64_t)v2->y - v0->y) - ((int64_t)v2->x - v0->x) * ((int64_t)v1->y - v0->y);
     if (f->area == 0)
         return 0;
-    int32_t jtop = fxr_row_ceil(v0->y), jbot = fxr_row_ceil(v2->y);
-    int32_t band_lo = fb->y0, band_hi = fb->y0 + fb->height;
-    if (band_hi > frame_h) band_hi = frame_h;
-    if (band_lo < 0) band_lo = 0;
-    f->j0 = jtop > band_lo ? jtop : band_lo;
-    f->j1 = jbot < band_hi ? jbot : band_hi;
-    if (f->j0 >= f->j1)
+    int32_t j0, j1;
+    if (!fxr_band_rows(fb, frame_h, fxr_row_ceil(v0->y), fxr_row_ceil(v2->y), &j0, &j1))
         return 0;
+    f->j0 = j0; f->j1 = j1;
     f->jmid = fxr_row_ceil(v1->y);
     f->xmax = frame_w < fb->width ? frame_w : fb->width;
     f->v0 = v0; f->v1 = v1; f->v2 = v2;

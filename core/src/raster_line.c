@@ -16,8 +16,6 @@
 #define HALF (1 << (S - 1))
 
 #if FXR_ENABLE_LINES
-#define floordiv fxr_floordiv64
-
 static uint32_t plot(const fxr_framebuffer *fb, int32_t frame_w, int32_t frame_h, const fxr_raster_state *st,
                      int32_t px, int32_t py, int64_t z14, const int32_t *v)
 {
@@ -67,11 +65,11 @@ uint32_t fxr_raster_line(const fxr_framebuffer *fb, int32_t frame_w, int32_t fra
        (M1, M0] walking down */
     int64_t kstart, kend;
     if (dir > 0) {
-        kstart = floordiv(M0 - HALF + (1 << S) - 1, 1 << S);
-        kend = floordiv(M1 - HALF + (1 << S) - 1, 1 << S);       /* exclusive */
+        kstart = fxr_floordiv64(M0 - HALF + (1 << S) - 1, 1 << S);
+        kend = fxr_floordiv64(M1 - HALF + (1 << S) - 1, 1 << S);       /* exclusive */
     } else {
-        kstart = floordiv(M0 - HALF, 1 << S);
-        kend = floordiv(M1 - HALF, 1 << S);                       /* exclusive (downward) */
+        kstart = fxr_floordiv64(M0 - HALF, 1 << S);
+        kend = fxr_floordiv64(M1 - HALF, 1 << S);                       /* exclusive (downward) */
     }
     /* cull the walk to the frame along the major axis */
     int64_t lo = 0, hi = xmajor ? frame_w : frame_h;
@@ -84,7 +82,7 @@ uint32_t fxr_raster_line(const fxr_framebuffer *fb, int32_t frame_w, int32_t fra
         int64_t c = k * (1 << S) + HALF;
         int64_t t = c - M0;                       /* in [0, len) along the line */
         int64_t minor = m0 + fxr_div64_round(t * (m1 - m0), len);
-        int32_t mp = (int32_t)floordiv(minor, 1 << S);
+        int32_t mp = (int32_t)fxr_floordiv64(minor, 1 << S);
         int64_t z = a->z14 + fxr_div64_round(t * ((int64_t)b->z14 - a->z14), len) + offset14;
         for (int q = 0; q < st->nvary; q++)
             v[q] = (int32_t)(a->v[q] + fxr_div64_round(t * ((int64_t)b->v[q] - a->v[q]), len));
@@ -102,7 +100,7 @@ uint32_t fxr_raster_point(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
                           const fxr_raster_state *st, const fxr_rvert *a, int64_t offset14)
 {
 #if FXR_ENABLE_LINES
-    return plot(fb, frame_w, frame_h, st, (int32_t)floordiv(a->x, 1 << S), (int32_t)floordiv(a->y, 1 << S),
+    return plot(fb, frame_w, frame_h, st, (int32_t)fxr_floordiv64(a->x, 1 << S), (int32_t)fxr_floordiv64(a->y, 1 << S),
                 (int64_t)a->z14 + offset14, a->v);
 #else
     (void)fb; (void)frame_w; (void)frame_h; (void)st; (void)a; (void)offset14;

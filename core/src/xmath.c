@@ -105,9 +105,7 @@ void fxr_xf_div(fxr_xf *o, const fxr_xf *a, const fxr_xf *b)
     /* a->m (< 2^62) over the 31-bit b mantissa: a quotient in (2^30, 2^32),
        i.e. 31-32 significant bits */
     int64_t bm = b->m >> 31;                       /* |bm| in [2^30, 2^31) */
-    int64_t r, q = fxr_sdivmod64(a->m, bm, &r);
-    (void)r;
-    xf_norm(o, q, a->e - b->e - 31);
+    xf_norm(o, fxr_sdiv64(a->m, bm), a->e - b->e - 31);
 }
 
 int64_t fxr_xf_to_fixed(const fxr_xf *a, int32_t f)

@@ -157,6 +157,12 @@ static inline int64_t fxr_sdivmod64(int64_t n, int64_t d, int64_t *rem)
 #endif
 }
 
+static inline int64_t fxr_sdiv64(int64_t n, int64_t d)
+{
+    int64_t r;
+    return fxr_sdivmod64(n, d, &r);
+}
+
 /* floor(n / d) for d > 0 */
 static inline int32_t fxr_floordiv32(int32_t n, int32_t d)
 {
