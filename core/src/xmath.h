@@ -26,9 +26,12 @@ static inline uint64_t fxr_umul64(uint32_t a, uint32_t b)
 #if FXR_NO_MUL64
     uint32_t al = a & 0xFFFFu, ah = a >> 16, bl = b & 0xFFFFu, bh = b >> 16;
     uint32_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
-    uint32_t mid = (ll >> 16) + (lh & 0xFFFFu) + (hl & 0xFFFFu);      /* < 3 * 2^16 */
-    uint32_t lo = (ll & 0xFFFFu) | (mid << 16);
-    uint32_t hi = hh + (lh >> 16) + (hl >> 16) + (mid >> 16);
+    /* the carries folded in one at a time (lh, hl <= (2^16 - 1)^2, so
+       neither sum wraps): fewer masks than three 16-bit pieces */
+    uint32_t t = lh + (ll >> 16);
+    uint32_t u = hl + (t & 0xFFFFu);
+    uint32_t lo = (ll & 0xFFFFu) | (u << 16);
+    uint32_t hi = hh + (t >> 16) + (u >> 16);
     return ((uint64_t)hi << 32) | lo;
 #else
     return (uint64_t)a * b;
@@ -61,7 +64,8 @@ static inline int64_t fxr_sdot3_64(int32_t a0, int32_t b0, int32_t a1, int32_t b
     uint32_t al0 = (uint32_t)a0 & 0xFFFFu, bl0 = (uint32_t)b0 & 0xFFFFu, al1 = (uint32_t)a1 & 0xFFFFu;
     uint32_t bl1 = (uint32_t)b1 & 0xFFFFu, al2 = (uint32_t)a2 & 0xFFFFu, bl2 = (uint32_t)b2 & 0xFFFFu;
     /* |ah bh| <= 2^30; |ah bl|, |al bh| < 2^31; al bl < 2^32 */
-    int64_t hh = (int64_t)(ah0 * bh0) + (ah1 * bh1) + (int64_t)(ah2 * bh2);
+    /* only hh mod 2^32 reaches the result (it is shifted by 32, mod 2^64) */
+    uint32_t hh = (uint32_t)(ah0 * bh0) + (uint32_t)(ah1 * bh1) + (uint32_t)(ah2 * bh2);
     int64_t mid = (int64_t)(ah0 * (int32_t)bl0) + (int64_t)((int32_t)al0 * bh0) + (int64_t)(ah1 * (int32_t)bl1) + (int64_t)((int32_t)al1 * bh1)
                 + (int64_t)(ah2 * (int32_t)bl2) + (int64_t)((int32_t)al2 * bh2);
     uint64_t ll = (uint64_t)(al0 * bl0) + (al1 * bl1) + (uint64_t)(al2 * bl2);
