@@ -54,7 +54,7 @@ enum { PZ = 0, P1 = 1, P2 = 2, P3 = 3, NPL = 4 };
    2^32, and clamping a span to the framebuffer costs nothing).  Two short
    loops with few live values each, instead of one long one. */
 typedef struct {
-    const fxr_fast_px *l, *r;   /* span [l, r) per row, clamped to the framebuffer */
+    const fxr_fast_px *l, *r;   /* span [l, r) per row, clamped to the framebuffer; r = l + FXR_FAST_MAX_ROWS */
     int32_t nrows;
     uint32_t c[NPL];            /* plane values at pixel 0 of the first row */
     uint32_t gx[NPL], gy[NPL];  /* per pixel, per row */
@@ -180,10 +180,11 @@ static FXR_ALWAYS_INLINE uint32_t rows_565_dm(const fast_rows *R, const int dm)
     uint16_t *crow = (uint16_t *)(void *)R->crow;
     uint16_t *drow = R->drow;
     const size_t cstride = (size_t)R->stride / 2u, dstride = (size_t)R->width;
-    const fxr_fast_px *lp = R->l, *rp = R->r, *end = R->l + R->nrows;
+    /* r is l + FXR_FAST_MAX_ROWS (fxr_fast_tri's span): one pointer for both */
+    const fxr_fast_px *lp = R->l, *end = R->l + R->nrows;
     uint32_t drawn = 0;
-    for (; lp < end; lp++, rp++) {
-        int32_t cl = *lp, cr = *rp;
+    for (; lp < end; lp++) {
+        int32_t cl = lp[0], cr = lp[FXR_FAST_MAX_ROWS];
         if (cl < cr) {
             uint32_t z = cz + gz * (uint32_t)cl;
             C565_SPAN;
@@ -306,7 +307,7 @@ static uint32_t rows(const fast_rows *R, int fmt)
 /* ---- set-up shared by the fast spans (raster_internal.h) ---- */
 
 /* The spans of rows [j, jend) between edges a (left) and b (right),
-   clamped to [0, xmax); appends to t->l, t->r. */
+   clamped to [0, xmax); appends to t->span. */
 static inline void walk(fxr_fast_tri *t, fxr_edge *a, fxr_edge *b, int32_t j, int32_t jend, int32_t xmax, int clamp)
 {
     int32_t ai = a->i, ae = a->e, aD = a->D, asq = a->sq, asr = a->sr;
@@ -314,11 +315,11 @@ static inline void walk(fxr_fast_tri *t, fxr_edge *a, fxr_edge *b, int32_t j, in
     int32_t n = t->nrows;
     for (; j < jend; j++, n++) {
         if (clamp) {
-            t->l[n] = (fxr_fast_px)(ai < 0 ? 0 : ai > xmax ? xmax : ai);
-            t->r[n] = (fxr_fast_px)(bi > xmax ? xmax : bi < 0 ? 0 : bi);
+            t->span[n] = (fxr_fast_px)(ai < 0 ? 0 : ai > xmax ? xmax : ai);
+            t->span[FXR_FAST_MAX_ROWS + n] = (fxr_fast_px)(bi > xmax ? xmax : bi < 0 ? 0 : bi);
         } else {
-            t->l[n] = (fxr_fast_px)ai;
-            t->r[n] = (fxr_fast_px)bi;
+            t->span[n] = (fxr_fast_px)ai;
+            t->span[FXR_FAST_MAX_ROWS + n] = (fxr_fast_px)bi;
         }
         ae += asr; ai += asq;
         if (ae > aD) { ae -= aD; ai++; }
@@ -767,8 +768,8 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
     }
 
     fast_spans(&T, fb, frame_w);
-    R.l = T.l;
-    R.r = T.r;
+    R.l = T.span;
+    R.r = T.span + FXR_FAST_MAX_ROWS;
     R.nrows = T.nrows;
     R.stride = fb->stride;
     R.width = fb->width;
@@ -822,7 +823,7 @@ static uint32_t phong_rows(const fxr_fast_tri *T, const phong_planes *Q, const f
     const int spec = st->sp->shin != NULL, vcol = st->vcol;
     uint32_t drawn = 0;
     for (int32_t n = 0; n < T->nrows; n++) {
-        int32_t cl = T->l[n], cr = T->r[n];
+        int32_t cl = T->span[n], cr = T->span[FXR_FAST_MAX_ROWS + n];
         if (cl < cr) {
             int32_t v[NQ], g[NQ];
             if (Q->persp) {

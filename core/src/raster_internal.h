@@ -313,7 +313,7 @@ typedef int32_t fxr_fast_px;
    barycentric gradients from one reciprocal of the area; fxr_fast_plane
    makes the plane of one attribute (its value at pixel 0 of row j0, exact
    mod 2^32, and its gradients); fxr_fast_spans walks the edges into the
-   span list [l, r) of each row j0 .. j1 - 1. */
+   span list [l, r) of each row j0 .. j1 - 1 (span). */
 typedef struct {
     const fxr_vrec *v[3];               /* the vertices sorted top to bottom */
     int32_t X[3], Y[3];                 /* relative to the reference pixel's corner, < 2^14 */
@@ -324,7 +324,9 @@ typedef struct {
     int32_t B1x, B2x, B1y, B2y, Tb;     /* the same to 14 bits (RGB565 colour planes) */
     int64_t half;
     int32_t nrows;
-    fxr_fast_px l[FXR_FAST_MAX_ROWS], r[FXR_FAST_MAX_ROWS];
+    /* the span [l, r) of row j0 + n: l = span[n], r = span[FXR_FAST_MAX_ROWS + n]
+       (one array, so a loop reaches both ends from one pointer) */
+    fxr_fast_px span[2 * FXR_FAST_MAX_ROWS];
 } fxr_fast_tri;
 
 /* 1: go on; 0: nothing to draw (outside the band, zero area, beyond

@@ -783,8 +783,8 @@ static int32_t tex_small(const fxr_framebuffer *fb, int32_t frame_w, int32_t fra
         return -1;
 
     fxr_fast_spans(&T, fb, frame_w);
-    R.l = T.l;
-    R.r = T.r;
+    R.l = T.span;
+    R.r = T.span + FXR_FAST_MAX_ROWS;
     R.nrows = T.nrows;
     R.g2u = R.g2v = 0;
     R.stride = fb->stride;
