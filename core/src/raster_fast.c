@@ -647,13 +647,23 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
     int go = fast_begin(&T, fb, frame_h, a, b, c);
     if (go <= 0)
         return go < 0 ? -2 : 0;
-    const fxr_vrec *v0 = T.v[0], *v1 = T.v[1], *v2 = T.v[2];
-    /* entirely beside the framebuffer: nothing to draw */
-    int32_t xl = v0->x < v1->x ? v0->x : v1->x, xh = v0->x < v1->x ? v1->x : v0->x;
-    if (v2->x < xl) xl = v2->x;
-    if (v2->x > xh) xh = v2->x;
-    if (xh < 0 || xl >= (frame_w < fb->width ? frame_w : fb->width) * FXR_SUBPIXEL_ONE)
+    /* entirely beside the framebuffer: nothing to draw (T.xl, T.xh: the
+       vertices' x range) */
+    if (T.xh < 0 || T.xl >= (frame_w < fb->width ? frame_w : fb->width) * FXR_SUBPIXEL_ONE)
         return 0;
+    /* a triangle narrower than two pixels often covers no pixel centre:
+       its spans first (they need no plane), and no set-up when all are
+       empty (44% of the bunny's small triangles, few of the spheres') */
+    int walked = T.xh - T.xl < 2 * FXR_SUBPIXEL_ONE;
+    if (walked) {
+        fast_spans(&T, fb, frame_w);
+        int32_t n = 0;
+        while (n < T.nrows && T.span[n] >= T.span[FXR_FAST_MAX_ROWS + n])
+            n++;
+        if (n == T.nrows)
+            return 0;
+    }
+    const fxr_vrec *v0 = T.v[0], *v1 = T.v[1], *v2 = T.v[2];
 
     int gouraud = st->colour == FXR_FAST_GOURAUD;
     int fmt = fb->format, persp = 0;
@@ -767,7 +777,8 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
         pgx[P1] = pgy[P1] = pgx[P2] = pgy[P2] = 0;
     }
 
-    fast_spans(&T, fb, frame_w);
+    if (!walked)
+        fast_spans(&T, fb, frame_w);
     R.l = T.span;
     R.r = T.span + FXR_FAST_MAX_ROWS;
     R.nrows = T.nrows;
