@@ -125,13 +125,26 @@ static inline void fxr_edge_init32(fxr_edge *w, int32_t xt, int32_t yt, int32_t 
     int32_t D = dy * (1 << FXR_S);
     int32_t yc = j * (1 << FXR_S) + FXR_HALF;
     int32_t N = (xt - FXR_HALF) * dy + (yc - yt) * dx;
-    int32_t i = fxr_floordiv32(N + D - 1, D);
     int32_t sq = fxr_floordiv32(dx, dy);
+    int32_t sr = dx - sq * dy;                         /* [0, dy) */
+    int32_t i;
+    if (FXR_NO_DIV32 && (uint32_t)(yc - yt) < (1u << FXR_S)) {
+        /* no divide instruction, and the edge's first row (every first row
+           outside bands): with A = xt - HALF + (yc - yt) sq = a 2^S + b,
+           N = D a + rem, rem = b dy + (yc - yt) sr in [0, 2D), so
+           ceil(N / D) is a plus 0, 1 or 2: no second divide (a libgcc call
+           there; host_tests/test_edge.c checks it against the divide) */
+        int32_t A = xt - FXR_HALF + (yc - yt) * sq;
+        int32_t rem = (A & ((1 << FXR_S) - 1)) * dy + (yc - yt) * sr;
+        i = (A >> FXR_S) + (rem > 0) + (rem > D);
+    } else {
+        i = fxr_floordiv32(N + D - 1, D);
+    }
     w->i = i;
     w->e = N - (i - 1) * D;
     w->D = D;
     w->sq = sq;
-    w->sr = (dx - sq * dy) * (1 << FXR_S);
+    w->sr = sr * (1 << FXR_S);
 }
 
 /* One row down; returns 1 when the remainder carried (i moved sq + 1). */

@@ -21,6 +21,18 @@
 #define FXR_NO_MUL64 0
 #endif
 
+/* FXR_NO_DIV32: no 32-bit divide instruction (ARMv6-M; RV32 without the M
+   extension), where a divide is a libgcc call: the edge set-up
+   (raster_internal.h) then saves one where it can, with the same result. */
+#ifndef FXR_NO_DIV32
+#if defined(__ARM_ARCH_6M__) || (defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M' && __ARM_ARCH < 7) \
+    || (defined(__riscv) && !defined(__riscv_div))
+#define FXR_NO_DIV32 1
+#else
+#define FXR_NO_DIV32 0
+#endif
+#endif
+
 static inline uint64_t fxr_umul64(uint32_t a, uint32_t b)
 {
 #if FXR_NO_MUL64
