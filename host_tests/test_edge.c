@@ -1,6 +1,6 @@
 /* The 32-bit edge set-up of the fast triangle path (core/src/raster_internal.h)
    as the targets without a divide instruction build it (FXR_NO_DIV32 1:
-   Cortex-M0/M0+, RV32I), built here on the host and compared with the
+   Cortex-M0/M0+), built here on the host and compared with the
    64-bit set-up, which divides: the same row position, remainder and steps
    on every edge, or those targets' frames would differ from every other
    target's. */

@@ -21,12 +21,14 @@
 #define FXR_NO_MUL64 0
 #endif
 
-/* FXR_NO_DIV32: no 32-bit divide instruction (ARMv6-M; RV32 without the M
-   extension), where a divide is a libgcc call: the edge set-up
-   (raster_internal.h) then saves one where it can, with the same result. */
+/* FXR_NO_DIV32: a multiply instruction but no 32-bit divide (ARMv6-M; RV32
+   with Zmmul), where a divide is a libgcc call: the edge set-up
+   (raster_internal.h) then trades one for three multiplies, with the same
+   result.  Not on RV32I, whose multiplies are libgcc calls too (there it
+   measured +0.8 % of the reference frame). */
 #ifndef FXR_NO_DIV32
 #if defined(__ARM_ARCH_6M__) || (defined(__ARM_ARCH_PROFILE) && __ARM_ARCH_PROFILE == 'M' && __ARM_ARCH < 7) \
-    || (defined(__riscv) && !defined(__riscv_div))
+    || (defined(__riscv) && defined(__riscv_mul) && !defined(__riscv_div))
 #define FXR_NO_DIV32 1
 #else
 #define FXR_NO_DIV32 0
