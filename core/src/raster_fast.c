@@ -54,7 +54,7 @@ enum { PZ = 0, P1 = 1, P2 = 2, P3 = 3, NPL = 4 };
    2^32, and clamping a span to the framebuffer costs nothing).  Two short
    loops with few live values each, instead of one long one. */
 typedef struct {
-    const fxr_fast_px *l, *r;   /* span [l, r) per row, clamped to the framebuffer; r = l + FXR_FAST_MAX_ROWS */
+    const fxr_fast_px *l;       /* fxr_fast_tri's span: [l[n], l[FXR_FAST_MAX_ROWS + n]) per row, clamped */
     int32_t nrows;
     uint32_t c[NPL];            /* plane values at pixel 0 of the first row */
     uint32_t gx[NPL], gy[NPL];  /* per pixel, per row */
@@ -112,7 +112,7 @@ typedef struct {
         uint32_t drawn = 0;                                                             \
         (void)g1; (void)g2; (void)g3; (void)c3;                                         \
         for (int32_t n = 0; n < R->nrows; n++) {                                        \
-            int32_t cl = R->l[n], cr = R->r[n];                                         \
+            int32_t cl = R->l[n], cr = R->l[FXR_FAST_MAX_ROWS + n];                     \
             if (cl < cr) {                                                              \
                 uint32_t z = cz + gz * (uint32_t)cl;                                    \
                 uint32_t v1 = c1 + g1 * (uint32_t)cl, v2 = c2 + g2 * (uint32_t)cl;      \
@@ -180,7 +180,7 @@ static FXR_ALWAYS_INLINE uint32_t rows_565_dm(const fast_rows *R, const int dm)
     uint16_t *crow = (uint16_t *)(void *)R->crow;
     uint16_t *drow = R->drow;
     const size_t cstride = (size_t)R->stride / 2u, dstride = (size_t)R->width;
-    /* r is l + FXR_FAST_MAX_ROWS (fxr_fast_tri's span): one pointer for both */
+    /* both ends of a row from one pointer (fxr_fast_tri's span) */
     const fxr_fast_px *lp = R->l, *end = R->l + R->nrows;
     uint32_t drawn = 0;
     for (; lp < end; lp++) {
@@ -570,7 +570,7 @@ static FXR_NOINLINE uint32_t rows_persp(const fast_rows *R, const persp_gouraud 
     uint16_t *drow = R->drow;
     uint32_t drawn = 0;
     for (int32_t n = 0; n < R->nrows; n++) {
-        int32_t cl = R->l[n], cr = R->r[n];
+        int32_t cl = R->l[n], cr = R->l[FXR_FAST_MAX_ROWS + n];
         if (cl < cr) {
             int32_t v[3], g[3] = { 0, 0, 0 }, b1, b2;
             persp_b(pc, G->pgx, cl, &b1, &b2);
@@ -647,9 +647,7 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
     int go = fast_begin(&T, fb, frame_h, a, b, c);
     if (go <= 0)
         return go < 0 ? -2 : 0;
-    /* entirely beside the framebuffer: nothing to draw (T.xl, T.xh: the
-       vertices' x range) */
-    if (T.xh < 0 || T.xl >= (frame_w < fb->width ? frame_w : fb->width) * FXR_SUBPIXEL_ONE)
+    if (fxr_fast_beside(T.xl, T.xh, fb, frame_w))
         return 0;
     /* a triangle narrower than two pixels often covers no pixel centre:
        its spans first (they need no plane), and no set-up when all are
@@ -780,7 +778,6 @@ int32_t fxr_fast_triangle(const fxr_framebuffer *fb, int32_t frame_w, int32_t fr
     if (!walked)
         fast_spans(&T, fb, frame_w);
     R.l = T.span;
-    R.r = T.span + FXR_FAST_MAX_ROWS;
     R.nrows = T.nrows;
     R.stride = fb->stride;
     R.width = fb->width;

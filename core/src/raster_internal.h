@@ -351,6 +351,12 @@ void fxr_fast_bary(fxr_fast_tri *t);
 int fxr_fast_plane(const fxr_fast_tri *t, int lg, int32_t a0, int32_t a1, int32_t a2, uint32_t *c, uint32_t *gx,
                    uint32_t *gy);
 void fxr_fast_spans(fxr_fast_tri *t, const fxr_framebuffer *fb, int32_t frame_w);
+/* after fxr_fast_begin: the vertices' x range (its xl .. xh) lies entirely
+   beside the framebuffer's columns, so there is nothing to draw */
+static inline int fxr_fast_beside(int32_t xl, int32_t xh, const fxr_framebuffer *fb, int32_t frame_w)
+{
+    return xh < 0 || xl >= (frame_w < fb->width ? frame_w : fb->width) * FXR_SUBPIXEL_ONE;
+}
 
 /* Draws the triangle and returns the pixels written, or -2 when it is
    larger than FXR_FAST_MAX_EXTENT pixels, -1 when it is not for the fast

@@ -704,14 +704,9 @@ static int32_t tex_small(const fxr_framebuffer *fb, int32_t frame_w, int32_t fra
     int go = fxr_fast_begin(&T, fb, frame_h, &vr[0], &vr[1], &vr[2]);
     if (go <= 0)
         return go;
+    if (fxr_fast_beside(T.xl, T.xh, fb, frame_w))
+        return 0;
     const fxr_rvert *v0 = rv[T.v[0] - vr], *v1 = rv[T.v[1] - vr], *v2 = rv[T.v[2] - vr];
-    {
-        int32_t xl = v0->x < v1->x ? v0->x : v1->x, xh = v0->x < v1->x ? v1->x : v0->x;
-        if (v2->x < xl) xl = v2->x;
-        if (v2->x > xh) xh = v2->x;
-        if (xh < 0 || xl >= (frame_w < fb->width ? frame_w : fb->width) * FXR_SUBPIXEL_ONE)
-            return 0;
-    }
     /* depth with the offset well inside the range (else the general path clamps) */
     {
         int32_t zl = v0->z14 < v1->z14 ? v0->z14 : v1->z14, zh = v0->z14 < v1->z14 ? v1->z14 : v0->z14;

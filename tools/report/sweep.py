@@ -188,17 +188,19 @@ def scene_variants(build_root, scenes, vname, edits):
         src = os.path.join(ROOT, sc)
         text = open(src).read()
         base = os.path.dirname(src)
+        def absolute(parts, i):
+            if len(parts) > i and not os.path.isabs(parts[i]):
+                parts[i] = os.path.join(base, parts[i])
         lines = []
         for line in text.splitlines():
             if line.startswith('texture '):
                 parts = line.split()
-                if len(parts) > 2 and not os.path.isabs(parts[2]):
-                    parts[2] = os.path.join(base, parts[2])
-                    line = ' '.join(parts)
+                absolute(parts, 2)
+                line = ' '.join(parts)
             if line.startswith('object '):
                 parts = line.split()
-                if parts[1].endswith('.ply') and not os.path.isabs(parts[1]):
-                    parts[1] = os.path.join(base, parts[1])
+                if parts[1].endswith('.ply'):
+                    absolute(parts, 1)
                 for k, v in sorted(edits.items()):
                     if k in parts:
                         parts[parts.index(k) + 1] = v
