@@ -311,7 +311,8 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
     uint64_t zc_ = ((uint64_t)(Z0) << 32) | (uint32_t)((C2) + 0x80000000u);                 \
     const uint64_t gzc_ = ((uint64_t)(GZ) << 32) + (uint64_t)(int64_t)(int32_t)(G2);        \
     uint64_t crb_ = ((uint64_t)(C1) << 32) | (uint32_t)((C3) + 0x80000000u);                 \
-    const uint64_t grb_ = ((uint64_t)(G1) << 32) + (uint64_t)(int64_t)(int32_t)(G3);
+    const uint64_t grb_ = ((uint64_t)(G1) << 32) + (uint64_t)(int64_t)(int32_t)(G3);        \
+    (void)crb_;   /* (REPLACE loops step it without reading it) */
 #define ZD ((int32_t)((int64_t)zc_ >> 46))
 #define CR1 ((uint32_t)(crb_ >> 32))
 #define CR2 ((uint32_t)zc_ ^ 0x80000000u)
