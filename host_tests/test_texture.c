@@ -470,6 +470,102 @@ FXR_TEST(tex_fast_loops_equal_generic)
     FXR_CHECK_EQ_INT("cases", cases + skipped, 2 * 2 * 2 * 2 * 3 * 2 - 2 * 2 * 3 * 2);
 }
 
+/* The same, triangle by triangle, on random input: random RGB565 texels
+   (every channel value), power-of-two sizes from 1 to 256 texels a side,
+   random colours up to the channel maxima, u and v far from the origin
+   either side, LESS and LEQUAL against a depth buffer of random values
+   around the triangle's own (so the test passes and fails inside one
+   span), spans starting at every alignment, small (fast path) and large
+   (general path, with and without perspective) triangles.  The RGB565
+   band is drawn by the specialised loops (on x86-64 hosts their
+   eight-lane SSE2 form, raster_tex.c TEX_X8), the RGB565_BE band by the
+   generic loop: fragments, depth values and pixels must be equal. */
+FXR_TEST(tex_fast_loops_random_triangles)
+{
+#if !FXR_ENABLE_TEX_FAST_LOOPS
+    FXR_SKIP("FXR_ENABLE_TEX_FAST_LOOPS 0: no specialised loops, every format is drawn by the generic one");
+#endif
+    NEED_TEX(FXR_TEX_RGB565, FXR_TEX_NEAREST, 1);
+    const int W = 203, H = 64;
+    const size_t n = (size_t)W * H;
+    uint16_t *ca = malloc(2 * n), *cb = malloc(2 * n), *da = malloc(2 * n), *db = malloc(2 * n);
+    uint64_t seed = 77;
+    long frags = 0, tris = 0;
+    for (int it = 0; it < 1500; it++) {
+        const int lw = (int)(fxr_rand_u64(&seed) % 9), lh = (int)(fxr_rand_u64(&seed) % 9);
+        const int filt = tex_built(FXR_TEX_RGB565, FXR_TEX_LINEAR, 1) ? (int)(fxr_rand_u64(&seed) & 1) : FXR_TEX_NEAREST;
+        test_tex T;
+        tex_make(&T, FXR_TEX_RGB565, 1 << lw, 1 << lh, 0, filt, FXR_TEX_REPEAT, (uint64_t)it);
+        for (int i = 0; i < (1 << (lw + lh)); i++) {
+            uint16_t v = (uint16_t)(fxr_rand_u64(&seed) >> 48);
+            memcpy(T.data + 2 * i, &v, 2);
+        }
+        fxr_tex_state ts;
+        memset(&ts, 0, sizeof ts);
+        ts.tex = &T.t;
+        ts.env = (uint8_t)(it % 5 == 4 ? FXR_TEX_REPLACE : FXR_TEX_MODULATE);
+        ts.nvary = 3;
+        ts.depth_test = it % 7 != 6;
+        ts.depth_func = (uint8_t)(it & 1 ? FXR_DEPTH_LEQUAL : FXR_DEPTH_LESS);
+        fxr_rvert v[3];
+        memset(v, 0, sizeof v);
+        const double ext = it % 3 == 0 ? 24.0 : it % 3 == 1 ? 90.0 : 400.0;
+        const double cx = fxr_rand_range(&seed, -20, W + 20), cy = fxr_rand_range(&seed, -10, H + 10);
+        const double zc = fxr_rand_range(&seed, 0.001, 0.999) * FXR_Z14_FAR;
+        const double u0 = fxr_rand_range(&seed, -3000, 3000), t0 = fxr_rand_range(&seed, -3000, 3000);
+        for (int k = 0; k < 3; k++) {
+            v[k].x = (int32_t)((cx + fxr_rand_range(&seed, -ext / 2, ext / 2)) * FXR_SUBPIXEL_ONE);
+            v[k].y = (int32_t)((cy + fxr_rand_range(&seed, -ext / 4, ext / 4)) * FXR_SUBPIXEL_ONE);
+            double z = zc + fxr_rand_range(&seed, -0.02, 0.02) * FXR_Z14_FAR;
+            v[k].z14 = (int32_t)(z < 0 ? 0 : z > FXR_Z14_FAR ? FXR_Z14_FAR : z);
+            v[k].w = it % 4 == 3 ? (int32_t)(fxr_rand_range(&seed, 1, 3) * 65536) : 65536;
+            for (int c = 0; c < 3; c++) {   /* the channel value plus the rounding half (tex_internal.h) */
+                const double top = (c == 1 ? 63.0 : 31.0) * 65536 + 32768;
+                const uint64_t r = fxr_rand_u64(&seed) % 8;
+                v[k].v[c] = (int32_t)(r == 0 ? 32768 : r == 1 ? top : fxr_rand_range(&seed, 32768, top));
+            }
+            v[k].v[3] = (int32_t)((u0 + fxr_rand_range(&seed, -ext, ext) * (1 << lw) / 32.0) * 65536);
+            v[k].v[4] = (int32_t)((t0 + fxr_rand_range(&seed, -ext, ext) * (1 << lh) / 32.0) * 65536);
+        }
+        /* stored depth: the triangle's own depth give or take, per pixel */
+        for (size_t i = 0; i < n; i++) {
+            double z = zc / 16384.0 + fxr_rand_range(&seed, -0.03, 0.03) * 65535.0;
+            da[i] = db[i] = (uint16_t)(z < 0 ? 0 : z > 65535 ? 65535 : z);
+            ca[i] = (uint16_t)(fxr_rand_u64(&seed) >> 48);
+            cb[i] = (uint16_t)((ca[i] >> 8) | (ca[i] << 8));
+        }
+        fxr_framebuffer fa = { ca, ts.depth_test ? da : NULL, W, H, 2 * W, 0, FXR_FMT_RGB565 };
+        fxr_framebuffer fbe = { cb, ts.depth_test ? db : NULL, W, H, 2 * W, 0, FXR_FMT_RGB565_BE };
+        const uint32_t ra = fxr_tex_triangle(&fa, W, H, &ts, &v[0], &v[1], &v[2]);
+        const uint32_t rb = fxr_tex_triangle(&fbe, W, H, &ts, &v[0], &v[1], &v[2]);
+        char name[160];
+        snprintf(name, sizeof name, "triangle %d (%dx%d %s %s %s, extent %.0f, w %s)", it, 1 << lw, 1 << lh,
+                 filt ? "linear" : "nearest", ts.env == FXR_TEX_REPLACE ? "replace" : "modulate",
+                 !ts.depth_test ? "no depth" : ts.depth_func ? "lequal" : "less", ext, it % 4 == 3 ? "varies" : "1");
+        FXR_CHECK_EQ_INT(name, ra, rb);
+        long dpx = 0, ddz = 0;
+        for (size_t i = 0; i < n; i++) {
+            const uint16_t g = (uint16_t)((cb[i] >> 8) | (cb[i] << 8));
+            if (ca[i] != g && !dpx++)
+                printf("  %s: first differing pixel (%d, %d): 0x%04x, generic 0x%04x\n", name, (int)(i % (size_t)W),
+                       (int)(i / (size_t)W), ca[i], g);
+            if (da[i] != db[i])
+                ddz++;
+        }
+        FXR_CHECK_EQ_INT(name, dpx, 0);
+        FXR_CHECK_EQ_INT(name, ddz, 0);
+        frags += (long)ra;
+        tris += ra > 0;
+        tex_free(&T);
+        if (dpx || ddz || ra != rb)
+            break;
+    }
+    printf("  tex_fast_loops_random_triangles: %ld triangles drew %ld fragments, equal to the generic loop\n", tris, frags);
+    FXR_CHECK_GE("triangles that drew", tris, 1000);
+    FXR_CHECK_GE("fragments", frags, 500000);
+    free(ca); free(cb); free(da); free(db);
+}
+
 /* Textured frames do not depend on the band height or the vertex scratch. */
 FXR_TEST(tex_bands_identical_to_full_frame)
 {

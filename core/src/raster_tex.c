@@ -329,11 +329,214 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
 #define UV_STEP(QUAD) do { ub_ += su_; vb_ += sv_; if (QUAD) { su_ += s2u_; sv_ += s2v_; } } while (0)
 #endif
 
+#if FXR_ENABLE_TEX_SIMD && defined(TEX_PACK64) && defined(__GNUC__) && !defined(__clang__) && defined(__SSE2__) && \
+    defined(__x86_64__)
+/* 64-bit x86 hosts (SSE2, GCC; FXR_ENABLE_TEX_SIMD): the repeat loops
+   draw eight fragments a step, then the scalar loop the rest of the span
+   (below 8 pixels).  Every lane computes what the scalar loop computes for
+   its pixel:
+     depth    the 32-bit plane in four-lane words (x8_row: as e - 2^15, in
+              16-bit lanes for the test and the store);
+     u, v     the 32-bit planes in four-lane words; the texel index ((u >>
+              16) & mw) | ((v >> sv) & mv) is the scalar loops' (their 2^31
+              bias of UB, VB falls outside both masks); bilinear: the lanes
+              hold u, v less half a texel, the scalar loops' us_, vs_;
+     colour   16-bit lanes of the planes mod 2^16: the covered pixels'
+              values lie within [-2^8, 2^14 + 2^8] (Q.8 of 31 or 63 with
+              the rounding half, TEX565_BODY's note), so the lane is the
+              value; a negative one gives 0, as MODCH's wrap does;
+     texel    the factor of a texel channel t, m5(t) = (pmulhuw(t << 11,
+              8456) + 1) >> 1, m6(t) = pmulhuw(t << 7, 33296): the tables'
+              values for every t; bilinear: F >> 8 in 16-bit lanes (top =
+              256 t00 + (t10 - t00) a, bot likewise, F >> 8 = top + ((bot -
+              top) b) >> 8), then mfac5 = (4x + pmulhuw(x, 8456) + 4) >> 3,
+              mfac6 = (2x + pmulhuw(x, 2081) + 4) >> 3 of x = F >> 8, which
+              is (x 270600 + 2^18) >> 19 and (x 133153 + 2^18) >> 19 split
+              at bit 16 (the low half cannot carry into the result);
+     modulate (c m + 2^19) >> 20 = (pmulhuw(c, m) + 8) >> 4 (c m < 2^28:
+              the same split).
+   Pixels and depth values the test rejects are written back unchanged.
+   host_tests/test_texture.c (tex_fast_loops_random_triangles: random
+   texels, colours, coordinates and stored depths) compares them with the
+   generic loop; FXR_ENABLE_TEX_SIMD 0 (the option matrix) keeps the scalar
+   loops tested on the host. */
+typedef short tv8s __attribute__((vector_size(16)));
+typedef unsigned short tv8u __attribute__((vector_size(16)));
+typedef int tv4s __attribute__((vector_size(16)));
+typedef unsigned tv4u __attribute__((vector_size(16)));
+typedef char tv16c __attribute__((vector_size(16)));
+#define X8_MULHU(a, b) ((tv8u)__builtin_ia32_pmulhuw128((tv8s)(a), (tv8s)(b)))
+#define X8_MULHS(a, b) ((tv8s)__builtin_ia32_pmulhw128((tv8s)(a), (tv8s)(b)))
+#define X8_PACK(a, b) ((tv8s)__builtin_ia32_packssdw128((tv4s)(a), (tv4s)(b)))
+#define X8_SPLAT8(x) ((tv8u){ (x), (x), (x), (x), (x), (x), (x), (x) })
+#define X8_SPLAT4(x) ((tv4u){ (x), (x), (x), (x) })
+/* a plane's values at pixels k .. k + 3 (+ 4 .. 7: add 4 g) */
+static inline tv4u x8_plane4(uint32_t v, uint32_t g)
+{
+    return (tv4u){ v, v + g, v + 2u * g, v + 3u * g };
+}
+static inline tv8u x8_plane8(uint32_t v, uint32_t g)
+{
+    return (tv8u){ (uint16_t)v, (uint16_t)(v + g), (uint16_t)(v + 2u * g), (uint16_t)(v + 3u * g),
+                   (uint16_t)(v + 4u * g), (uint16_t)(v + 5u * g), (uint16_t)(v + 6u * g), (uint16_t)(v + 7u * g) };
+}
+static inline tv8u x8_load(const uint16_t *p)
+{
+    tv8u v;
+    __builtin_memcpy(&v, p, sizeof v);
+    return v;
+}
+static inline void x8_store(uint16_t *p, tv8u v) { __builtin_memcpy(p, &v, sizeof v); }
+/* (c m + 2^19) >> 20 for the colour lanes c (negative: 0) */
+static inline tv8u x8_mod(tv8s c, tv8u m)
+{
+    const tv8u cc = (tv8u)__builtin_ia32_pmaxsw128(c, (tv8s){ 0 });
+    return (X8_MULHU(cc, m) + 8) >> 4;
+}
+/* eight texels of the 16-bit texture t at the indices i0 (lanes 0-3), i1:
+   two indices a 64-bit move, each texel loaded into its lane (pinsrw) */
+typedef unsigned long long tv2q __attribute__((vector_size(16)));
+static inline tv8u x8_gather(const uint16_t *t, tv4u i0, tv4u i1)
+{
+    const tv2q q0 = (tv2q)i0, q1 = (tv2q)i1;
+    const uint64_t a = q0[0], b = q0[1], c = q1[0], d = q1[1];
+    tv8s r = { 0, 0, 0, 0, 0, 0, 0, 0 };
+    r = __builtin_ia32_vec_set_v8hi(r, (short)t[(uint32_t)a], 0);
+    r = __builtin_ia32_vec_set_v8hi(r, (short)t[a >> 32], 1);
+    r = __builtin_ia32_vec_set_v8hi(r, (short)t[(uint32_t)b], 2);
+    r = __builtin_ia32_vec_set_v8hi(r, (short)t[b >> 32], 3);
+    r = __builtin_ia32_vec_set_v8hi(r, (short)t[(uint32_t)c], 4);
+    r = __builtin_ia32_vec_set_v8hi(r, (short)t[c >> 32], 5);
+    r = __builtin_ia32_vec_set_v8hi(r, (short)t[(uint32_t)d], 6);
+    r = __builtin_ia32_vec_set_v8hi(r, (short)t[d >> 32], 7);
+    return (tv8u)r;
+}
+enum { X8_N_MOD = 1, X8_N_REP, X8_L_MOD, X8_L_REP };
+
+/* Draws pixels cl .. of the row while eight remain; returns the first
+   pixel it left for the scalar loop and adds what it wrote to *drawn.
+   depth: a depth buffer (le: LEQUAL).  The depth lanes hold z + leq 2^14 -
+   2^29, so (int32) >> 14 is e - 2^15 with e = (z >> 14) + leq, the value
+   a passing fragment stores: e is in [0, 2^16) at every pixel these loops
+   see (the small path keeps the vertex depths 2^13 inside [0,
+   FXR_Z14_FAR] and the planes within 64 units of them; the general path
+   sends a segment here only with both ends inside), so the lanes pack to
+   16 bits exactly and compare as signed values against stored ^ 2^15:
+   LESS passes e < stored, LEQUAL (stored d - 1 < z >> 14) e <= stored. */
+static inline __attribute__((always_inline)) int32_t x8_row(int kind, int depth, int le, const tex_rows *R,
+                                                           uint8_t *crow, uint16_t *drow, int32_t cl, int32_t cr,
+                                                           const uint32_t *b, uint32_t *drawn)
+{
+    const uint16_t *t16 = (const uint16_t *)(const void *)R->lv.base;
+    const uint32_t mw = (uint32_t)R->lv.w - 1u, lw = (uint32_t)R->lv.lw;
+    const uint32_t sv = 16u - lw, mv = ((uint32_t)R->lv.h - 1u) << lw;
+    const uint32_t k0 = (uint32_t)cl;
+    const uint32_t *gx = R->gx;
+    tv4u z0 = x8_plane4(b[QZ] + gx[QZ] * k0 + (uint32_t)le * (1u << 14) - (1u << 29), gx[QZ]), z1 = z0 + 4u * gx[QZ];
+    const uint32_t half = kind == X8_L_MOD || kind == X8_L_REP ? 32768u : 0u;   /* bilinear: the texel centres */
+    tv4u u0 = x8_plane4(b[4] + gx[4] * k0 - half, gx[4]), u1 = u0 + 4u * gx[4];
+    tv4u v0 = x8_plane4(b[5] + gx[5] * k0 - half, gx[5]), v1 = v0 + 4u * gx[5];
+    tv8u c1 = x8_plane8(b[1] + gx[1] * k0, gx[1]), c2 = x8_plane8(b[2] + gx[2] * k0, gx[2]);
+    tv8u c3 = x8_plane8(b[3] + gx[3] * k0, gx[3]);
+    const tv4u sz = X8_SPLAT4(8u * gx[QZ]), su = X8_SPLAT4(8u * gx[4]), svv = X8_SPLAT4(8u * gx[5]);
+    const tv8u s1 = X8_SPLAT8((uint16_t)(8u * gx[1])), s2 = X8_SPLAT8((uint16_t)(8u * gx[2]));
+    const tv8u s3 = X8_SPLAT8((uint16_t)(8u * gx[3]));
+    const tv8u sign = X8_SPLAT8(0x8000u);
+    tv8s count = { 0, 0, 0, 0, 0, 0, 0, 0 };
+    uint16_t *row = (uint16_t *)(void *)crow;
+    const int32_t last = cr - 8;
+    int32_t k = cl;
+    for (; k <= last; k += 8) {
+        tv8u pass = X8_SPLAT8(0xFFFFu);
+        if (depth) {
+            const tv8u dold = x8_load(drow + k);
+            const tv8s e = X8_PACK((tv4s)z0 >> 14, (tv4s)z1 >> 14), so = (tv8s)(dold ^ sign);
+            pass = le ? ~(tv8u)(e > so) : (tv8u)(so > e);
+            x8_store(drow + k, (((tv8u)e ^ sign) & pass) | (dold & ~pass));
+            count -= (tv8s)pass;
+            if (!__builtin_ia32_pmovmskb128((tv16c)pass))
+                goto next;
+        }
+        {
+            tv8u px;
+            if (kind == X8_N_MOD || kind == X8_N_REP) {
+                const tv4u i0 = ((u0 >> 16) & mw) | ((v0 >> sv) & mv);
+                const tv4u i1 = ((u1 >> 16) & mw) | ((v1 >> sv) & mv);
+                const tv8u p = x8_gather(t16, i0, i1);
+                if (kind == X8_N_REP) {
+                    px = p;
+                } else {
+                    const tv8u mr = (X8_MULHU(p & 0xF800u, X8_SPLAT8(8456)) + 1) >> 1;
+                    const tv8u mg = X8_MULHU((p & 0x07E0u) << 2, X8_SPLAT8(33296));
+                    const tv8u mb = (X8_MULHU(p << 11, X8_SPLAT8(8456)) + 1) >> 1;
+                    px = (x8_mod((tv8s)c1, mr) << 11) | (x8_mod((tv8s)c2, mg) << 5) | x8_mod((tv8s)c3, mb);
+                }
+            } else {
+                /* u, v lanes: here already less half a texel (x8_row's set-up) */
+                const tv8u a = (tv8u)X8_PACK((u0 >> 8) & 255u, (u1 >> 8) & 255u);
+                const tv8u bw = (tv8u)X8_PACK((v0 >> 8) & 255u, (v1 >> 8) & 255u) << 7;
+                const tv4u ia0 = (u0 >> 16) & mw, ia1 = (u1 >> 16) & mw;
+                const tv4u ib0 = (ia0 + 1u) & mw, ib1 = (ia1 + 1u) & mw;
+                const tv4u ra0 = (v0 >> sv) & mv, ra1 = (v1 >> sv) & mv;
+                const tv4u rb0 = (ra0 + (mw + 1u)) & mv, rb1 = (ra1 + (mw + 1u)) & mv;
+                const tv8u p00 = x8_gather(t16, ra0 | ia0, ra1 | ia1), p10 = x8_gather(t16, ra0 | ib0, ra1 | ib1);
+                const tv8u p01 = x8_gather(t16, rb0 | ia0, rb1 | ia1), p11 = x8_gather(t16, rb0 | ib0, rb1 | ib1);
+#define X8_BILIN(SH, MASK, X)                                                                 \
+    tv8u X;                                                                                   \
+    {                                                                                         \
+        const tv8s t00 = (tv8s)((p00 >> SH) & MASK), t10 = (tv8s)((p10 >> SH) & MASK);       \
+        const tv8s t01 = (tv8s)((p01 >> SH) & MASK), t11 = (tv8s)((p11 >> SH) & MASK);       \
+        const tv8s top = (t00 << 8) + (t10 - t00) * (tv8s)a;                                  \
+        const tv8s bot = (t01 << 8) + (t11 - t01) * (tv8s)a;                                  \
+        X = (tv8u)(top + X8_MULHS((bot - top) * 2, bw));                                      \
+    }
+                X8_BILIN(11, 0xFFFFu, xr)
+                X8_BILIN(5, 63u, xg)
+                X8_BILIN(0, 31u, xb)
+#undef X8_BILIN
+                const tv8u mr = ((xr << 2) + X8_MULHU(xr, X8_SPLAT8(8456)) + 4) >> 3;
+                const tv8u mg = ((xg << 1) + X8_MULHU(xg, X8_SPLAT8(2081)) + 4) >> 3;
+                const tv8u mb = ((xb << 2) + X8_MULHU(xb, X8_SPLAT8(8456)) + 4) >> 3;
+                if (kind == X8_L_REP)
+                    px = (x8_mod((tv8s)X8_SPLAT8(31u << 8), mr) << 11) | (x8_mod((tv8s)X8_SPLAT8(63u << 8), mg) << 5) |
+                         x8_mod((tv8s)X8_SPLAT8(31u << 8), mb);
+                else
+                    px = (x8_mod((tv8s)c1, mr) << 11) | (x8_mod((tv8s)c2, mg) << 5) | x8_mod((tv8s)c3, mb);
+            }
+            if (depth)
+                px = (px & pass) | (x8_load(row + k) & ~pass);
+            x8_store(row + k, px);
+        }
+    next:
+        z0 += sz; z1 += sz; u0 += su; u1 += su; v0 += svv; v1 += svv;
+        c1 += s1; c2 += s2; c3 += s3;
+    }
+    if (depth) {
+        int32_t sum = 0;
+        for (int j = 0; j < 8; j++)
+            sum += count[j];
+        *drawn += (uint32_t)sum;
+    } else {
+        *drawn += (uint32_t)(k - cl);
+    }
+    return k;
+}
+#define X8_ROW(KIND)                                                                       \
+    if (KIND && cr - cl >= 8) {                                                            \
+        const uint32_t bq_[6] = { b0, b1, b2, b3, b4, b5 };                                \
+        cl = !drow ? x8_row(KIND, 0, 0, R, crow, drow, cl, cr, bq_, &drawn)                \
+             : leq ? x8_row(KIND, 1, 1, R, crow, drow, cl, cr, bq_, &drawn)                \
+                   : x8_row(KIND, 1, 0, R, crow, drow, cl, cr, bq_, &drawn);               \
+    }
+#else
+#define X8_ROW(KIND)
+#endif
+
 #if defined(TEX_PACK64)
 /* k runs from cl - cr up to 0 against row and depth pointers at the span's
    end (one counter, no end value); the fragments drawn are the span's
    length less the depth test's misses (counted on the rarer side). */
-#define TEX565_BODY(NAME, ADDR_DECL, VSH, FETCH, SHADE, QUAD)                             \
+#define TEX565_BODY(NAME, ADDR_DECL, VSH, FETCH, SHADE, QUAD, VEC)                           \
     static TEX_NOINLINE uint32_t NAME(const tex_rows *R)                                   \
     {                                                                                      \
         uint8_t *crow = R->crow;                                                           \
@@ -353,6 +556,7 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
                 b0 += R->gy[QZ]; b1 += R->gy[1]; b2 += R->gy[2];                           \
                 b3 += R->gy[3]; b4 += R->gy[4]; b5 += R->gy[5];                            \
             }                                                                              \
+            X8_ROW(VEC)                                                                    \
             if (cl < cr) {                                                                 \
                 const uint32_t kk = (uint32_t)cl;                                          \
                 COL_DECL(b0 + gz * kk, b1 + g1 * kk, b2 + g2 * kk, b3 + g3 * kk, gz, g1, g2, g3) \
@@ -395,7 +599,7 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
 #define CR1 r1
 #define CR2 r2
 #define CR3 r3
-#define TEX565_BODY(NAME, ADDR_DECL, VSH, FETCH, SHADE, QUAD)                              \
+#define TEX565_BODY(NAME, ADDR_DECL, VSH, FETCH, SHADE, QUAD, VEC)                            \
     static TEX_NOINLINE uint32_t NAME(const tex_rows *R)                                   \
     {                                                                                      \
         uint8_t *crow = R->crow;                                                           \
@@ -553,28 +757,28 @@ static inline int32_t clampi(int32_t i, int32_t hi)
 #if FXR_TEX_FORMATS & (1 << FXR_TEX_RGB565)
 /* name: filter (n, l), wrap (mask, clamp), env (mod, rep), q: quadratic u, v */
 #define LOOP_DECL
-TEX565_BODY(rows565_n_mask_mod, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_MOD, 0)
-TEX565_BODY(rows565_n_mask_rep, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_REP, 0)
-TEX565_BODY(rows565_n_clamp_mod, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_MOD, 0)
-TEX565_BODY(rows565_n_clamp_rep, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_REP, 0)
-TEX565_BODY(rows565_n_mask_mod_q, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_MOD, 1)
-TEX565_BODY(rows565_n_mask_rep_q, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_REP, 1)
-TEX565_BODY(rows565_n_clamp_mod_q, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_MOD, 1)
-TEX565_BODY(rows565_n_clamp_rep_q, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_REP, 1)
+TEX565_BODY(rows565_n_mask_mod, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_MOD, 0, X8_N_MOD)
+TEX565_BODY(rows565_n_mask_rep, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_REP, 0, X8_N_REP)
+TEX565_BODY(rows565_n_clamp_mod, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_MOD, 0, 0)
+TEX565_BODY(rows565_n_clamp_rep, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_REP, 0, 0)
+TEX565_BODY(rows565_n_mask_mod_q, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_MOD, 1, 0)
+TEX565_BODY(rows565_n_mask_rep_q, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_REP, 1, 0)
+TEX565_BODY(rows565_n_clamp_mod_q, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_MOD, 1, 0)
+TEX565_BODY(rows565_n_clamp_rep_q, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_REP, 1, 0)
 #if FXR_ENABLE_TEX_LINEAR
 #undef LOOP_DECL
 #define LOOP_DECL SPREAD_DECL
 #if defined(TEX_PACK64)
 static const volatile uint64_t spread_mul = 0x100010001u;
 #endif
-TEX565_BODY(rows565_l_mask_mod, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_MOD, 0)
-TEX565_BODY(rows565_l_mask_rep, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_REP, 0)
-TEX565_BODY(rows565_l_clamp_mod, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_MOD, 0)
-TEX565_BODY(rows565_l_clamp_rep, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_REP, 0)
-TEX565_BODY(rows565_l_mask_mod_q, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_MOD, 1)
-TEX565_BODY(rows565_l_mask_rep_q, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_REP, 1)
-TEX565_BODY(rows565_l_clamp_mod_q, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_MOD, 1)
-TEX565_BODY(rows565_l_clamp_rep_q, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_REP, 1)
+TEX565_BODY(rows565_l_mask_mod, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_MOD, 0, X8_L_MOD)
+TEX565_BODY(rows565_l_mask_rep, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_REP, 0, X8_L_REP)
+TEX565_BODY(rows565_l_clamp_mod, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_MOD, 0, 0)
+TEX565_BODY(rows565_l_clamp_rep, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_REP, 0, 0)
+TEX565_BODY(rows565_l_mask_mod_q, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_MOD, 1, 0)
+TEX565_BODY(rows565_l_mask_rep_q, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_REP, 1, 0)
+TEX565_BODY(rows565_l_clamp_mod_q, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_MOD, 1, 0)
+TEX565_BODY(rows565_l_clamp_rep_q, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_REP, 1, 0)
 #endif
 #define TEX_HAVE_565 1
 #endif

@@ -54,6 +54,16 @@
 #if FXR_ENABLE_TEX_FAST_LOOPS != 0 && FXR_ENABLE_TEX_FAST_LOOPS != 1
 #error "FXR_ENABLE_TEX_FAST_LOOPS must be 0 or 1"
 #endif
+/** On x86-64 hosts built with GCC (SSE2 is part of x86-64), the repeat
+    (power-of-two) RGB565 loops draw eight fragments a step in SSE2 lanes:
+    1 (default) or 0 (the scalar loops).  The same pixels either way
+    (host_tests/test_texture.c); other targets ignore it. */
+#ifndef FXR_ENABLE_TEX_SIMD
+#define FXR_ENABLE_TEX_SIMD 1
+#endif
+#if FXR_ENABLE_TEX_SIMD != 0 && FXR_ENABLE_TEX_SIMD != 1
+#error "FXR_ENABLE_TEX_SIMD must be 0 or 1"
+#endif
 /** Mipmapped textures compiled in: 1 (default) or 0 (a texture with more
     than one level is FXR_ERR_FORMAT). */
 #ifndef FXR_ENABLE_TEX_MIPMAP
