@@ -471,14 +471,16 @@ FXR_TEST(tex_fast_loops_equal_generic)
 }
 
 /* The same, triangle by triangle, on random input: random RGB565 texels
-   (every channel value), power-of-two sizes from 1 to 256 texels a side,
+   (every channel value), sizes from 1 to 256 texels a side,
    random colours up to the channel maxima, u and v far from the origin
    either side, LESS and LEQUAL against a depth buffer of random values
    around the triangle's own (so the test passes and fails inside one
-   span), spans starting at every alignment, small (fast path) and large
-   (general path, with and without perspective) triangles.  The RGB565
+   span), repeat (powers of two, some mipmapped) and clamp-to-edge (any
+   size, coordinates beyond the edges), spans starting at every alignment,
+   small (fast path) and large (general path, with and without
+   perspective) triangles.  The RGB565
    band is drawn by the specialised loops (on x86-64 hosts their
-   eight-lane SSE2 form, raster_tex.c TEX_X8), the RGB565_BE band by the
+   eight-lane SSE2 form, raster_tex.c x8_row), the RGB565_BE band by the
    generic loop: fragments, depth values and pixels must be equal. */
 FXR_TEST(tex_fast_loops_random_triangles)
 {
@@ -494,12 +496,18 @@ FXR_TEST(tex_fast_loops_random_triangles)
     for (int it = 0; it < 1500; it++) {
         const int lw = (int)(fxr_rand_u64(&seed) % 9), lh = (int)(fxr_rand_u64(&seed) % 9);
         const int filt = tex_built(FXR_TEX_RGB565, FXR_TEX_LINEAR, 1) ? (int)(fxr_rand_u64(&seed) & 1) : FXR_TEX_NEAREST;
+        const int wrap = it % 3 == 2 ? FXR_TEX_CLAMP : FXR_TEX_REPEAT;
+        /* clamp: any size (its loops take non-powers of two); repeat: powers of two, some mipmapped */
+        const int tw = wrap == FXR_TEX_CLAMP ? 1 + (int)(fxr_rand_u64(&seed) % 200) : 1 << lw;
+        const int th = wrap == FXR_TEX_CLAMP ? 1 + (int)(fxr_rand_u64(&seed) % 200) : 1 << lh;
+        const int mip = wrap == FXR_TEX_REPEAT && it % 5 == 1 && tex_built(FXR_TEX_RGB565, filt, 2);
         test_tex T;
-        tex_make(&T, FXR_TEX_RGB565, 1 << lw, 1 << lh, 0, filt, FXR_TEX_REPEAT, (uint64_t)it);
-        for (int i = 0; i < (1 << (lw + lh)); i++) {
-            uint16_t v = (uint16_t)(fxr_rand_u64(&seed) >> 48);
-            memcpy(T.data + 2 * i, &v, 2);
-        }
+        tex_make(&T, FXR_TEX_RGB565, tw, th, mip, filt, wrap, (uint64_t)it);
+        for (int k = 0; k < T.t.nlevels; k++)
+            for (uint32_t i = 0; i < T.lv[k].width * T.lv[k].height; i++) {
+                uint16_t v = (uint16_t)(fxr_rand_u64(&seed) >> 48);
+                memcpy((uint8_t *)T.lv[k].texels + 2 * i, &v, 2);
+            }
         fxr_tex_state ts;
         memset(&ts, 0, sizeof ts);
         ts.tex = &T.t;
@@ -524,8 +532,10 @@ FXR_TEST(tex_fast_loops_random_triangles)
                 const uint64_t r = fxr_rand_u64(&seed) % 8;
                 v[k].v[c] = (int32_t)(r == 0 ? 32768 : r == 1 ? top : fxr_rand_range(&seed, 32768, top));
             }
-            v[k].v[3] = (int32_t)((u0 + fxr_rand_range(&seed, -ext, ext) * (1 << lw) / 32.0) * 65536);
-            v[k].v[4] = (int32_t)((t0 + fxr_rand_range(&seed, -ext, ext) * (1 << lh) / 32.0) * 65536);
+            /* clamp: around the texture, partly beyond its edges; repeat: anywhere */
+            const double uc = wrap == FXR_TEX_CLAMP ? tw * 0.5 : u0, vc = wrap == FXR_TEX_CLAMP ? th * 0.5 : t0;
+            v[k].v[3] = (int32_t)((uc + fxr_rand_range(&seed, -ext, ext) * tw / 32.0 * (mip ? 8 : 1)) * 65536);
+            v[k].v[4] = (int32_t)((vc + fxr_rand_range(&seed, -ext, ext) * th / 32.0 * (mip ? 8 : 1)) * 65536);
         }
         /* stored depth: the triangle's own depth give or take, per pixel */
         for (size_t i = 0; i < n; i++) {
@@ -539,8 +549,8 @@ FXR_TEST(tex_fast_loops_random_triangles)
         const uint32_t ra = fxr_tex_triangle(&fa, W, H, &ts, &v[0], &v[1], &v[2]);
         const uint32_t rb = fxr_tex_triangle(&fbe, W, H, &ts, &v[0], &v[1], &v[2]);
         char name[160];
-        snprintf(name, sizeof name, "triangle %d (%dx%d %s %s %s, extent %.0f, w %s)", it, 1 << lw, 1 << lh,
-                 filt ? "linear" : "nearest", ts.env == FXR_TEX_REPLACE ? "replace" : "modulate",
+        snprintf(name, sizeof name, "triangle %d (%dx%d%s %s %s %s %s, extent %.0f, w %s)", it, tw, th, mip ? " mipmapped" : "",
+                 wrap == FXR_TEX_CLAMP ? "clamp" : "repeat", filt ? "linear" : "nearest", ts.env == FXR_TEX_REPLACE ? "replace" : "modulate",
                  !ts.depth_test ? "no depth" : ts.depth_func ? "lequal" : "less", ext, it % 4 == 3 ? "varies" : "1");
         FXR_CHECK_EQ_INT(name, ra, rb);
         long dpx = 0, ddz = 0;

@@ -411,7 +411,22 @@ static inline tv8u x8_gather(const uint16_t *t, tv4u i0, tv4u i1)
     r = __builtin_ia32_vec_set_v8hi(r, (short)t[d >> 32], 7);
     return (tv8u)r;
 }
-enum { X8_N_MOD = 1, X8_N_REP, X8_L_MOD, X8_L_REP };
+/* the texel indices of column lanes i (16-bit) and row lanes j: i + j
+   stride, as two four-lane words (pmaddwd of the pairs (i, j) and (1, st)) */
+static inline void x8_index2(tv8s i, tv8s j, tv8s w1st, tv4u *lo, tv4u *hi)
+{
+    *lo = (tv4u)__builtin_ia32_pmaddwd128(__builtin_ia32_punpcklwd128(i, j), w1st);
+    *hi = (tv4u)__builtin_ia32_pmaddwd128(__builtin_ia32_punpckhwd128(i, j), w1st);
+}
+/* clamp-to-edge: texel (int32) c >> 16 of the lanes c0, c1 (|c| < 2^30, so
+   it fits 16 bits) plus d, clamped to [0, max] */
+static inline tv8s x8_clamp16(tv8s c, short d, short max)
+{
+    const tv8s x = c + (tv8s){ d, d, d, d, d, d, d, d };
+    return __builtin_ia32_pminsw128(__builtin_ia32_pmaxsw128(x, (tv8s){ 0 }), (tv8s){ max, max, max, max, max, max, max, max });
+}
+/* x8_row's kind: which loop it stands in for */
+enum { X8_ON = 1, X8_LIN = 2, X8_CLAMP = 4, X8_REP = 8 };
 
 /* Draws pixels cl .. of the row while eight remain; returns the first
    pixel it left for the scalar loop and adds what it wrote to *drawn.
@@ -428,12 +443,15 @@ static inline __attribute__((always_inline)) int32_t x8_row(int kind, int depth,
                                                            const uint32_t *b, uint32_t *drawn)
 {
     const uint16_t *t16 = (const uint16_t *)(const void *)R->lv.base;
-    const uint32_t mw = (uint32_t)R->lv.w - 1u, lw = (uint32_t)R->lv.lw;
+    /* repeat: the masks of a power-of-two level (clamp: any size, lw = -1) */
+    const uint32_t mw = (uint32_t)R->lv.w - 1u, lw = kind & X8_CLAMP ? 0u : (uint32_t)R->lv.lw;
     const uint32_t sv = 16u - lw, mv = ((uint32_t)R->lv.h - 1u) << lw;
     const uint32_t k0 = (uint32_t)cl;
     const uint32_t *gx = R->gx;
     tv4u z0 = x8_plane4(b[QZ] + gx[QZ] * k0 + (uint32_t)le * (1u << 14) - (1u << 29), gx[QZ]), z1 = z0 + 4u * gx[QZ];
-    const uint32_t half = kind == X8_L_MOD || kind == X8_L_REP ? 32768u : 0u;   /* bilinear: the texel centres */
+    const uint32_t half = kind & X8_LIN ? 32768u : 0u;   /* bilinear: the texel centres */
+    const short st = (short)(R->lv.stride / 2u), wmax = (short)(R->lv.w - 1), hmax = (short)(R->lv.h - 1);
+    const tv8s w1st = { 1, st, 1, st, 1, st, 1, st };
     tv4u u0 = x8_plane4(b[4] + gx[4] * k0 - half, gx[4]), u1 = u0 + 4u * gx[4];
     tv4u v0 = x8_plane4(b[5] + gx[5] * k0 - half, gx[5]), v1 = v0 + 4u * gx[5];
     tv8u c1 = x8_plane8(b[1] + gx[1] * k0, gx[1]), c2 = x8_plane8(b[2] + gx[2] * k0, gx[2]);
@@ -459,11 +477,17 @@ static inline __attribute__((always_inline)) int32_t x8_row(int kind, int depth,
         }
         {
             tv8u px;
-            if (kind == X8_N_MOD || kind == X8_N_REP) {
-                const tv4u i0 = ((u0 >> 16) & mw) | ((v0 >> sv) & mv);
-                const tv4u i1 = ((u1 >> 16) & mw) | ((v1 >> sv) & mv);
+            if (!(kind & X8_LIN)) {
+                tv4u i0, i1;
+                if (kind & X8_CLAMP) {
+                    x8_index2(x8_clamp16(X8_PACK((tv4s)u0 >> 16, (tv4s)u1 >> 16), 0, wmax),
+                              x8_clamp16(X8_PACK((tv4s)v0 >> 16, (tv4s)v1 >> 16), 0, hmax), w1st, &i0, &i1);
+                } else {
+                    i0 = ((u0 >> 16) & mw) | ((v0 >> sv) & mv);
+                    i1 = ((u1 >> 16) & mw) | ((v1 >> sv) & mv);
+                }
                 const tv8u p = x8_gather(t16, i0, i1);
-                if (kind == X8_N_REP) {
+                if (kind & X8_REP) {
                     px = p;
                 } else {
                     const tv8u mr = (X8_MULHU(p & 0xF800u, X8_SPLAT8(8456)) + 1) >> 1;
@@ -475,12 +499,30 @@ static inline __attribute__((always_inline)) int32_t x8_row(int kind, int depth,
                 /* u, v lanes: here already less half a texel (x8_row's set-up) */
                 const tv8u a = (tv8u)X8_PACK((u0 >> 8) & 255u, (u1 >> 8) & 255u);
                 const tv8u bw = (tv8u)X8_PACK((v0 >> 8) & 255u, (v1 >> 8) & 255u) << 7;
-                const tv4u ia0 = (u0 >> 16) & mw, ia1 = (u1 >> 16) & mw;
-                const tv4u ib0 = (ia0 + 1u) & mw, ib1 = (ia1 + 1u) & mw;
-                const tv4u ra0 = (v0 >> sv) & mv, ra1 = (v1 >> sv) & mv;
-                const tv4u rb0 = (ra0 + (mw + 1u)) & mv, rb1 = (ra1 + (mw + 1u)) & mv;
-                const tv8u p00 = x8_gather(t16, ra0 | ia0, ra1 | ia1), p10 = x8_gather(t16, ra0 | ib0, ra1 | ib1);
-                const tv8u p01 = x8_gather(t16, rb0 | ia0, rb1 | ia1), p11 = x8_gather(t16, rb0 | ib0, rb1 | ib1);
+                tv8u p00, p10, p01, p11;
+                if (kind & X8_CLAMP) {
+                    const tv8s cu = X8_PACK((tv4s)u0 >> 16, (tv4s)u1 >> 16), cv = X8_PACK((tv4s)v0 >> 16, (tv4s)v1 >> 16);
+                    const tv8s ia = x8_clamp16(cu, 0, wmax), ib = x8_clamp16(cu, 1, wmax);
+                    const tv8s ra = x8_clamp16(cv, 0, hmax), rb = x8_clamp16(cv, 1, hmax);
+                    tv4u i0, i1;
+                    x8_index2(ia, ra, w1st, &i0, &i1);
+                    p00 = x8_gather(t16, i0, i1);
+                    x8_index2(ib, ra, w1st, &i0, &i1);
+                    p10 = x8_gather(t16, i0, i1);
+                    x8_index2(ia, rb, w1st, &i0, &i1);
+                    p01 = x8_gather(t16, i0, i1);
+                    x8_index2(ib, rb, w1st, &i0, &i1);
+                    p11 = x8_gather(t16, i0, i1);
+                } else {
+                    const tv4u ia0 = (u0 >> 16) & mw, ia1 = (u1 >> 16) & mw;
+                    const tv4u ib0 = (ia0 + 1u) & mw, ib1 = (ia1 + 1u) & mw;
+                    const tv4u ra0 = (v0 >> sv) & mv, ra1 = (v1 >> sv) & mv;
+                    const tv4u rb0 = (ra0 + (mw + 1u)) & mv, rb1 = (ra1 + (mw + 1u)) & mv;
+                    p00 = x8_gather(t16, ra0 | ia0, ra1 | ia1);
+                    p10 = x8_gather(t16, ra0 | ib0, ra1 | ib1);
+                    p01 = x8_gather(t16, rb0 | ia0, rb1 | ia1);
+                    p11 = x8_gather(t16, rb0 | ib0, rb1 | ib1);
+                }
 #define X8_BILIN(SH, MASK, X)                                                                 \
     tv8u X;                                                                                   \
     {                                                                                         \
@@ -497,7 +539,7 @@ static inline __attribute__((always_inline)) int32_t x8_row(int kind, int depth,
                 const tv8u mr = ((xr << 2) + X8_MULHU(xr, X8_SPLAT8(8456)) + 4) >> 3;
                 const tv8u mg = ((xg << 1) + X8_MULHU(xg, X8_SPLAT8(2081)) + 4) >> 3;
                 const tv8u mb = ((xb << 2) + X8_MULHU(xb, X8_SPLAT8(8456)) + 4) >> 3;
-                if (kind == X8_L_REP)
+                if (kind & X8_REP)
                     px = (x8_mod((tv8s)X8_SPLAT8(31u << 8), mr) << 11) | (x8_mod((tv8s)X8_SPLAT8(63u << 8), mg) << 5) |
                          x8_mod((tv8s)X8_SPLAT8(31u << 8), mb);
                 else
@@ -522,7 +564,7 @@ static inline __attribute__((always_inline)) int32_t x8_row(int kind, int depth,
     return k;
 }
 #define X8_ROW(KIND)                                                                       \
-    if (KIND && cr - cl >= 8) {                                                            \
+    if ((KIND) && cr - cl >= 8 && ((KIND) & X8_CLAMP ? R->lv.stride <= 65534u : 1)) {     \
         const uint32_t bq_[6] = { b0, b1, b2, b3, b4, b5 };                                \
         cl = !drow ? x8_row(KIND, 0, 0, R, crow, drow, cl, cr, bq_, &drawn)                \
              : leq ? x8_row(KIND, 1, 1, R, crow, drow, cl, cr, bq_, &drawn)                \
@@ -757,10 +799,10 @@ static inline int32_t clampi(int32_t i, int32_t hi)
 #if FXR_TEX_FORMATS & (1 << FXR_TEX_RGB565)
 /* name: filter (n, l), wrap (mask, clamp), env (mod, rep), q: quadratic u, v */
 #define LOOP_DECL
-TEX565_BODY(rows565_n_mask_mod, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_MOD, 0, X8_N_MOD)
-TEX565_BODY(rows565_n_mask_rep, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_REP, 0, X8_N_REP)
-TEX565_BODY(rows565_n_clamp_mod, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_MOD, 0, 0)
-TEX565_BODY(rows565_n_clamp_rep, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_REP, 0, 0)
+TEX565_BODY(rows565_n_mask_mod, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_MOD, 0, X8_ON)
+TEX565_BODY(rows565_n_mask_rep, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_REP, 0, X8_ON | X8_REP)
+TEX565_BODY(rows565_n_clamp_mod, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_MOD, 0, X8_ON | X8_CLAMP)
+TEX565_BODY(rows565_n_clamp_rep, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_REP, 0, X8_ON | X8_CLAMP | X8_REP)
 TEX565_BODY(rows565_n_mask_mod_q, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_MOD, 1, 0)
 TEX565_BODY(rows565_n_mask_rep_q, ADDR_MASK, VSH_NM, FETCH_N_MASK, SHADE_N_REP, 1, 0)
 TEX565_BODY(rows565_n_clamp_mod_q, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_MOD, 1, 0)
@@ -771,10 +813,10 @@ TEX565_BODY(rows565_n_clamp_rep_q, ADDR_CLAMP, 0, FETCH_N_CLAMP, SHADE_N_REP, 1,
 #if defined(TEX_PACK64)
 static const volatile uint64_t spread_mul = 0x100010001u;
 #endif
-TEX565_BODY(rows565_l_mask_mod, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_MOD, 0, X8_L_MOD)
-TEX565_BODY(rows565_l_mask_rep, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_REP, 0, X8_L_REP)
-TEX565_BODY(rows565_l_clamp_mod, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_MOD, 0, 0)
-TEX565_BODY(rows565_l_clamp_rep, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_REP, 0, 0)
+TEX565_BODY(rows565_l_mask_mod, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_MOD, 0, X8_ON | X8_LIN)
+TEX565_BODY(rows565_l_mask_rep, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_REP, 0, X8_ON | X8_LIN | X8_REP)
+TEX565_BODY(rows565_l_clamp_mod, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_MOD, 0, X8_ON | X8_LIN | X8_CLAMP)
+TEX565_BODY(rows565_l_clamp_rep, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_REP, 0, X8_ON | X8_LIN | X8_CLAMP | X8_REP)
 TEX565_BODY(rows565_l_mask_mod_q, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_MOD, 1, 0)
 TEX565_BODY(rows565_l_mask_rep_q, ADDR_MASK, 0, FETCH_L_MASK, SHADE_L_REP, 1, 0)
 TEX565_BODY(rows565_l_clamp_mod_q, ADDR_CLAMP, 0, FETCH_L_CLAMP, SHADE_L_MOD, 1, 0)
