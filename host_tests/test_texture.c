@@ -481,7 +481,9 @@ FXR_TEST(tex_fast_loops_equal_generic)
    perspective) triangles.  The RGB565
    band is drawn by the specialised loops (on x86-64 hosts their
    eight-lane SSE2 form, raster_tex.c x8_row), the RGB565_BE band by the
-   generic loop: fragments, depth values and pixels must be equal. */
+   generic loop, and the RGB565 frame once more in one-row bands (the
+   general path's multi-row calls against one row a call): fragments,
+   depth values and pixels must be equal. */
 FXR_TEST(tex_fast_loops_random_triangles)
 {
 #if !FXR_ENABLE_TEX_FAST_LOOPS
@@ -491,6 +493,7 @@ FXR_TEST(tex_fast_loops_random_triangles)
     const int W = 203, H = 64;
     const size_t n = (size_t)W * H;
     uint16_t *ca = malloc(2 * n), *cb = malloc(2 * n), *da = malloc(2 * n), *db = malloc(2 * n);
+    uint16_t *c1 = malloc(2 * n), *d1 = malloc(2 * n);
     uint64_t seed = 77;
     long frags = 0, tris = 0;
     for (int it = 0; it < 1500; it++) {
@@ -544,16 +547,26 @@ FXR_TEST(tex_fast_loops_random_triangles)
             ca[i] = (uint16_t)(fxr_rand_u64(&seed) >> 48);
             cb[i] = (uint16_t)((ca[i] >> 8) | (ca[i] << 8));
         }
+        memcpy(c1, ca, 2 * n);
+        memcpy(d1, da, 2 * n);
         fxr_framebuffer fa = { ca, ts.depth_test ? da : NULL, W, H, 2 * W, 0, FXR_FMT_RGB565 };
         fxr_framebuffer fbe = { cb, ts.depth_test ? db : NULL, W, H, 2 * W, 0, FXR_FMT_RGB565_BE };
         const uint32_t ra = fxr_tex_triangle(&fa, W, H, &ts, &v[0], &v[1], &v[2]);
         const uint32_t rb = fxr_tex_triangle(&fbe, W, H, &ts, &v[0], &v[1], &v[2]);
+        /* and in one-row bands: every call one row (the general path's
+           multi-row calls against one row at a time) */
+        uint32_t r1 = 0;
+        for (int y = 0; y < H; y++) {
+            fxr_framebuffer f1 = { c1 + (size_t)y * W, ts.depth_test ? d1 + (size_t)y * W : NULL, W, 1, 2 * W, y, FXR_FMT_RGB565 };
+            r1 += fxr_tex_triangle(&f1, W, H, &ts, &v[0], &v[1], &v[2]);
+        }
         char name[160];
         snprintf(name, sizeof name, "triangle %d (%dx%d%s %s %s %s %s, extent %.0f, w %s)", it, tw, th, mip ? " mipmapped" : "",
                  wrap == FXR_TEX_CLAMP ? "clamp" : "repeat", filt ? "linear" : "nearest", ts.env == FXR_TEX_REPLACE ? "replace" : "modulate",
                  !ts.depth_test ? "no depth" : ts.depth_func ? "lequal" : "less", ext, it % 4 == 3 ? "varies" : "1");
         FXR_CHECK_EQ_INT(name, ra, rb);
-        long dpx = 0, ddz = 0;
+        FXR_CHECK_EQ_INT(name, r1, ra);
+        long dpx = 0, ddz = 0, dband = 0;
         for (size_t i = 0; i < n; i++) {
             const uint16_t g = (uint16_t)((cb[i] >> 8) | (cb[i] << 8));
             if (ca[i] != g && !dpx++)
@@ -561,19 +574,22 @@ FXR_TEST(tex_fast_loops_random_triangles)
                        (int)(i / (size_t)W), ca[i], g);
             if (da[i] != db[i])
                 ddz++;
+            if (c1[i] != ca[i] || d1[i] != da[i])
+                dband++;
         }
         FXR_CHECK_EQ_INT(name, dpx, 0);
         FXR_CHECK_EQ_INT(name, ddz, 0);
+        FXR_CHECK_EQ_INT(name, dband, 0);
         frags += (long)ra;
         tris += ra > 0;
         tex_free(&T);
-        if (dpx || ddz || ra != rb)
+        if (dpx || ddz || dband || ra != rb || r1 != ra)
             break;
     }
     printf("  tex_fast_loops_random_triangles: %ld triangles drew %ld fragments, equal to the generic loop\n", tris, frags);
     FXR_CHECK_GE("triangles that drew", tris, 1000);
     FXR_CHECK_GE("fragments", frags, 500000);
-    free(ca); free(cb); free(da); free(db);
+    free(ca); free(cb); free(da); free(db); free(c1); free(d1);
 }
 
 /* Textured frames do not depend on the band height or the vertex scratch. */

@@ -874,6 +874,8 @@ static tex_loop pick_loop(const tex_rows *R)
 /* ---- shared set-up ----------------------------------------------------- */
 
 static uint64_t uabs64(int64_t v) { return v < 0 ? 0u - (uint64_t)v : (uint64_t)v; }
+static int64_t min3_64(int64_t a, int64_t b, int64_t c) { return a < b ? (a < c ? a : c) : (b < c ? b : c); }
+static int64_t max3_64(int64_t a, int64_t b, int64_t c) { return a > b ? (a > c ? a : c) : (b > c ? b : c); }
 
 /* The colour channel maxima of the framebuffer (REPLACE's white), Q.8. */
 static void white_of(int fmt, int32_t *w)
@@ -1249,14 +1251,14 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
         A[i][nv] = vs[i]->v[uvi];
         A[i][nv + 1] = vs[i]->v[uvi + 1];
     }
-    int64_t lim;
+    int64_t lim, e;   /* e: the larger side of the bounding box, subpixels */
     {
         int32_t xl = v0->x, xh = v0->x, yl = v0->y, yh = v2->y;
         if (v1->x < xl) xl = v1->x;
         if (v1->x > xh) xh = v1->x;
         if (v2->x < xl) xl = v2->x;
         if (v2->x > xh) xh = v2->x;
-        int64_t e = (int64_t)xh - xl > (int64_t)yh - yl ? (int64_t)xh - xl : (int64_t)yh - yl;
+        e = (int64_t)xh - xl > (int64_t)yh - yl ? (int64_t)xh - xl : (int64_t)yh - yl;
         lim = (int64_t)fxr_udiv64((uint64_t)1 << 61, (uint64_t)(e + 2 * (1 << S)));
     }
     plane64 pz, pl[NQ];
@@ -1399,6 +1401,74 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
     else
         fxr_edge_init64(&shorte, v1->x, v1->y, v2->x, v2->y, j0);
     uint32_t drawn = 0;
+
+    /* Affine at level 0 (whole-span segments) with the depth 2^13 inside
+       [0, FXR_Z14_FAR] at the vertices: the values every row's call would
+       start from are plane64_at(x, j) = C + gx x + gy j exactly (the
+       offset from vertex 0 is a whole number of pixels), so mod 2^32 they
+       are the 32-bit planes c + gx x + gy j of a multi-row call.  A plane
+       is off the exact interpolation by its gradients' rounding, at most
+       half a unit per pixel from vertex 0 in x and y plus one: below 2^12
+       units for a bounding box below 4000 pixels, so no pixel needs the
+       depth clamp.  Up to
+       TEX_ROWS rows then go to the loop in one call instead of one call
+       (and six plane evaluations) per row: the same values at every pixel
+       (host_tests/test_texture.c draws the same triangles in one-row
+       bands). */
+    const int64_t ext_px = (e >> S) + 1;
+    int rows_mode = seg_log == 30 && ext_px < 4000;
+    if (rows_mode) {
+        int32_t zl = v0->z14 < v1->z14 ? v0->z14 : v1->z14, zh = v0->z14 < v1->z14 ? v1->z14 : v0->z14;
+        if (v2->z14 < zl) zl = v2->z14;
+        if (v2->z14 > zh) zh = v2->z14;
+        rows_mode = (int64_t)zl + zoff >= (1 << 13) && (int64_t)zh + zoff <= FXR_Z14_FAR - (1 << 13);
+    }
+    if (rows_mode) {
+        enum { TEX_ROWS = 32 };
+        fxr_fast_px ml[TEX_ROWS], mr[TEX_ROWS];
+        R.l = ml;
+        R.r = mr;
+        R.zclamp = 0;
+        R.gx[QZ] = (uint32_t)pz.gx;
+        R.gy[QZ] = (uint32_t)pz.gy;
+        for (int k = 0; k < na; k++) {
+            R.gx[1 + k] = (uint32_t)pl[k].gx;
+            R.gy[1 + k] = (uint32_t)pl[k].gy;
+        }
+        lv_set(&R.lv, tex, 0);
+        R.g2u = R.g2v = 0;
+        /* clamp-to-edge inside the texture everywhere (margin: the planes'
+           64-bit rounding, half a unit per pixel from vertex 0) */
+        R.inside = tex_inside(tex, &R.lv, min3_64(A[0][nv], A[1][nv], A[2][nv]), max3_64(A[0][nv], A[1][nv], A[2][nv]),
+                              min3_64(A[0][nv + 1], A[1][nv + 1], A[2][nv + 1]), max3_64(A[0][nv + 1], A[1][nv + 1], A[2][nv + 1]),
+                              64 + 2 * ext_px + 2);
+        loop = pick_loop(&R);
+        for (int32_t j = j0; j < j1;) {
+            int32_t n = 0, jf = j;
+            for (; j < j1 && n < TEX_ROWS; j++, n++) {
+                if (upper && j == jmid) {
+                    fxr_edge_init64(&shorte, v1->x, v1->y, v2->x, v2->y, j);
+                    upper = 0;
+                }
+                int32_t il = long_left ? longe.i : shorte.i;
+                int32_t ir = long_left ? shorte.i : longe.i;
+                ml[n] = (fxr_fast_px)(il < 0 ? 0 : il);
+                mr[n] = (fxr_fast_px)(ir > xmax ? xmax : ir);
+                fxr_edge_step(&longe);
+                fxr_edge_step(&shorte);
+            }
+            R.nrows = n;
+            R.fy = jf;
+            R.crow = (uint8_t *)fb->color + (size_t)(jf - fb->y0) * (size_t)fb->stride;
+            R.drow = depth ? fb->depth + (size_t)(jf - fb->y0) * (size_t)fb->width : NULL;
+            R.c[QZ] = (uint32_t)(plane64_at(&pz, v0, 0, jf) + zoff) + zbias;
+            for (int k = 0; k < na; k++)
+                R.c[1 + k] = (uint32_t)plane64_at(&pl[k], v0, 0, jf);
+            drawn += loop(&R);
+        }
+        return drawn;
+    }
+
     int64_t va[NQ], vb[NQ], vm[NQ], sv[NQ], sg[NQ], q2[NQ];
     for (int32_t j = j0; j < j1; j++) {
         if (upper && j == jmid) {
