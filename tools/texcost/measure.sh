@@ -24,8 +24,10 @@ for s in nearest linear nearest-persp linear-persp; do
   num() { tr -d , | awk '{print $1}'; }
   total=$(grep 'PROGRAM TOTALS' "$tmp/inc.$s" | num)
   tri=$(grep ':fxr_tex_triangle ' "$tmp/inc.$s" | head -1 | num)
-  loops=$(grep -E 'raster_tex.c:rows[a-z0-9_]*( |$)' "$tmp/self.$s" | tr -d , | awk '{s += $1} END {print s + 0}')
-  names=$(grep -oE 'raster_tex.c:rows[a-z0-9_]*' "$tmp/self.$s" | sed 's/raster_tex.c://' | sort -u | tr '\n' ' ')
+  # (every file's lines of the loops: callgrind names inlined helpers by
+  # the file they are written in, e.g. tex_internal.h:rows565_l_mask_mod)
+  loops=$(grep -E '\.[ch]:rows[a-z0-9_]*( |$)' "$tmp/self.$s" | tr -d , | awk '{s += $1} END {print s + 0}')
+  names=$(grep -oE '\.[ch]:rows[a-z0-9_]*' "$tmp/self.$s" | sed 's/^.*://' | sort -u | tr '\n' ' ')
   awk -v s="$s" -v f="$frags" -v l="$loops" -v t="$tri" -v a="$total" -v n="$names" \
     'BEGIN { printf "| %s | %d | %.1f | %.1f | %.1f | %s|\n", s, f, l / f, t / f, a / f, n }'
 done
