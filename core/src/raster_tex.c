@@ -48,7 +48,7 @@
    32 units of 2^-16 texel); perspective (quadratic) ones: at most 16 (the
    rounding of the step's change then adds at most 68 units) */
 #define TEX_AFFINE_SEG_LOG 6
-#define TEX_MAX_SEG_LOG 4
+#define TEX_MAX_SEG_LOG 5
 #define M_ONE 4096u
 
 #if defined(__GNUC__)
@@ -1312,7 +1312,13 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
            per pixel and D = max |du/dx| <= (|d1| (|Ux| + |Qx|) + |d2| (|Vx| +
            |Qx|)) / Q_min (f = (a + b t) / (1 + eps t): |f'''| <= 6 D eps^2);
            the largest power of two within the bound, up to 2^TEX_MAX_SEG_LOG
-           (exponents by bit length: conservative) */
+           (exponents by bit length: conservative).  The loops step the
+           quadratic with its second difference rounded to a unit: that moves
+           a segment's last pixel by up to L^2/4 + L/2 units (72 at L = 16,
+           272 at 32, 2^-16 texel each); a 32-pixel segment is taken only
+           where L^3 is within half the bound (one more bit) and MAX_ERROR >=
+           2, so the sum stays within MAX_ERROR / 256 + 2^-10 texel, the
+           bound host_tests checks. */
         int64_t qmin = q[0] < q[1] ? q[0] : q[1];
         if (q[2] < qmin) qmin = q[2];
         if (qmin < 1) qmin = 1;
@@ -1351,6 +1357,8 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
                 fxr_xf_div(&r, &num, &den);
                 int32_t lr = r.m == 0 ? -1 : fxr_xf_log2(&r);      /* R >= 2^lr */
                 seg_log = lr < 0 ? 0 : lr / 3;
+                if (seg_log >= 5 && (lr < 16 || FXR_TEX_PERSPECTIVE_MAX_ERROR < 2))
+                    seg_log = 4;
             }
         }
         if (seg_log > TEX_MAX_SEG_LOG) seg_log = TEX_MAX_SEG_LOG;
@@ -1485,6 +1493,10 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
         int have_a = 0;
         for (int32_t x = il; x < ir;) {
             int32_t L = ir - x < seg ? ir - x : seg;
+            /* a span's last segment at most 16 pixels (its nodes 0, m, 2m
+               with m <= 7: div_small's divisors up to 98) */
+            if (use_persp && L < seg && L > 16)
+                L = 16;
             int64_t zs = plane64_at(&pz, v0, x, j) + zoff;
             int64_t ze = zs + pz.gx * (L - 1);
             int zclamp = zs < 0 || zs > FXR_Z14_FAR || ze < 0 || ze > FXR_Z14_FAR;
