@@ -45,8 +45,9 @@
 #define S FXR_S
 #define HALF FXR_HALF
 /* affine segments: at most 64 pixels (the 32-bit steps drift by at most
-   32 units of 2^-16 texel); perspective (quadratic) ones: at most 16 (the
-   rounding of the step's change then adds at most 68 units) */
+   32 units of 2^-16 texel); perspective (quadratic) ones: at most 32 (the
+   rounding of the step's change then adds at most 272 units; 32 only with
+   the margin tex_general's segment length leaves for it) */
 #define TEX_AFFINE_SEG_LOG 6
 #define TEX_MAX_SEG_LOG 5
 #define M_ONE 4096u
@@ -331,16 +332,19 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
 
 #if FXR_ENABLE_TEX_SIMD && defined(TEX_PACK64) && defined(__GNUC__) && !defined(__clang__) && defined(__SSE2__) && \
     defined(__x86_64__)
-/* 64-bit x86 hosts (SSE2, GCC; FXR_ENABLE_TEX_SIMD): the repeat loops
-   draw eight fragments a step, then the scalar loop the rest of the span
-   (below 8 pixels).  Every lane computes what the scalar loop computes for
+/* 64-bit x86 hosts (SSE2, GCC; FXR_ENABLE_TEX_SIMD): the repeat and
+   clamp-to-edge loops (not the quadratic-step ones) draw eight fragments a
+   step, then the scalar loop the rest of the span (below 8 pixels).  Every lane computes what the scalar loop computes for
    its pixel:
      depth    the 32-bit plane in four-lane words (x8_row: as e - 2^15, in
               16-bit lanes for the test and the store);
      u, v     the 32-bit planes in four-lane words; the texel index ((u >>
               16) & mw) | ((v >> sv) & mv) is the scalar loops' (their 2^31
-              bias of UB, VB falls outside both masks); bilinear: the lanes
-              hold u, v less half a texel, the scalar loops' us_, vs_;
+              bias of UB, VB falls outside both masks); clamp-to-edge: the
+              clamped column and row in 16-bit lanes (x8_clamp16), the
+              index column + row stride by pmaddwd (x8_index2); bilinear:
+              the lanes hold u, v less half a texel, the scalar loops' us_,
+              vs_;
      colour   16-bit lanes of the planes mod 2^16: the covered pixels'
               values lie within [-2^8, 2^14 + 2^8] (Q.8 of 31 or 63 with
               the rounding half, TEX565_BODY's note), so the lane is the
