@@ -330,9 +330,15 @@ static TEX_NOINLINE uint32_t rows_generic(const tex_rows *R)
 #define UV_STEP(QUAD) do { ub_ += su_; vb_ += sv_; if (QUAD) { su_ += s2u_; sv_ += s2v_; } } while (0)
 #endif
 
-#if FXR_ENABLE_TEX_SIMD && defined(TEX_PACK64) && defined(__GNUC__) && !defined(__clang__) && defined(__SSE2__) && \
-    defined(__x86_64__)
-/* 64-bit x86 hosts (SSE2, GCC; FXR_ENABLE_TEX_SIMD): the repeat and
+#if defined(__clang__) && defined(__has_builtin)
+#if __has_builtin(__builtin_elementwise_max) && __has_builtin(__builtin_shufflevector)
+#define TEX_X8_CC 1
+#endif
+#elif defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12   /* __builtin_shufflevector */
+#define TEX_X8_CC 1
+#endif
+#if FXR_ENABLE_TEX_SIMD && defined(TEX_PACK64) && defined(TEX_X8_CC) && defined(__SSE2__) && defined(__x86_64__)
+/* 64-bit x86 hosts (SSE2; GCC 12 or clang; FXR_ENABLE_TEX_SIMD): the repeat and
    clamp-to-edge loops (not the quadratic-step ones) draw eight fragments a
    step, then the scalar loop the rest of the span (below 8 pixels).  Every lane computes what the scalar loop computes for
    its pixel:
@@ -372,6 +378,16 @@ typedef char tv16c __attribute__((vector_size(16)));
 #define X8_MULHU(a, b) ((tv8u)__builtin_ia32_pmulhuw128((tv8s)(a), (tv8s)(b)))
 #define X8_MULHS(a, b) ((tv8s)__builtin_ia32_pmulhw128((tv8s)(a), (tv8s)(b)))
 #define X8_PACK(a, b) ((tv8s)__builtin_ia32_packssdw128((tv4s)(a), (tv4s)(b)))
+#if defined(__clang__)
+#define X8_MAX(a, b) __builtin_elementwise_max(a, b)
+#define X8_MIN(a, b) __builtin_elementwise_min(a, b)
+#else
+#define X8_MAX(a, b) __builtin_ia32_pmaxsw128(a, b)
+#define X8_MIN(a, b) __builtin_ia32_pminsw128(a, b)
+#endif
+/* lanes 0-3 (4-7) of a and b interleaved: punpcklwd (punpckhwd) */
+#define X8_UNPACKLO(a, b) __builtin_shufflevector(a, b, 0, 8, 1, 9, 2, 10, 3, 11)
+#define X8_UNPACKHI(a, b) __builtin_shufflevector(a, b, 4, 12, 5, 13, 6, 14, 7, 15)
 #define X8_SPLAT8(x) ((tv8u){ (x), (x), (x), (x), (x), (x), (x), (x) })
 #define X8_SPLAT4(x) ((tv4u){ (x), (x), (x), (x) })
 /* a plane's values at pixels k .. k + 3 (+ 4 .. 7: add 4 g) */
@@ -394,7 +410,7 @@ static inline void x8_store(uint16_t *p, tv8u v) { __builtin_memcpy(p, &v, sizeo
 /* (c m + 2^19) >> 20 for the colour lanes c (negative: 0) */
 static inline tv8u x8_mod(tv8s c, tv8u m)
 {
-    const tv8u cc = (tv8u)__builtin_ia32_pmaxsw128(c, (tv8s){ 0 });
+    const tv8u cc = (tv8u)X8_MAX(c, ((tv8s){ 0, 0, 0, 0, 0, 0, 0, 0 }));
     return (X8_MULHU(cc, m) + 8) >> 4;
 }
 /* eight texels of the 16-bit texture t at the indices i0 (lanes 0-3), i1:
@@ -419,15 +435,15 @@ static inline tv8u x8_gather(const uint16_t *t, tv4u i0, tv4u i1)
    stride, as two four-lane words (pmaddwd of the pairs (i, j) and (1, st)) */
 static inline void x8_index2(tv8s i, tv8s j, tv8s w1st, tv4u *lo, tv4u *hi)
 {
-    *lo = (tv4u)__builtin_ia32_pmaddwd128(__builtin_ia32_punpcklwd128(i, j), w1st);
-    *hi = (tv4u)__builtin_ia32_pmaddwd128(__builtin_ia32_punpckhwd128(i, j), w1st);
+    *lo = (tv4u)__builtin_ia32_pmaddwd128(X8_UNPACKLO(i, j), w1st);
+    *hi = (tv4u)__builtin_ia32_pmaddwd128(X8_UNPACKHI(i, j), w1st);
 }
 /* clamp-to-edge: texel (int32) c >> 16 of the lanes c0, c1 (|c| < 2^30, so
    it fits 16 bits) plus d, clamped to [0, max] */
 static inline tv8s x8_clamp16(tv8s c, short d, short max)
 {
     const tv8s x = c + (tv8s){ d, d, d, d, d, d, d, d };
-    return __builtin_ia32_pminsw128(__builtin_ia32_pmaxsw128(x, (tv8s){ 0 }), (tv8s){ max, max, max, max, max, max, max, max });
+    return X8_MIN(X8_MAX(x, ((tv8s){ 0, 0, 0, 0, 0, 0, 0, 0 })), ((tv8s){ max, max, max, max, max, max, max, max }));
 }
 /* x8_row's kind: which loop it stands in for */
 enum { X8_ON = 1, X8_LIN = 2, X8_CLAMP = 4, X8_REP = 8 };

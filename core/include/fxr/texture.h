@@ -54,10 +54,11 @@
 #if FXR_ENABLE_TEX_FAST_LOOPS != 0 && FXR_ENABLE_TEX_FAST_LOOPS != 1
 #error "FXR_ENABLE_TEX_FAST_LOOPS must be 0 or 1"
 #endif
-/** On x86-64 hosts built with GCC (SSE2 is part of x86-64), the repeat
-    (power-of-two) RGB565 loops draw eight fragments a step in SSE2 lanes:
-    1 (default) or 0 (the scalar loops).  The same pixels either way
-    (host_tests/test_texture.c); other targets ignore it. */
+/** On x86-64 hosts built with GCC 12+ or clang (SSE2 is part of x86-64),
+    the RGB565 repeat and clamp-to-edge span loops draw eight fragments a
+    step in SSE2 lanes: 1 (default) or 0 (the scalar loops).  The same
+    pixels either way (host_tests/test_texture.c); other targets and
+    compilers ignore it. */
 #ifndef FXR_ENABLE_TEX_SIMD
 #define FXR_ENABLE_TEX_SIMD 1
 #endif
