@@ -1338,7 +1338,7 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
            272 at 32, 2^-16 texel each); a 32-pixel segment is taken only
            where L^3 is within half the bound (one more bit) and MAX_ERROR >=
            2, so the sum stays within MAX_ERROR / 256 + 2^-10 texel, the
-           bound host_tests checks. */
+           bound host_tests checks; and only for one-level textures. */
         int64_t qmin = q[0] < q[1] ? q[0] : q[1];
         if (q[2] < qmin) qmin = q[2];
         if (qmin < 1) qmin = 1;
@@ -1382,6 +1382,11 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
             }
         }
         if (seg_log > TEX_MAX_SEG_LOG) seg_log = TEX_MAX_SEG_LOG;
+        /* mipmapped: at most 16 (a segment takes one level where its first
+           and last quads agree, which longer segments assume more often
+           than GL's per-quad lambda allows: host_tests' level test with
+           MAX_ERROR 256 found a quad 0.045 past a level boundary at 32) */
+        if (tex->nlevels > 1 && seg_log > 4) seg_log = 4;
     } else {
         for (int k = 0; k < nv; k++)
             plane64_setup(&pl[k], A[0][k], A[1][k], A[2][k], v0, v1, v2, area, lim);
