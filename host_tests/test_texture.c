@@ -471,19 +471,18 @@ FXR_TEST(tex_fast_loops_equal_generic)
 }
 
 /* The same, triangle by triangle, on random input: random RGB565 texels
-   (every channel value), sizes from 1 to 256 texels a side,
-   random colours up to the channel maxima, u and v far from the origin
-   either side, LESS and LEQUAL against a depth buffer of random values
-   around the triangle's own (so the test passes and fails inside one
-   span), repeat (powers of two, some mipmapped) and clamp-to-edge (any
-   size, coordinates beyond the edges), spans starting at every alignment,
-   small (fast path) and large (general path, with and without
-   perspective) triangles.  The RGB565
-   band is drawn by the specialised loops (on x86-64 hosts their
-   eight-lane SSE2 form, raster_tex.c x8_row), the RGB565_BE band by the
-   generic loop, and the RGB565 frame once more in one-row bands (the
-   general path's multi-row calls against one row a call): fragments,
-   depth values and pixels must be equal. */
+   (every channel value), sizes from 1 to 256 texels a side, random
+   colours up to the channel maxima, u and v far from the origin either
+   side, LESS and LEQUAL against a depth buffer of random values around
+   the triangle's own (so the test passes and fails inside one span),
+   repeat (powers of two, some mipmapped) and clamp-to-edge (any size,
+   coordinates beyond the edges), spans starting at every alignment, small
+   (fast path) and large (general path, with and without perspective)
+   triangles.  The RGB565 band is drawn by the specialised loops (on
+   x86-64 hosts their eight-lane SSE2 form, raster_tex.c x8_row), the
+   RGB565_BE band by the generic loop, and the RGB565 frame once more in
+   one-row bands (the general path's multi-row calls against one row a
+   call): fragments, depth values and pixels must be equal. */
 FXR_TEST(tex_fast_loops_random_triangles)
 {
 #if !FXR_ENABLE_TEX_FAST_LOOPS
