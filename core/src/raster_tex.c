@@ -897,6 +897,15 @@ static uint64_t uabs64(int64_t v) { return v < 0 ? 0u - (uint64_t)v : (uint64_t)
 static int64_t min3_64(int64_t a, int64_t b, int64_t c) { return a < b ? (a < c ? a : c) : (b < c ? b : c); }
 static int64_t max3_64(int64_t a, int64_t b, int64_t c) { return a > b ? (a > c ? a : c) : (b > c ? b : c); }
 
+/* The vertex depths plus the offset 2^13 inside [0, FXR_Z14_FAR]: planes
+   within 2^12 units of them never need the depth clamp (the small path,
+   the general path's multi-row calls). */
+static int depth_inside(const fxr_rvert *v0, const fxr_rvert *v1, const fxr_rvert *v2, int64_t zoff)
+{
+    return min3_64(v0->z14, v1->z14, v2->z14) + zoff >= (1 << 13) &&
+           max3_64(v0->z14, v1->z14, v2->z14) + zoff <= FXR_Z14_FAR - (1 << 13);
+}
+
 /* The colour channel maxima of the framebuffer (REPLACE's white), Q.8. */
 static void white_of(int fmt, int32_t *w)
 {
@@ -977,13 +986,8 @@ static int32_t tex_small(const fxr_framebuffer *fb, int32_t frame_w, int32_t fra
         return 0;
     const fxr_rvert *v0 = rv[T.v[0] - vr], *v1 = rv[T.v[1] - vr], *v2 = rv[T.v[2] - vr];
     /* depth with the offset well inside the range (else the general path clamps) */
-    {
-        int32_t zl = v0->z14 < v1->z14 ? v0->z14 : v1->z14, zh = v0->z14 < v1->z14 ? v1->z14 : v0->z14;
-        if (v2->z14 < zl) zl = v2->z14;
-        if (v2->z14 > zh) zh = v2->z14;
-        if ((int64_t)zl + zoff < (1 << 13) || (int64_t)zh + zoff > FXR_Z14_FAR - (1 << 13))
-            return -1;
-    }
+    if (!depth_inside(v0, v1, v2, zoff))
+        return -1;
     const fxr_texture *tex = ts->tex;
     int fmt = fb->format;
     int replace = ts->env == FXR_TEX_REPLACE;
@@ -1449,13 +1453,7 @@ static uint32_t tex_general(const fxr_framebuffer *fb, int32_t frame_w, int32_t 
        (host_tests/test_texture.c draws the same triangles in one-row
        bands). */
     const int64_t ext_px = (e >> S) + 1;
-    int rows_mode = seg_log == 30 && ext_px < 4000;
-    if (rows_mode) {
-        int32_t zl = v0->z14 < v1->z14 ? v0->z14 : v1->z14, zh = v0->z14 < v1->z14 ? v1->z14 : v0->z14;
-        if (v2->z14 < zl) zl = v2->z14;
-        if (v2->z14 > zh) zh = v2->z14;
-        rows_mode = (int64_t)zl + zoff >= (1 << 13) && (int64_t)zh + zoff <= FXR_Z14_FAR - (1 << 13);
-    }
+    const int rows_mode = seg_log == 30 && ext_px < 4000 && depth_inside(v0, v1, v2, zoff);
     if (rows_mode) {
         enum { TEX_ROWS = 32 };
         fxr_fast_px ml[TEX_ROWS], mr[TEX_ROWS];
